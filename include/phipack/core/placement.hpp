@@ -1,0 +1,58 @@
+// Placement of a shape: p_world = translation + rotation · p_local (seed 000's K(u) = v + M(θ)·K).
+//
+// Placement holds the evaluated rotation matrix and is what value-only phi-functions take.
+// Pose holds the six variables u = (v, θ) of an NLP; DifferentiablePlacement adds ∂M/∂θk, so that
+// gradients with respect to θ are exact and the trigonometry is paid once per object, not once
+// per pair.
+#pragma once
+
+#include "phipack/core/rotation.hpp"
+
+namespace phipack {
+
+template <class S>
+struct Placement {
+  Vec3<S> translation = Vec3<S>::Zero();
+  Mat3<S> rotation = Mat3<S>::Identity();
+
+  [[nodiscard]] Vec3<S> to_world(const Vec3<S>& local) const { return translation + rotation * local; }
+  [[nodiscard]] Vec3<S> direction_to_local(const Vec3<S>& world_dir) const { return rotation.transpose() * world_dir; }
+  /// The placement of a part given in this placement's frame (composition this ∘ inner).
+  [[nodiscard]] Placement compose(const Placement& inner) const {
+    return {to_world(inner.translation), Mat3<S>(rotation * inner.rotation)};
+  }
+
+  static Placement identity() { return {}; }
+  static Placement translated(const Vec3<S>& t) { return {t, Mat3<S>::Identity()}; }
+};
+
+/// The six placement variables of seed 000: translation v and z-x-z Euler angles θ.
+template <class S>
+struct Pose {
+  Vec3<S> translation = Vec3<S>::Zero();
+  Vec3<S> euler = Vec3<S>::Zero();
+};
+
+template <class S>
+struct DifferentiablePlacement {
+  Placement<S> placement;
+  std::array<Mat3<S>, 3> d_rotation;  ///< ∂M/∂θ1, ∂M/∂θ2, ∂M/∂θ3
+};
+
+template <class S>
+Placement<S> to_placement(const Pose<S>& pose) {
+  detail::require_finite(pose.translation, "translation");
+  detail::require_finite(pose.euler, "Euler angles");
+  return {pose.translation, euler_zxz(pose.euler)};
+}
+
+template <class S>
+DifferentiablePlacement<S> differentiable(const Pose<S>& pose) {
+  return {to_placement(pose), euler_zxz_derivatives(pose.euler)};
+}
+
+/// Gradient of a scalar with respect to one object's six pose variables (v, θ).
+template <class S>
+using PoseGradient = Eigen::Matrix<S, 6, 1>;
+
+}  // namespace phipack

@@ -1,0 +1,373 @@
+// Convex polyhedron: vertices, faces (outward, counter-clockwise seen from outside), edges, and
+// the quantities packing needs — volume, centroid, mean width (average Feret diameter) and a
+// bounding sphere. Built from a point set (its convex hull, computed by Qhull) or from vertices
+// and faces (checked for convexity and closedness).
+//
+// Mean width is exact: b = (1/(4π)) Σ_edges ℓ_e (π − φ_e), φ_e the interior dihedral angle; the
+// exterior angle π − φ_e is the angle between the two outward face normals (cube of side a:
+// b = 3a/2).
+//
+// Coordinates are kept as given; centered() moves the centroid to the local origin, which is
+// what placements of particles usually want (seed 000 places the centre of gravity).
+#pragma once
+
+#include "phipack/shapes/pieces.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <numbers>
+#include <utility>
+#include <vector>
+
+extern "C" {
+#include <libqhull_r/qhull_ra.h>
+}
+
+namespace phipack {
+
+template <class S = double>
+class ConvexPolyhedron {
+ public:
+  using scalar_type = S;
+  using Face = std::vector<int>;
+
+  struct Edge {
+    int a, b;         ///< vertex indices, a < b
+    int left, right;  ///< the two faces that share it
+  };
+
+  /// The convex hull of a point set (at least four points not all in one plane). Points inside
+  /// the hull are dropped; coplanar hull facets are merged into polygons.
+  static ConvexPolyhedron from_points(const std::vector<Vec3<S>>& points);
+
+  /// From vertices and faces (vertex index lists, in either orientation). Every vertex must be
+  /// used, every face planar and the solid closed and convex; faces are re-oriented outward.
+  static ConvexPolyhedron from_vertices_faces(std::vector<Vec3<S>> vertices, std::vector<Face> faces);
+
+  [[nodiscard]] const std::vector<Vec3<S>>& vertices() const { return vertices_; }
+  [[nodiscard]] const std::vector<Face>& faces() const { return faces_; }
+  [[nodiscard]] const std::vector<Edge>& edges() const { return edges_; }
+  /// Outward unit normal of face f.
+  [[nodiscard]] const Vec3<S>& face_normal(std::size_t f) const { return normals_[f]; }
+
+  [[nodiscard]] Vec3<S> support(const Vec3<S>& n) const {
+    std::size_t best = 0;
+    S best_value = n.dot(vertices_[0]);
+    for (std::size_t i = 1; i < vertices_.size(); ++i) {
+      const S value = n.dot(vertices_[i]);
+      if (value > best_value) {
+        best_value = value;
+        best = i;
+      }
+    }
+    return vertices_[best];
+  }
+  [[nodiscard]] S support_value(const Vec3<S>& n) const {
+    S best = n.dot(vertices_[0]);
+    for (std::size_t i = 1; i < vertices_.size(); ++i) {
+      best = std::max<S>(best, n.dot(vertices_[i]));
+    }
+    return best;
+  }
+
+  [[nodiscard]] S volume() const { return volume_; }
+  [[nodiscard]] const Vec3<S>& centroid() const { return centroid_; }
+  [[nodiscard]] S mean_width() const { return mean_width_; }
+  [[nodiscard]] S bounding_radius() const { return bounding_radius_; }
+  /// A sphere containing the polyhedron: centre of the vertices' bounding box, and its radius.
+  [[nodiscard]] std::pair<Vec3<S>, S> bounding_sphere() const;
+
+  /// Copy translated so that the centroid is the local origin.
+  [[nodiscard]] ConvexPolyhedron centered() const { return transformed(S(1), Vec3<S>(-centroid_)); }
+  /// Copy scaled about the local origin.
+  [[nodiscard]] ConvexPolyhedron scaled(S factor) const {
+    detail::require_positive(factor, "scale factor");
+    return transformed(factor, Vec3<S>::Zero());
+  }
+  /// Copy scaled about the local origin to the given mean width (average Feret diameter).
+  [[nodiscard]] ConvexPolyhedron scaled_to_mean_width(S width) const {
+    detail::require_positive(width, "mean width");
+    return scaled(width / mean_width_);
+  }
+
+  template <class F>
+  void for_each_piece(F&& f) const {
+    for (const auto& v : vertices_) {
+      f(PointPiece<S>{v});
+    }
+  }
+  [[nodiscard]] std::size_t piece_count() const { return vertices_.size(); }
+
+ private:
+  ConvexPolyhedron() = default;
+  void finish();  // normals, edges, volume, centroid, mean width; validates
+  [[nodiscard]] ConvexPolyhedron transformed(S factor, const Vec3<S>& shift) const {
+    ConvexPolyhedron out = *this;
+    for (auto& v : out.vertices_) {
+      v = factor * (v + shift);
+    }
+    out.finish();
+    return out;
+  }
+
+  std::vector<Vec3<S>> vertices_;
+  std::vector<Face> faces_;
+  std::vector<Vec3<S>> normals_;
+  std::vector<Edge> edges_;
+  S volume_{};
+  Vec3<S> centroid_ = Vec3<S>::Zero();
+  S mean_width_{};
+  S bounding_radius_{};
+};
+
+namespace detail {
+
+/// Size of a point set (largest extent of its bounding box), for relative tolerances.
+template <class S>
+S extent(const std::vector<Vec3<S>>& points) {
+  Vec3<S> lo = points.front(), hi = points.front();
+  for (const auto& p : points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return (hi - lo).maxCoeff();
+}
+
+/// Rejects point sets that span no volume: fewer than four points, or all of them (to a relative
+/// tolerance) on one line or in one plane.
+template <class S>
+void require_solid(const std::vector<Vec3<S>>& points) {
+  using std::abs;
+  if (points.size() < 4) {
+    throw invalid_input("phipack: a convex polyhedron needs at least four points");
+  }
+  for (const auto& p : points) {
+    require_finite(p, "polyhedron point");
+  }
+  const S size = extent(points);
+  if (!(size > S(0))) {
+    throw invalid_input("phipack: all polyhedron points coincide");
+  }
+  // Farthest pair along the largest axis, farthest point from that line, farthest from the plane.
+  const Vec3<S>& a = points.front();
+  std::size_t ib = 0, ic = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if ((points[i] - a).squaredNorm() > (points[ib] - a).squaredNorm()) ib = i;
+  }
+  const Vec3<S> ab = points[ib] - a;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (ab.cross(points[i] - a).squaredNorm() > ab.cross(points[ic] - a).squaredNorm()) ic = i;
+  }
+  const Vec3<S> normal = ab.cross(points[ic] - a);
+  const S tol = S(64) * S(epsilon<S>()) * size;
+  if (!(normal.norm() > tol * ab.norm())) {
+    throw invalid_input("phipack: polyhedron points are collinear (no volume)");
+  }
+  S height = 0;
+  for (const auto& p : points) {
+    height = std::max<S>(height, abs(normal.normalized().dot(p - a)));
+  }
+  if (!(height > tol)) {
+    throw invalid_input("phipack: polyhedron points are coplanar (no volume)");
+  }
+}
+
+}  // namespace detail
+
+template <class S>
+ConvexPolyhedron<S> ConvexPolyhedron<S>::from_points(const std::vector<Vec3<S>>& points) {
+  detail::require_solid(points);
+  // Qhull works in double; centre the points first so that far-from-origin input keeps its digits.
+  Vec3<S> mid = Vec3<S>::Zero();
+  for (const auto& p : points) mid += p;
+  mid /= S(points.size());
+  std::vector<coordT> coords;
+  coords.reserve(points.size() * 3);
+  for (const auto& p : points) {
+    for (int k = 0; k < 3; ++k) coords.push_back(static_cast<coordT>(p[k] - mid[k]));
+  }
+  char* message = nullptr;
+  std::size_t message_size = 0;
+  FILE* err = open_memstream(&message, &message_size);
+  qhT qh_storage;
+  qhT* qh = &qh_storage;
+  qh_zero(qh, err);
+  char options[] = "qhull Qs";
+  const int code = qh_new_qhull(qh, 3, static_cast<int>(points.size()), coords.data(), False, options, nullptr, err);
+  ConvexPolyhedron out;
+  if (code == 0) {
+    std::map<int, int> index;  // Qhull point id -> our vertex index
+    facetT* facet;
+    FORALLfacets {
+      Face face;
+      vertexT* vertex;
+      vertexT** vertexp;
+      FOREACHvertex_(facet->vertices) {
+        const int id = qh_pointid(qh, vertex->point);
+        auto [it, inserted] = index.try_emplace(id, static_cast<int>(out.vertices_.size()));
+        if (inserted) out.vertices_.push_back(points[static_cast<std::size_t>(id)]);
+        face.push_back(it->second);
+      }
+      // Qhull leaves the vertices of a merged facet unordered: sort them by angle about the face.
+      Vec3<S> normal(S(facet->normal[0]), S(facet->normal[1]), S(facet->normal[2]));
+      Vec3<S> centre = Vec3<S>::Zero();
+      for (int v : face) centre += out.vertices_[static_cast<std::size_t>(v)];
+      centre /= S(face.size());
+      const Vec3<S> u = (out.vertices_[static_cast<std::size_t>(face[0])] - centre).normalized();
+      const Vec3<S> w = normal.cross(u);
+      std::vector<std::pair<S, int>> by_angle;
+      for (int v : face) {
+        const Vec3<S> d = out.vertices_[static_cast<std::size_t>(v)] - centre;
+        using std::atan2;
+        by_angle.emplace_back(atan2(d.dot(w), d.dot(u)), v);
+      }
+      std::sort(by_angle.begin(), by_angle.end());
+      face.clear();
+      for (const auto& [angle, v] : by_angle) face.push_back(v);
+      out.faces_.push_back(std::move(face));
+    }
+  }
+  qh_freeqhull(qh, !qh_ALL);
+  int curlong = 0, totlong = 0;
+  qh_memfreeshort(qh, &curlong, &totlong);
+  std::fclose(err);
+  std::string text = message ? message : "";
+  std::free(message);
+  if (code != 0) {
+    throw invalid_input("phipack: convex hull failed (Qhull " + std::to_string(code) + "): " + text.substr(0, 400));
+  }
+  out.finish();
+  return out;
+}
+
+template <class S>
+ConvexPolyhedron<S> ConvexPolyhedron<S>::from_vertices_faces(std::vector<Vec3<S>> vertices, std::vector<Face> faces) {
+  detail::require_solid(vertices);
+  if (faces.size() < 4) {
+    throw invalid_input("phipack: a convex polyhedron needs at least four faces");
+  }
+  std::vector<bool> used(vertices.size(), false);
+  for (const auto& face : faces) {
+    if (face.size() < 3) throw invalid_input("phipack: a polyhedron face needs at least three vertices");
+    for (int v : face) {
+      if (v < 0 || static_cast<std::size_t>(v) >= vertices.size()) {
+        throw invalid_input("phipack: polyhedron face refers to a vertex that does not exist");
+      }
+      used[static_cast<std::size_t>(v)] = true;
+    }
+  }
+  if (std::find(used.begin(), used.end(), false) != used.end()) {
+    throw invalid_input("phipack: a polyhedron vertex belongs to no face");
+  }
+  ConvexPolyhedron out;
+  out.vertices_ = std::move(vertices);
+  out.faces_ = std::move(faces);
+  out.finish();
+  return out;
+}
+
+template <class S>
+void ConvexPolyhedron<S>::finish() {
+  using std::abs;
+  using std::atan2;
+  const S size = detail::extent(vertices_);
+  // Qhull merges facets that are coplanar to its own round-off, so allow a little more than ours.
+  const S tol = size * std::max<S>(S(1024) * S(epsilon<S>()), S(1e-11));
+  Vec3<S> mid = Vec3<S>::Zero();
+  for (const auto& v : vertices_) mid += v;
+  mid /= S(vertices_.size());
+
+  normals_.clear();
+  for (auto& face : faces_) {
+    // Newell's normal is robust for polygons that are slightly non-planar.
+    Vec3<S> n = Vec3<S>::Zero();
+    Vec3<S> centre = Vec3<S>::Zero();
+    for (std::size_t i = 0; i < face.size(); ++i) {
+      const Vec3<S> p = vertices_[static_cast<std::size_t>(face[i])] - mid;
+      const Vec3<S> q = vertices_[static_cast<std::size_t>(face[(i + 1) % face.size()])] - mid;
+      n += p.cross(q);
+      centre += p;
+    }
+    centre /= S(face.size());
+    if (!(n.norm() > S(0))) throw invalid_input("phipack: a polyhedron face has no area");
+    n.normalize();
+    if (n.dot(centre) < S(0)) {  // inward: the vertex mean lies inside a convex solid
+      std::reverse(face.begin(), face.end());
+      n = -n;
+    }
+    for (int v : face) {
+      if (abs(n.dot(vertices_[static_cast<std::size_t>(v)] - mid - centre)) > tol) {
+        throw invalid_input("phipack: a polyhedron face is not planar");
+      }
+    }
+    for (const auto& v : vertices_) {
+      if (n.dot(v - mid - centre) > tol) throw invalid_input("phipack: the polyhedron is not convex");
+    }
+    normals_.push_back(n);
+  }
+
+  // Edges: each directed edge of an outward face appears once, its reverse once in the neighbour.
+  std::map<std::pair<int, int>, int> directed;
+  for (std::size_t f = 0; f < faces_.size(); ++f) {
+    const auto& face = faces_[f];
+    for (std::size_t i = 0; i < face.size(); ++i) {
+      const std::pair<int, int> key{face[i], face[(i + 1) % face.size()]};
+      if (!directed.emplace(key, static_cast<int>(f)).second) {
+        throw invalid_input("phipack: the polyhedron's faces do not form a closed convex surface");
+      }
+    }
+  }
+  edges_.clear();
+  for (const auto& [key, f] : directed) {
+    auto other = directed.find({key.second, key.first});
+    if (other == directed.end()) throw invalid_input("phipack: the polyhedron is not closed");
+    if (key.first < key.second) edges_.push_back({key.first, key.second, f, other->second});
+  }
+  if (static_cast<long>(vertices_.size()) - static_cast<long>(edges_.size()) + static_cast<long>(faces_.size()) != 2) {
+    throw invalid_input("phipack: the polyhedron's faces do not form a sphere-like surface");
+  }
+
+  // Volume and centroid from a fan of tetrahedra about the vertex mean (small numbers, few losses).
+  volume_ = S(0);
+  Vec3<S> moment = Vec3<S>::Zero();
+  for (const auto& face : faces_) {
+    const Vec3<S> a = vertices_[static_cast<std::size_t>(face[0])] - mid;
+    for (std::size_t i = 1; i + 1 < face.size(); ++i) {
+      const Vec3<S> b = vertices_[static_cast<std::size_t>(face[i])] - mid;
+      const Vec3<S> c = vertices_[static_cast<std::size_t>(face[i + 1])] - mid;
+      const S v = a.dot(b.cross(c)) / S(6);
+      volume_ += v;
+      moment += v * (a + b + c) / S(4);
+    }
+  }
+  if (!(volume_ > S(0))) throw invalid_input("phipack: the polyhedron has no volume");
+  centroid_ = mid + moment / volume_;
+
+  S sum = 0;
+  for (const auto& e : edges_) {
+    const Vec3<S>& n1 = normals_[static_cast<std::size_t>(e.left)];
+    const Vec3<S>& n2 = normals_[static_cast<std::size_t>(e.right)];
+    const S length = (vertices_[static_cast<std::size_t>(e.a)] - vertices_[static_cast<std::size_t>(e.b)]).norm();
+    sum += length * atan2(n1.cross(n2).norm(), n1.dot(n2));
+  }
+  mean_width_ = sum / (S(4) * S(std::numbers::pi_v<detail::underlying_t<S>>));
+
+  bounding_radius_ = S(0);
+  for (const auto& v : vertices_) bounding_radius_ = std::max<S>(bounding_radius_, v.norm());
+}
+
+template <class S>
+std::pair<Vec3<S>, S> ConvexPolyhedron<S>::bounding_sphere() const {
+  Vec3<S> lo = vertices_.front(), hi = vertices_.front();
+  for (const auto& v : vertices_) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  const Vec3<S> centre = (lo + hi) / S(2);
+  S radius = 0;
+  for (const auto& v : vertices_) radius = std::max<S>(radius, (v - centre).norm());
+  return {centre, radius};
+}
+
+}  // namespace phipack

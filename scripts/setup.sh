@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages phipack's build, tests, examples and benchmarks need.
+# Run as root (or with sudo) on a fresh machine; safe to run again.
+set -euo pipefail
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+pkgs=(
+  build-essential cmake
+  libeigen3-dev            # linear algebra (the only dependency of the core headers)
+  libqhull-dev             # convex hulls of point sets (libqhull_r)
+  libnlopt-cxx-dev         # NLP backend
+  libfmt-dev               # formatting in examples
+  catch2                   # tests (2.13)
+  libbenchmark-dev         # benchmarks
+  nlohmann-json3-dev libcli11-dev   # example programs: scene files, command lines
+  libfcl-dev libccd-dev    # peers the benchmarks compare against
+)
+optional=(coinor-libipopt-dev)
+missing=()
+for p in "${pkgs[@]}" "${optional[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${pkgs[@]}"
+  $SUDO apt-get install -y -qq --no-install-recommends "${optional[@]}" || echo "setup: optional ${optional[*]} not installed; IPOPT backend disabled"
+fi
