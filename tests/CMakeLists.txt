@@ -1,1 +1,21 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
 
+# One test binary: Catch2's main is compiled once (Catch2::Catch2WithMain), each file mirrors a header.
+add_executable(phipack-tests
+  core/rotation.cpp
+  core/placement.cpp
+  shapes/convex_polyhedron.cpp
+  shapes/generators.cpp
+  shapes/round_shapes.cpp
+  shapes/shape_union.cpp
+  phi/quasi_phi.cpp
+  phi/containment.cpp
+  phi/phi.cpp
+  phi/union.cpp
+  distance/signed_distance.cpp
+  distance/extremes.cpp)
+target_include_directories(phipack-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(phipack-tests PRIVATE phipack::phipack phipack_warnings Catch2::Catch2WithMain)
+catch_discover_tests(phipack-tests TEST_SPEC "~[slow]")
+catch_discover_tests(phipack-tests TEST_SPEC "[slow]" TEST_PREFIX "slow:" PROPERTIES LABELS slow)

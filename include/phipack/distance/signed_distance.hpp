@@ -22,6 +22,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 namespace phipack {
@@ -32,10 +34,18 @@ enum class DistanceStatus {
   degenerate,       ///< the iteration could not make progress in this precision; bounds hold
 };
 
+/// Default tolerance on upper − lower relative to the pair's size: 64 machine epsilons, but no
+/// tighter than 1e-13 (GJK on round shapes converges linearly; tighter costs iterations for
+/// digits that the placements' own round-off does not hold).
+template <class S>
+S default_relative_tolerance() {
+  return std::max<S>(S(64) * S(epsilon<S>()), S(1e-13));
+}
+
 template <class S>
 struct SignedDistanceOptions {
-  /// Tolerance on upper − lower, relative to the size of the pair (sum of bounding radii). The
-  /// default 0 means 1000 machine epsilons of S, about the best a support function in S allows.
+  /// Tolerance on upper − lower, relative to the size of the pair (sum of bounding radii);
+  /// 0 means default_relative_tolerance<S>().
   S relative_tolerance = S(0);
   int max_iterations = 128;
 };
@@ -139,6 +149,30 @@ bool closest_on_simplex(const std::vector<SupportPair<S>>& simplex, Vec3<S>& clo
   return found;
 }
 
+/// Unit direction from the simplex's closest point v towards the origin. For a triangle it is the
+/// triangle's normal, whose round-off does not grow as |v| → 0 the way that of −v/|v| does
+/// (at |v| = 1e-9 of the size, −v/|v| is off by ~1e-7 rad; the normal keeps ~1e-16).
+template <class S>
+Vec3<S> towards_origin(const std::vector<SupportPair<S>>& simplex, const Vec3<S>& v) {
+  if (simplex.size() == 3) {
+    Vec3<S> n = (simplex[1].w - simplex[0].w).cross(simplex[2].w - simplex[0].w);
+    const S len = n.norm();
+    if (len > S(0)) {
+      n /= len;
+      return n.dot(simplex[0].w) > S(0) ? Vec3<S>(-n) : n;
+    }
+  }
+  if (simplex.size() == 2) {
+    // Keep the direction exactly perpendicular to the edge: its error along the edge would move
+    // the support point to an end of the edge and cost (error) × (half the edge) in the gap.
+    const Vec3<S> e = (simplex[1].w - simplex[0].w).normalized();
+    Vec3<S> n = -v;
+    n -= e * e.dot(n);
+    if (n.norm() > S(0)) return n.normalized();
+  }
+  return -v.normalized();
+}
+
 template <class S>
 struct EpaFace {
   std::array<int, 3> v;
@@ -165,7 +199,7 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
   const detail::MinkowskiDifference<A, B, S> support{a, pa.rotation, b, pb.rotation,
                                                      Vec3<S>(pb.translation - pa.translation)};
   const S size = S(a.bounding_radius()) + S(b.bounding_radius());
-  const S rel = options.relative_tolerance > S(0) ? options.relative_tolerance : S(1000) * S(epsilon<S>());
+  const S rel = options.relative_tolerance > S(0) ? options.relative_tolerance : default_relative_tolerance<S>();
   const S tol = rel * size;
   // Round-off floor of one support evaluation in this frame: below it no test is meaningful.
   const S noise = S(16) * S(epsilon<S>()) * (size + support.tb.norm());
@@ -199,7 +233,7 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
       overlap = true;
       break;
     }
-    const Vec3<S> dir = -v / vnorm;  // towards the origin; as a normal from A to B it is −v̂
+    const Vec3<S> dir = detail::towards_origin(simplex, v);  // as a normal from A to B it is −v̂
     const auto w = support(dir);
     record_gap(dir, w);
     // |v| − (v̂·w) is the duality gap of this step.
@@ -245,6 +279,11 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
   }
 
   if (!overlap) {
+    // The dual bound at the final closest point, whatever ended the iteration.
+    if (v.norm() > S(0)) {
+      const Vec3<S> dir = detail::towards_origin(simplex, v);
+      record_gap(dir, support(dir));
+    }
     Vec3<S> wa = Vec3<S>::Zero(), wb = Vec3<S>::Zero();
     if (simplex.empty()) {
       const auto w = support(Vec3<S>(-v));
@@ -317,17 +356,26 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
   if ((verts[1].w - verts[0].w).dot((verts[2].w - verts[0].w).cross(verts[3].w - verts[0].w)) < S(0))
     std::swap(verts[1], verts[2]);
 
+  // The polytope's faces with a map from each directed edge to its face, so that the faces a new
+  // point sees are found by flooding from the nearest face: the removed region stays connected and
+  // the surface stays a closed manifold even where round-off makes it slightly non-convex.
   std::vector<detail::EpaFace<S>> faces;
+  std::unordered_map<std::uint64_t, int> edge_face;
+  const auto edge_key = [](int i, int j) { return (std::uint64_t(std::uint32_t(i)) << 32) | std::uint32_t(j); };
   const auto make_face = [&](int i, int j, int k) {
-    const Vec3<S> n_raw = (verts[static_cast<std::size_t>(j)].w - verts[static_cast<std::size_t>(i)].w)
-                              .cross(verts[static_cast<std::size_t>(k)].w - verts[static_cast<std::size_t>(i)].w);
+    const Vec3<S>& p0 = verts[static_cast<std::size_t>(i)].w;
+    const Vec3<S> n_raw = (verts[static_cast<std::size_t>(j)].w - p0).cross(verts[static_cast<std::size_t>(k)].w - p0);
     const S len = n_raw.norm();
-    detail::EpaFace<S> f{{i, j, k}, Vec3<S>::Zero(), S(0), len > S(0)};
-    if (f.alive) {
+    detail::EpaFace<S> f{{i, j, k}, Vec3<S>::Zero(), std::numeric_limits<detail::underlying_t<S>>::max(), true};
+    if (len > S(0)) {
       f.normal = n_raw / len;
-      f.distance = f.normal.dot(verts[static_cast<std::size_t>(i)].w);
+      f.distance = f.normal.dot(p0);
     }
+    const int index = static_cast<int>(faces.size());
     faces.push_back(f);
+    edge_face[edge_key(i, j)] = index;
+    edge_face[edge_key(j, k)] = index;
+    edge_face[edge_key(k, i)] = index;
   };
   // Outward orientation for a positively oriented tetrahedron (0,1,2,3).
   make_face(0, 2, 1);
@@ -337,13 +385,17 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
 
   S depth_lower = S(0);  // distance from the origin to the polytope's boundary (polytope ⊂ D)
   out.status = DistanceStatus::iteration_limit;
-  for (int e = 0; e < options.max_iterations * 4; ++e) {
+  constexpr std::size_t max_faces = 1 << 14;
+  std::vector<int> stack;
+  std::vector<std::pair<int, int>> horizon;
+  for (int e = 0; e < options.max_iterations * 4 && faces.size() < max_faces; ++e) {
     int best = -1;
     for (std::size_t f = 0; f < faces.size(); ++f) {
       if (faces[f].alive && (best < 0 || faces[f].distance < faces[static_cast<std::size_t>(best)].distance))
         best = static_cast<int>(f);
     }
-    if (best < 0) {
+    if (best < 0 ||
+        !(faces[static_cast<std::size_t>(best)].distance < std::numeric_limits<detail::underlying_t<S>>::max())) {
       out.status = DistanceStatus::degenerate;
       break;
     }
@@ -355,27 +407,37 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
       out.status = DistanceStatus::converged;
       break;
     }
-    const int wi = static_cast<int>(verts.size());
-    verts.push_back(w);
-    // Remove every face that sees the new point, and rebuild from the horizon.
-    std::vector<std::pair<int, int>> horizon_edges;
-    for (auto& f : faces) {
-      if (!f.alive) continue;
-      if (f.normal.dot(w.w - verts[static_cast<std::size_t>(f.v[0])].w) > noise) {
-        f.alive = false;
-        for (int k = 0; k < 3; ++k)
-          horizon_edges.emplace_back(f.v[static_cast<std::size_t>(k)], f.v[static_cast<std::size_t>((k + 1) % 3)]);
-      }
-    }
-    if (horizon_edges.empty()) {  // the new point is not beyond any face: round-off
+    if (face.normal.dot(w.w) - face.distance <= noise) {  // no point beyond the face in this precision
       out.status = DistanceStatus::degenerate;
       break;
     }
-    for (const auto& [i, j] : horizon_edges) {
-      const bool shared = std::any_of(horizon_edges.begin(), horizon_edges.end(),
-                                      [&](const auto& o) { return o.first == j && o.second == i; });
-      if (!shared) make_face(i, j, wi);
+    const int wi = static_cast<int>(verts.size());
+    verts.push_back(w);
+    const auto sees = [&](const detail::EpaFace<S>& f) {
+      return f.normal.dot(w.w - verts[static_cast<std::size_t>(f.v[0])].w) > noise;
+    };
+    horizon.clear();
+    stack.assign(1, best);
+    faces[static_cast<std::size_t>(best)].alive = false;
+    while (!stack.empty()) {
+      const auto f = faces[static_cast<std::size_t>(stack.back())];
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k) {
+        const int i = f.v[static_cast<std::size_t>(k)], j = f.v[static_cast<std::size_t>((k + 1) % 3)];
+        edge_face.erase(edge_key(i, j));
+        const auto other = edge_face.find(edge_key(j, i));
+        if (other == edge_face.end()) continue;  // the neighbour was removed already
+        auto& g = faces[static_cast<std::size_t>(other->second)];
+        if (!g.alive) continue;  // also being removed: an inner edge of the region
+        if (sees(g)) {
+          g.alive = false;
+          stack.push_back(other->second);
+        } else {
+          horizon.emplace_back(i, j);
+        }
+      }
     }
+    for (const auto& [i, j] : horizon) make_face(i, j, wi);
     ++out.iterations;
   }
   witness_from(best_normal, depth_lower);
