@@ -1,0 +1,7 @@
+# An outside project that finds an installed phipack: built by scripts/test.sh against a fresh
+# install into a temporary prefix, so packaging mistakes fail CI.
+cmake_minimum_required(VERSION 3.25)
+project(phipack_consumer LANGUAGES CXX)
+find_package(phipack 0.1 CONFIG REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE phipack::phipack)
