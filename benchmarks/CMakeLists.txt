@@ -1,1 +1,18 @@
+# Benchmarks (not tests): Google Benchmark, with FCL and libccd as peers in the same binary.
+find_package(benchmark QUIET)
+find_package(fcl QUIET)
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(CCD QUIET IMPORTED_TARGET ccd)
+endif()
+if(NOT benchmark_FOUND OR NOT fcl_FOUND OR NOT CCD_FOUND)
+  message(STATUS "phipack: benchmarks skipped (need Google Benchmark, FCL and libccd: scripts/setup.sh installs them)")
+  return()
+endif()
 
+add_executable(phipack-bench
+  phi_functions.cpp
+  signed_distance_peers.cpp
+  trade_offs.cpp)
+target_include_directories(phipack-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(phipack-bench PRIVATE phipack::phipack phipack_warnings benchmark::benchmark_main fcl PkgConfig::CCD)

@@ -4,14 +4,20 @@
 //   shortest translation that separates them);  value = 0: touching.
 //
 // Computed by GJK on the Minkowski difference D = A − B when apart, and by EPA when the
-// interiors overlap, both written once against support functions. Every result carries bounds
-// lower ≤ true signed distance ≤ upper that are proven by the computation itself, not estimated:
-//   lower  = the gap of the best direction seen, min_B n·p − max_A n·p, which any unit n bounds
-//            the signed distance from below;
+// interiors overlap, both written once against support functions, with no heap allocation on the
+// GJK path. Every result carries bounds lower ≤ true signed distance ≤ upper that come from the
+// computation itself, not from an estimate:
+//   lower  = the gap of the best direction n seen, min_B n·p − max_A n·p (any unit n bounds the
+//            signed distance from below); `value` is this lower bound and `normal` is that n;
 //   upper  = |a − b| for the witness points when apart (a real pair of points), and −(distance
 //            of the origin to the boundary of the EPA polytope ⊂ D) when overlapping.
-// Up to round-off in evaluating the support functions, so a bound is trustworthy to a few ulps
-// of the shapes' size. The status says whether the gap upper − lower reached the tolerance.
+// Both hold up to round-off in evaluating the support functions (a few ulps of the pair's size).
+// The status says whether upper − lower reached the tolerance.
+//
+// Tolerances scale with the pair's size (sum of bounding radii) and the scalar type. Polytopes
+// converge to round-off in a few iterations. Round shapes converge linearly: when apart, to the
+// tolerance; when overlapping, EPA stops at no less than ε^(2/3) of the size (3.7e-11 in double,
+// 2.4e-5 in float), which is what it reaches in tens of iterations.
 //
 // The computation runs in a frame centred on A's translation, so shapes far from the origin
 // lose no more digits than their distance from each other requires.
@@ -22,8 +28,8 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdint>
-#include <unordered_map>
+#include <cmath>
+#include <numbers>
 #include <vector>
 
 namespace phipack {
@@ -52,15 +58,15 @@ struct SignedDistanceOptions {
 
 template <class S>
 struct SignedDistance {
-  S value;          ///< best estimate: the lower bound of the best direction seen (a value it really attains)
-  S lower;          ///< proven: value ≥ lower
-  S upper;          ///< proven: value ≤ upper
-  Vec3<S> normal;   ///< unit direction from A towards B that attains `lower`
+  S value;          ///< the signed distance: the gap along `normal`, a value really attained
+  S lower;          ///< proven lower bound (equal to value)
+  S upper;          ///< proven upper bound
+  Vec3<S> normal;   ///< unit direction from A towards B along which the gap is `value`
   Vec3<S> point_a;  ///< witness point on A (world frame)
   Vec3<S> point_b;  ///< witness point on B (world frame)
   DistanceStatus status;
   int iterations;
-  S tolerance;  ///< absolute tolerance that was asked for
+  S tolerance;  ///< the absolute tolerance on upper − lower that was asked for
 
   [[nodiscard]] bool separated() const { return lower > S(0); }
   [[nodiscard]] bool overlapping() const { return upper < S(0); }
@@ -92,80 +98,127 @@ struct MinkowskiDifference {
   }
 };
 
-/// Closest point to the origin of the hull of up to four points, by trying every face of the
-/// simplex (at most 15) and keeping the nearest projection that falls inside its face. Slower
-/// than Johnson's region tests but has no case analysis to get wrong. Returns the weights.
+/// Up to four support points, with the barycentric weights of the closest point.
 template <class S>
-bool closest_on_simplex(const std::vector<SupportPair<S>>& simplex, Vec3<S>& closest, std::array<S, 4>& weights,
-                        unsigned& used_mask) {
-  const auto count = static_cast<unsigned>(simplex.size());
+struct Simplex {
+  std::array<SupportPair<S>, 4> p;
+  std::array<S, 4> weight{};
+  int size = 0;
+};
+
+/// Projection of the origin onto the affine hull of the points idx[0..m): weights λ (summing to 1)
+/// and whether it lies strictly inside their hull. Closed forms for m ≤ 4; a face whose points
+/// are (nearly) affinely dependent has no well-defined projection and is refused.
+template <class S>
+bool project_on_face(const Simplex<S>& s, const std::array<int, 4>& idx, int m, std::array<S, 4>& lambda,
+                     Vec3<S>& point) {
+  const auto at = [&](int k) -> const Vec3<S>& {
+    return s.p[static_cast<std::size_t>(idx[static_cast<std::size_t>(k)])].w;
+  };
+  const Vec3<S>& x0 = at(0);
+  const S tiny = S(64) * S(epsilon<S>());
+  if (m == 1) {
+    lambda[0] = S(1);
+    point = x0;
+    return true;
+  }
+  if (m == 2) {
+    const Vec3<S> e = at(1) - x0;
+    const S g = e.squaredNorm();
+    if (!(g > S(0))) return false;
+    const S t = -x0.dot(e) / g;
+    lambda[0] = S(1) - t;
+    lambda[1] = t;
+    point = x0 + t * e;
+    return t > S(0) && t < S(1);
+  }
+  if (m == 3) {
+    const Vec3<S> e0 = at(1) - x0, e1 = at(2) - x0;
+    const S g00 = e0.squaredNorm(), g01 = e0.dot(e1), g11 = e1.squaredNorm();
+    const S r0 = -x0.dot(e0), r1 = -x0.dot(e1);
+    const S det = g00 * g11 - g01 * g01;
+    if (!(det > tiny * g00 * g11)) return false;
+    const S mu0 = (g11 * r0 - g01 * r1) / det, mu1 = (g00 * r1 - g01 * r0) / det;
+    lambda[0] = S(1) - mu0 - mu1;
+    lambda[1] = mu0;
+    lambda[2] = mu1;
+    point = x0 + mu0 * e0 + mu1 * e1;
+    return mu0 > S(0) && mu1 > S(0) && lambda[0] > S(0);
+  }
+  // m == 4: the projection is the origin itself; its weights are ratios of signed volumes.
+  const Vec3<S> e0 = at(1) - x0, e1 = at(2) - x0, e2 = at(3) - x0;
+  const S det = e0.dot(e1.cross(e2));
+  if (!(std::abs(det) > tiny * e0.norm() * e1.norm() * e2.norm())) return false;
+  const Vec3<S> o = -x0;
+  lambda[1] = o.dot(e1.cross(e2)) / det;
+  lambda[2] = e0.dot(o.cross(e2)) / det;
+  lambda[3] = e0.dot(e1.cross(o)) / det;
+  lambda[0] = S(1) - lambda[1] - lambda[2] - lambda[3];
+  point = Vec3<S>::Zero();
+  return lambda[0] > S(0) && lambda[1] > S(0) && lambda[2] > S(0) && lambda[3] > S(0);
+}
+
+/// Closest point to the origin of the hull of the simplex, by trying every face of it (at most
+/// 15) and keeping the nearest projection that falls inside its face: slower than Johnson's region
+/// tests but with no case analysis to get wrong. Shrinks the simplex to the points that carry it.
+template <class S>
+bool reduce_to_closest(Simplex<S>& s, Vec3<S>& closest) {
   bool found = false;
   S best = S(0);
-  for (unsigned mask = 1; mask < (1u << count); ++mask) {
+  unsigned best_mask = 0;
+  std::array<S, 4> best_lambda{};
+  const auto try_face = [&](unsigned mask) {
     std::array<int, 4> idx{};
     int m = 0;
-    for (unsigned i = 0; i < count; ++i) {
-      if (mask & (1u << i)) idx[static_cast<std::size_t>(m++)] = static_cast<int>(i);
+    for (int i = 0; i < s.size; ++i) {
+      if (mask & (1u << i)) idx[static_cast<std::size_t>(m++)] = i;
     }
-    const Vec3<S>& x0 = simplex[static_cast<std::size_t>(idx[0])].w;
     std::array<S, 4> lambda{};
-    Vec3<S> v = x0;
-    if (m == 1) {
-      lambda[0] = S(1);
-    } else {
-      Eigen::Matrix<S, 3, Eigen::Dynamic> e(3, m - 1);
-      for (int j = 1; j < m; ++j)
-        e.col(j - 1) = simplex[static_cast<std::size_t>(idx[static_cast<std::size_t>(j)])].w - x0;
-      const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> g = e.transpose() * e;
-      const Eigen::Matrix<S, Eigen::Dynamic, 1> rhs = -(e.transpose() * x0);
-      // A face whose points are (nearly) affinely dependent has no well-defined projection.
-      S scale = S(1);
-      for (int j = 0; j < m - 1; ++j) scale *= g(j, j);
-      const S det = g.determinant();
-      if (!(det > S(64) * S(epsilon<S>()) * scale)) continue;
-      const Eigen::Matrix<S, Eigen::Dynamic, 1> mu = g.ldlt().solve(rhs);
-      S sum = S(0);
-      bool inside = true;
-      for (int j = 0; j < m - 1; ++j) {
-        lambda[static_cast<std::size_t>(j + 1)] = mu[j];
-        sum += mu[j];
-        inside = inside && mu[j] > S(0);
-      }
-      lambda[0] = S(1) - sum;
-      if (!inside || !(lambda[0] > S(0))) continue;
-      v = x0 + e * mu;
-    }
-    const S norm2 = v.squaredNorm();
+    Vec3<S> point;
+    if (!project_on_face(s, idx, m, lambda, point)) return;
+    const S norm2 = point.squaredNorm();
     if (!found || norm2 < best) {
       found = true;
       best = norm2;
-      closest = v;
-      used_mask = mask;
-      weights = {};
-      for (int j = 0; j < m; ++j)
-        weights[static_cast<std::size_t>(idx[static_cast<std::size_t>(j)])] = lambda[static_cast<std::size_t>(j)];
+      closest = point;
+      best_mask = mask;
+      best_lambda = lambda;
+    }
+  };
+  // In exact arithmetic the closest face contains the point just added (else it would not have
+  // been added), so try those faces first and fall back to all of them only if round-off says no.
+  const unsigned newest = 1u << (s.size - 1);
+  for (unsigned mask = newest; mask < (1u << s.size); ++mask) try_face(mask);
+  for (unsigned mask = 1; !found && mask < newest; ++mask) try_face(mask);
+  if (!found) return false;
+  Simplex<S> kept;
+  for (int i = 0, m = 0; i < s.size; ++i) {
+    if (best_mask & (1u << i)) {
+      kept.p[static_cast<std::size_t>(kept.size)] = s.p[static_cast<std::size_t>(i)];
+      kept.weight[static_cast<std::size_t>(kept.size++)] = best_lambda[static_cast<std::size_t>(m++)];
     }
   }
-  return found;
+  s = kept;
+  return true;
 }
 
 /// Unit direction from the simplex's closest point v towards the origin. For a triangle it is the
-/// triangle's normal, whose round-off does not grow as |v| → 0 the way that of −v/|v| does
-/// (at |v| = 1e-9 of the size, −v/|v| is off by ~1e-7 rad; the normal keeps ~1e-16).
+/// triangle's normal, whose round-off does not grow as |v| → 0 the way that of −v/|v| does (at
+/// |v| = 1e-9 of the size, −v/|v| is off by ~1e-7 rad; the normal keeps ~1e-16). For an edge it
+/// is kept exactly perpendicular to the edge: an error along the edge would move the support
+/// point to an end of it and cost (error) × (half the edge) in the gap.
 template <class S>
-Vec3<S> towards_origin(const std::vector<SupportPair<S>>& simplex, const Vec3<S>& v) {
-  if (simplex.size() == 3) {
-    Vec3<S> n = (simplex[1].w - simplex[0].w).cross(simplex[2].w - simplex[0].w);
+Vec3<S> towards_origin(const Simplex<S>& s, const Vec3<S>& v) {
+  if (s.size == 3) {
+    Vec3<S> n = (s.p[1].w - s.p[0].w).cross(s.p[2].w - s.p[0].w);
     const S len = n.norm();
     if (len > S(0)) {
       n /= len;
-      return n.dot(simplex[0].w) > S(0) ? Vec3<S>(-n) : n;
+      return n.dot(s.p[0].w) > S(0) ? Vec3<S>(-n) : n;
     }
   }
-  if (simplex.size() == 2) {
-    // Keep the direction exactly perpendicular to the edge: its error along the edge would move
-    // the support point to an end of the edge and cost (error) × (half the edge) in the gap.
-    const Vec3<S> e = (simplex[1].w - simplex[0].w).normalized();
+  if (s.size == 2) {
+    const Vec3<S> e = (s.p[1].w - s.p[0].w).normalized();
     Vec3<S> n = -v;
     n -= e * e.dot(n);
     if (n.norm() > S(0)) return n.normalized();
@@ -175,10 +228,23 @@ Vec3<S> towards_origin(const std::vector<SupportPair<S>>& simplex, const Vec3<S>
 
 template <class S>
 struct EpaFace {
-  std::array<int, 3> v;
+  std::array<int, 3> v;    // vertices, counter-clockwise seen from outside
+  std::array<int, 3> adj;  // face across edge (v[k], v[k+1])
   Vec3<S> normal;
   S distance;
   bool alive;
+};
+
+struct HorizonEdge {
+  int from, to, outside;
+};
+
+template <class S>
+struct EpaScratch {
+  std::vector<SupportPair<S>> verts;
+  std::vector<EpaFace<S>> faces;
+  std::vector<int> stack;
+  std::vector<HorizonEdge> horizon;
 };
 
 }  // namespace detail
@@ -188,6 +254,7 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
                                              const Placement<scalar_of<A>>& pb,
                                              const SignedDistanceOptions<scalar_of<A>>& options = {}) {
   using S = scalar_of<A>;
+  using U = detail::underlying_t<S>;
   using std::abs;
   using std::sqrt;
   detail::require_finite(pa.translation, "placement of A");
@@ -207,24 +274,33 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
   SignedDistance<S> out{};
   out.tolerance = tol;
   out.status = DistanceStatus::iteration_limit;
-  S best_gap = -std::numeric_limits<detail::underlying_t<S>>::max();
+  S best_gap = -std::numeric_limits<U>::max();
   Vec3<S> best_normal = Vec3<S>::UnitX();
+  detail::SupportPair<S> best_support{Vec3<S>::Zero(), Vec3<S>::Zero(), Vec3<S>::Zero()};
   const auto record_gap = [&](const Vec3<S>& n_unit, const detail::SupportPair<S>& w) {
     // gap(n) = −h_D(n) for D = A − B; w is D's support point in direction n.
     const S gap = -n_unit.dot(w.w);
     if (gap > best_gap) {
       best_gap = gap;
       best_normal = n_unit;
+      best_support = w;
     }
+  };
+  const auto finish = [&](S upper) {
+    out.value = best_gap;
+    out.lower = best_gap;
+    out.upper = std::max<S>(upper, best_gap);
+    out.normal = best_normal;
+    return out;
   };
 
   // ---- GJK: distance of the origin to D.
-  std::vector<detail::SupportPair<S>> simplex;
-  simplex.reserve(4);
+  detail::Simplex<S> simplex;
   // Start from D's extreme point towards B's centre: a point of D usually close to the origin.
-  simplex.push_back(support(support.tb.squaredNorm() > S(0) ? support.tb : Vec3<S>(Vec3<S>::UnitX())));
-  Vec3<S> v = simplex.front().w;
-  std::array<S, 4> weights{S(1)};
+  simplex.p[0] = support(support.tb.squaredNorm() > S(0) ? support.tb : Vec3<S>(Vec3<S>::UnitX()));
+  simplex.weight[0] = S(1);
+  simplex.size = 1;
+  Vec3<S> v = simplex.p[0].w;
   bool overlap = false;
   int it = 0;
   for (; it < options.max_iterations; ++it) {
@@ -233,79 +309,69 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
       overlap = true;
       break;
     }
-    const Vec3<S> dir = detail::towards_origin(simplex, v);  // as a normal from A to B it is −v̂
+    const Vec3<S> dir = detail::towards_origin(simplex, v);  // as a normal from A to B: −v̂
     const auto w = support(dir);
     record_gap(dir, w);
-    // |v| − (v̂·w) is the duality gap of this step.
-    if (vnorm - best_gap <= tol) {
+    if (vnorm - best_gap <= tol) {  // |v| − gap is the duality gap
       out.status = DistanceStatus::converged;
       break;
     }
     bool repeated = false;
-    for (const auto& s : simplex) repeated = repeated || (s.w - w.w).squaredNorm() <= noise * noise;
-    if (repeated) {
-      out.status = vnorm - best_gap <= S(4) * tol ? DistanceStatus::converged : DistanceStatus::degenerate;
-      break;
+    for (int i = 0; i < simplex.size; ++i) {
+      repeated = repeated || (simplex.p[static_cast<std::size_t>(i)].w - w.w).squaredNorm() <= noise * noise;
     }
-    simplex.push_back(w);
-    Vec3<S> closest;
-    unsigned mask = 0;
-    if (!detail::closest_on_simplex(simplex, closest, weights, mask)) {
-      simplex.pop_back();
+    if (repeated) {
       out.status = DistanceStatus::degenerate;
       break;
     }
-    std::vector<detail::SupportPair<S>> kept;
-    std::array<S, 4> kept_weights{};
-    for (std::size_t i = 0; i < simplex.size(); ++i) {
-      if (mask & (1u << i)) {
-        kept_weights[kept.size()] = weights[i];
-        kept.push_back(simplex[i]);
-      }
+    detail::Simplex<S> grown = simplex;
+    grown.p[static_cast<std::size_t>(grown.size++)] = w;
+    Vec3<S> closest;
+    if (!detail::reduce_to_closest(grown, closest)) {
+      out.status = DistanceStatus::degenerate;
+      break;
     }
-    simplex = std::move(kept);
-    weights = kept_weights;
-    if (simplex.size() == 4) {  // the origin is inside the tetrahedron
+    if (grown.size == 4) {  // the origin is inside the tetrahedron
+      simplex = grown;
       overlap = true;
-      v = closest;
       break;
     }
     if (!(closest.squaredNorm() < v.squaredNorm())) {  // no progress: round-off has won
-      v = closest;
       out.status = DistanceStatus::degenerate;
       break;
     }
+    simplex = grown;
     v = closest;
   }
+  out.iterations = it + 1;
 
   if (!overlap) {
-    // The dual bound at the final closest point, whatever ended the iteration.
-    if (v.norm() > S(0)) {
+    if (out.status != DistanceStatus::converged) {  // the dual bound at the final closest point
       const Vec3<S> dir = detail::towards_origin(simplex, v);
       record_gap(dir, support(dir));
+      if (v.norm() - best_gap <= tol) out.status = DistanceStatus::converged;
     }
     Vec3<S> wa = Vec3<S>::Zero(), wb = Vec3<S>::Zero();
-    if (simplex.empty()) {
-      const auto w = support(Vec3<S>(-v));
-      wa = w.a;
-      wb = w.b;
-    }
-    for (std::size_t i = 0; i < simplex.size(); ++i) {
-      wa += weights[i] * simplex[i].a;
-      wb += weights[i] * simplex[i].b;
+    for (int i = 0; i < simplex.size; ++i) {
+      wa += simplex.weight[static_cast<std::size_t>(i)] * simplex.p[static_cast<std::size_t>(i)].a;
+      wb += simplex.weight[static_cast<std::size_t>(i)] * simplex.p[static_cast<std::size_t>(i)].b;
     }
     out.point_a = origin_a + wa;
     out.point_b = origin_a + wb;
-    out.upper = (wa - wb).norm();
-    out.lower = best_gap;
-    out.value = best_gap;
-    out.normal = best_normal;
-    out.iterations = it + 1;
-    return out;
+    return finish((wa - wb).norm());
   }
 
   // ---- EPA: the origin is in D (or within round-off of its boundary).
-  std::vector<detail::SupportPair<S>> verts(simplex.begin(), simplex.end());
+  const S epa_tol = std::max<S>(tol, S(std::cbrt(U(epsilon<S>())) * std::cbrt(U(epsilon<S>()))) * size);
+  // Scratch buffers are kept per thread, so repeated calls allocate nothing and calls on
+  // different threads share nothing.
+  thread_local detail::EpaScratch<S> scratch;
+  auto& verts = scratch.verts;
+  auto& faces = scratch.faces;
+  auto& stack = scratch.stack;
+  auto& horizon = scratch.horizon;
+  verts.assign(simplex.p.begin(), simplex.p.begin() + simplex.size);
+  faces.clear();
   // Grow a lower-dimensional simplex into a tetrahedron with support points in fresh directions.
   const auto add_if_new = [&](const Vec3<S>& d) {
     const auto w = support(d);
@@ -315,18 +381,16 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
     verts.push_back(w);
     return true;
   };
-  if (verts.empty()) add_if_new(Vec3<S>::UnitX());
   const std::array<Vec3<S>, 6> axes{Vec3<S>::UnitX(),           Vec3<S>(-Vec3<S>::UnitX()), Vec3<S>::UnitY(),
                                     Vec3<S>(-Vec3<S>::UnitY()), Vec3<S>::UnitZ(),           Vec3<S>(-Vec3<S>::UnitZ())};
   for (std::size_t k = 0; verts.size() == 1 && k < axes.size(); ++k) add_if_new(axes[k]);
   if (verts.size() == 2) {
     const Vec3<S> d = (verts[1].w - verts[0].w).normalized();
-    Vec3<S> perp = d.unitOrthogonal();
+    const Vec3<S> perp = d.unitOrthogonal();
     for (int k = 0; k < 6 && verts.size() == 2; ++k) {
-      const Eigen::AngleAxis<S> turn(S(k) * S(std::numbers::pi_v<detail::underlying_t<S>>) / S(3), d);
+      const Eigen::AngleAxis<S> turn(S(k) * S(std::numbers::pi_v<U>) / S(3), d);
       const Vec3<S> dir = turn * perp;
-      const Vec3<S> cand = support(dir).w;
-      if (d.cross(cand - verts[0].w).norm() > noise) add_if_new(dir);
+      if (d.cross(support(dir).w - verts[0].w).norm() > noise) add_if_new(dir);
     }
   }
   if (verts.size() == 3) {
@@ -336,66 +400,64 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
       add_if_new(Vec3<S>(-n));
     }
   }
-  out.iterations = it + 1;
-  const auto witness_from = [&](const Vec3<S>& n_unit, S depth_lower) {
-    out.lower = best_gap;
-    out.upper = -depth_lower;
-    out.value = best_gap;
-    out.normal = best_normal;
-    const auto w = support(Vec3<S>(n_unit));
-    out.point_a = origin_a + w.a;
-    out.point_b = origin_a + w.b;
+  const auto epa_witness = [&](S depth_lower) {
+    out.point_a = origin_a + best_support.a;
+    out.point_b = origin_a + best_support.b;
+    return finish(-depth_lower);
   };
-  if (verts.size() < 4) {  // D is flat in this precision: a contact with no measurable depth
-    record_gap(Vec3<S>::UnitX(), support(Vec3<S>::UnitX()));
-    witness_from(best_normal, S(0));
-    out.upper = std::max<S>(out.upper, noise);
+  if (verts.size() < 4 ||
+      !(abs((verts[1].w - verts[0].w).dot((verts[2].w - verts[0].w).cross(verts[3].w - verts[0].w))) >
+        noise * noise * size)) {
+    // D is flat in this precision around the origin: a contact with no measurable depth.
+    for (const auto& d : axes) record_gap(d, support(d));
     out.status = DistanceStatus::degenerate;
-    return out;
+    return epa_witness(-noise);
   }
-  if ((verts[1].w - verts[0].w).dot((verts[2].w - verts[0].w).cross(verts[3].w - verts[0].w)) < S(0))
+  if ((verts[1].w - verts[0].w).dot((verts[2].w - verts[0].w).cross(verts[3].w - verts[0].w)) < S(0)) {
     std::swap(verts[1], verts[2]);
+  }
 
-  // The polytope's faces with a map from each directed edge to its face, so that the faces a new
-  // point sees are found by flooding from the nearest face: the removed region stays connected and
-  // the surface stays a closed manifold even where round-off makes it slightly non-convex.
-  std::vector<detail::EpaFace<S>> faces;
-  std::unordered_map<std::uint64_t, int> edge_face;
-  const auto edge_key = [](int i, int j) { return (std::uint64_t(std::uint32_t(i)) << 32) | std::uint32_t(j); };
   const auto make_face = [&](int i, int j, int k) {
     const Vec3<S>& p0 = verts[static_cast<std::size_t>(i)].w;
     const Vec3<S> n_raw = (verts[static_cast<std::size_t>(j)].w - p0).cross(verts[static_cast<std::size_t>(k)].w - p0);
     const S len = n_raw.norm();
-    detail::EpaFace<S> f{{i, j, k}, Vec3<S>::Zero(), std::numeric_limits<detail::underlying_t<S>>::max(), true};
+    detail::EpaFace<S> f{{i, j, k}, {-1, -1, -1}, Vec3<S>::Zero(), std::numeric_limits<U>::max(), true};
     if (len > S(0)) {
       f.normal = n_raw / len;
       f.distance = f.normal.dot(p0);
     }
-    const int index = static_cast<int>(faces.size());
     faces.push_back(f);
-    edge_face[edge_key(i, j)] = index;
-    edge_face[edge_key(j, k)] = index;
-    edge_face[edge_key(k, i)] = index;
+    return static_cast<int>(faces.size()) - 1;
   };
-  // Outward orientation for a positively oriented tetrahedron (0,1,2,3).
+  // Outward faces of the positively oriented tetrahedron (0,1,2,3), and who is across each edge.
   make_face(0, 2, 1);
   make_face(0, 1, 3);
   make_face(0, 3, 2);
   make_face(1, 2, 3);
+  for (std::size_t f = 0; f < 4; ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const int i = faces[f].v[static_cast<std::size_t>(k)], j = faces[f].v[static_cast<std::size_t>((k + 1) % 3)];
+      for (std::size_t g = 0; g < 4; ++g) {
+        for (int l = 0; l < 3; ++l) {
+          if (faces[g].v[static_cast<std::size_t>(l)] == j && faces[g].v[static_cast<std::size_t>((l + 1) % 3)] == i) {
+            faces[f].adj[static_cast<std::size_t>(k)] = static_cast<int>(g);
+          }
+        }
+      }
+    }
+  }
 
   S depth_lower = S(0);  // distance from the origin to the polytope's boundary (polytope ⊂ D)
   out.status = DistanceStatus::iteration_limit;
   constexpr std::size_t max_faces = 1 << 14;
-  std::vector<int> stack;
-  std::vector<std::pair<int, int>> horizon;
   for (int e = 0; e < options.max_iterations * 4 && faces.size() < max_faces; ++e) {
     int best = -1;
     for (std::size_t f = 0; f < faces.size(); ++f) {
-      if (faces[f].alive && (best < 0 || faces[f].distance < faces[static_cast<std::size_t>(best)].distance))
+      if (faces[f].alive && (best < 0 || faces[f].distance < faces[static_cast<std::size_t>(best)].distance)) {
         best = static_cast<int>(f);
+      }
     }
-    if (best < 0 ||
-        !(faces[static_cast<std::size_t>(best)].distance < std::numeric_limits<detail::underlying_t<S>>::max())) {
+    if (best < 0 || !(faces[static_cast<std::size_t>(best)].distance < std::numeric_limits<U>::max())) {
       out.status = DistanceStatus::degenerate;
       break;
     }
@@ -403,49 +465,71 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
     depth_lower = std::max<S>(S(0), face.distance);
     const auto w = support(face.normal);
     record_gap(face.normal, w);  // gap(n) = −h_D(n): minus an upper bound on the depth
-    if (-best_gap - depth_lower <= tol) {
+    if (-best_gap - depth_lower <= epa_tol) {
       out.status = DistanceStatus::converged;
       break;
     }
-    if (face.normal.dot(w.w) - face.distance <= noise) {  // no point beyond the face in this precision
+    if (face.normal.dot(w.w) - face.distance <= noise) {  // nothing beyond the face in this precision
       out.status = DistanceStatus::degenerate;
       break;
     }
+    // Flood from the nearest face over the faces that see the new point, so that the removed
+    // region stays connected and the surface a closed manifold even where round-off makes it
+    // slightly non-convex; its boundary is the horizon, walked in order.
     const int wi = static_cast<int>(verts.size());
     verts.push_back(w);
     const auto sees = [&](const detail::EpaFace<S>& f) {
       return f.normal.dot(w.w - verts[static_cast<std::size_t>(f.v[0])].w) > noise;
     };
     horizon.clear();
-    stack.assign(1, best);
     faces[static_cast<std::size_t>(best)].alive = false;
+    stack.assign(1, best);
     while (!stack.empty()) {
-      const auto f = faces[static_cast<std::size_t>(stack.back())];
+      const int fi = stack.back();
       stack.pop_back();
       for (int k = 0; k < 3; ++k) {
-        const int i = f.v[static_cast<std::size_t>(k)], j = f.v[static_cast<std::size_t>((k + 1) % 3)];
-        edge_face.erase(edge_key(i, j));
-        const auto other = edge_face.find(edge_key(j, i));
-        if (other == edge_face.end()) continue;  // the neighbour was removed already
-        auto& g = faces[static_cast<std::size_t>(other->second)];
-        if (!g.alive) continue;  // also being removed: an inner edge of the region
+        const auto& f = faces[static_cast<std::size_t>(fi)];
+        const int gi = f.adj[static_cast<std::size_t>(k)];
+        auto& g = faces[static_cast<std::size_t>(gi)];
+        if (!g.alive) continue;  // removed too: an inner edge of the region
         if (sees(g)) {
           g.alive = false;
-          stack.push_back(other->second);
+          stack.push_back(gi);
         } else {
-          horizon.emplace_back(i, j);
+          horizon.push_back({f.v[static_cast<std::size_t>(k)], f.v[static_cast<std::size_t>((k + 1) % 3)], gi});
         }
       }
     }
-    for (const auto& [i, j] : horizon) make_face(i, j, wi);
+    const std::size_t first_new = faces.size();
+    for (const auto& h : horizon) {
+      const int nf = make_face(h.from, h.to, wi);
+      auto& created = faces[static_cast<std::size_t>(nf)];
+      created.adj[0] = h.outside;
+      auto& outside = faces[static_cast<std::size_t>(h.outside)];
+      for (int l = 0; l < 3; ++l) {
+        if (outside.v[static_cast<std::size_t>(l)] == h.to &&
+            outside.v[static_cast<std::size_t>((l + 1) % 3)] == h.from) {
+          outside.adj[static_cast<std::size_t>(l)] = nf;
+        }
+      }
+    }
+    // New faces (from, to, w): across (to, w) is the new face starting at `to`, across (w, from)
+    // the one ending at `from`.
+    for (std::size_t f = first_new; f < faces.size(); ++f) {
+      for (std::size_t g = first_new; g < faces.size(); ++g) {
+        if (faces[g].v[0] == faces[f].v[1]) {
+          faces[f].adj[1] = static_cast<int>(g);
+          faces[g].adj[2] = static_cast<int>(f);
+        }
+      }
+    }
     ++out.iterations;
   }
-  witness_from(best_normal, depth_lower);
-  return out;
+  return epa_witness(depth_lower);
 }
 
 /// The separating plane of a signed-distance result in quasi-phi convention (A on ψ ≥ 0), with
-/// μ midway between the bodies: quasi_phi with it equals the signed distance's lower bound / 2.
+/// μ midway between the bodies: quasi_phi with it equals the signed distance / 2.
 template <ConvexShape A, ConvexShape B>
 SeparatingPlane<scalar_of<A>> separating_plane(const A& a, const Placement<scalar_of<A>>& pa, const B& b,
                                                const Placement<scalar_of<A>>& pb,

@@ -14,6 +14,7 @@
 #include "phipack/shapes/pieces.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <map>
 #include <numbers>
@@ -51,24 +52,44 @@ class ConvexPolyhedron {
   /// Outward unit normal of face f.
   [[nodiscard]] const Vec3<S>& face_normal(std::size_t f) const { return normals_[f]; }
 
+  // The support scan is the hot loop of every phi-function: coordinates are kept a second time
+  // as x…, y…, z… blocks padded to a multiple of four (by repeating a vertex), so that four
+  // independent lanes break the dependency chain of the running maximum.
   [[nodiscard]] Vec3<S> support(const Vec3<S>& n) const {
-    std::size_t best = 0;
-    S best_value = n.dot(vertices_[0]);
-    for (std::size_t i = 1; i < vertices_.size(); ++i) {
-      const S value = n.dot(vertices_[i]);
-      if (value > best_value) {
-        best_value = value;
-        best = i;
+    const std::size_t m = padded_;
+    const S* x = soa_.data();
+    const S* y = x + m;
+    const S* z = y + m;
+    std::array<S, 4> best;
+    std::array<std::size_t, 4> at{0, 1, 2, 3};
+    for (std::size_t k = 0; k < 4; ++k) best[k] = n[0] * x[k] + n[1] * y[k] + n[2] * z[k];
+    for (std::size_t i = 4; i < m; i += 4) {
+      for (std::size_t k = 0; k < 4; ++k) {
+        const S value = n[0] * x[i + k] + n[1] * y[i + k] + n[2] * z[i + k];
+        if (value > best[k]) {
+          best[k] = value;
+          at[k] = i + k;
+        }
       }
     }
-    return vertices_[best];
+    std::size_t k = 0;
+    for (std::size_t j = 1; j < 4; ++j) {
+      if (best[j] > best[k]) k = j;
+    }
+    return vertices_[std::min(at[k], vertices_.size() - 1)];
   }
   [[nodiscard]] S support_value(const Vec3<S>& n) const {
-    S best = n.dot(vertices_[0]);
-    for (std::size_t i = 1; i < vertices_.size(); ++i) {
-      best = std::max<S>(best, n.dot(vertices_[i]));
+    const std::size_t m = padded_;
+    const S* x = soa_.data();
+    const S* y = x + m;
+    const S* z = y + m;
+    std::array<S, 4> best;
+    for (std::size_t k = 0; k < 4; ++k) best[k] = n[0] * x[k] + n[1] * y[k] + n[2] * z[k];
+    for (std::size_t i = 4; i < m; i += 4) {
+      for (std::size_t k = 0; k < 4; ++k)
+        best[k] = std::max<S>(best[k], n[0] * x[i + k] + n[1] * y[i + k] + n[2] * z[i + k]);
     }
-    return best;
+    return std::max<S>(std::max<S>(best[0], best[1]), std::max<S>(best[2], best[3]));
   }
 
   [[nodiscard]] S volume() const { return volume_; }
@@ -112,6 +133,8 @@ class ConvexPolyhedron {
   }
 
   std::vector<Vec3<S>> vertices_;
+  std::vector<S> soa_;  // x…, y…, z… blocks of padded_ entries each
+  std::size_t padded_ = 0;
   std::vector<Face> faces_;
   std::vector<Vec3<S>> normals_;
   std::vector<Edge> edges_;
@@ -352,6 +375,13 @@ void ConvexPolyhedron<S>::finish() {
     sum += length * atan2(n1.cross(n2).norm(), n1.dot(n2));
   }
   mean_width_ = sum / (S(4) * S(std::numbers::pi_v<detail::underlying_t<S>>));
+
+  padded_ = (vertices_.size() + 3) / 4 * 4;
+  soa_.assign(3 * padded_, S(0));
+  for (std::size_t i = 0; i < padded_; ++i) {
+    const Vec3<S>& v = vertices_[std::min(i, vertices_.size() - 1)];
+    for (std::size_t c = 0; c < 3; ++c) soa_[c * padded_ + i] = v[static_cast<Eigen::Index>(c)];
+  }
 
   bounding_radius_ = S(0);
   for (const auto& v : vertices_) bounding_radius_ = std::max<S>(bounding_radius_, v.norm());
