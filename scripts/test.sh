@@ -4,6 +4,7 @@
 # Usage: scripts/test.sh            (from the repository root; BUILD_DIR overrides ./build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+bash scripts/setup.sh   # installs the Debian packages on a fresh machine; a no-op after that
 build=${BUILD_DIR:-build}
 jobs=$(nproc)
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release

@@ -9,6 +9,8 @@ add_executable(phipack-tests
   shapes/generators.cpp
   shapes/round_shapes.cpp
   shapes/shape_union.cpp
+  shapes/user_shape.cpp
+  scene/shape_set.cpp
   phi/quasi_phi.cpp
   phi/containment.cpp
   phi/phi.cpp

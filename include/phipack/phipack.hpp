@@ -20,3 +20,4 @@
 #include "phipack/shapes/pieces.hpp"
 #include "phipack/shapes/shape_union.hpp"
 #include "phipack/shapes/sphere.hpp"
+#include "phipack/scene/shape_set.hpp"

@@ -29,6 +29,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <vector>
 
@@ -82,18 +83,40 @@ struct SupportPair {
   Vec3<S> b;  ///< on B, A-centred frame
 };
 
+template <class Shape, class S>
+concept ClimbableSupport = requires(const Shape& shape, const Vec3<S>& n, std::size_t i) {
+  { shape.support_index(n, i) } -> std::convertible_to<std::size_t>;
+  { shape.vertex(i) } -> std::convertible_to<Vec3<S>>;
+};
+
+/// Local support point of one shape; shapes that can climb their vertex graph start from the
+/// previous answer (successive GJK/EPA directions are close).
+template <class Shape, class S>
+struct LocalSupport {
+  const Shape& shape;
+  mutable std::size_t hint = 0;
+  Vec3<S> operator()(const Vec3<S>& d) const {
+    if constexpr (ClimbableSupport<Shape, S>) {
+      hint = shape.support_index(d, hint);
+      return shape.vertex(hint);
+    } else {
+      return shape.support(d);
+    }
+  }
+};
+
 /// Minkowski difference of A and B in A's centred frame.
 template <class SA, class SB, class S>
 struct MinkowskiDifference {
-  const SA& a;
+  LocalSupport<SA, S> a;
   const Mat3<S>& ra;
-  const SB& b;
+  LocalSupport<SB, S> b;
   const Mat3<S>& rb;
   Vec3<S> tb;  // B's translation relative to A's
 
   SupportPair<S> operator()(const Vec3<S>& d) const {
-    const Vec3<S> pa = ra * Vec3<S>(a.support(Vec3<S>(ra.transpose() * d)));
-    const Vec3<S> pb = tb + rb * Vec3<S>(b.support(Vec3<S>(-(rb.transpose() * d))));
+    const Vec3<S> pa = ra * a(Vec3<S>(ra.transpose() * d));
+    const Vec3<S> pb = tb + rb * b(Vec3<S>(-(rb.transpose() * d)));
     return {Vec3<S>(pa - pb), pa, pb};
   }
 };
@@ -245,6 +268,7 @@ struct EpaScratch {
   std::vector<EpaFace<S>> faces;
   std::vector<int> stack;
   std::vector<HorizonEdge> horizon;
+  std::vector<std::pair<S, int>> queue;
 };
 
 }  // namespace detail
@@ -263,8 +287,8 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
   detail::require_finite(pb.rotation, "rotation of B");
 
   const Vec3<S> origin_a = pa.translation;
-  const detail::MinkowskiDifference<A, B, S> support{a, pa.rotation, b, pb.rotation,
-                                                     Vec3<S>(pb.translation - pa.translation)};
+  const detail::MinkowskiDifference<A, B, S> support{
+      {a}, pa.rotation, {b}, pb.rotation, Vec3<S>(pb.translation - pa.translation)};
   const S size = S(a.bounding_radius()) + S(b.bounding_radius());
   const S rel = options.relative_tolerance > S(0) ? options.relative_tolerance : default_relative_tolerance<S>();
   const S tol = rel * size;
@@ -370,6 +394,8 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
   auto& faces = scratch.faces;
   auto& stack = scratch.stack;
   auto& horizon = scratch.horizon;
+  auto& queue = scratch.queue;
+  queue.clear();
   verts.assign(simplex.p.begin(), simplex.p.begin() + simplex.size);
   faces.clear();
   // Grow a lower-dimensional simplex into a tetrahedron with support points in fresh directions.
@@ -427,7 +453,10 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
       f.distance = f.normal.dot(p0);
     }
     faces.push_back(f);
-    return static_cast<int>(faces.size()) - 1;
+    const int index = static_cast<int>(faces.size()) - 1;
+    queue.emplace_back(f.distance, index);
+    std::push_heap(queue.begin(), queue.end(), std::greater<>{});
+    return index;
   };
   // Outward faces of the positively oriented tetrahedron (0,1,2,3), and who is across each edge.
   make_face(0, 2, 1);
@@ -451,10 +480,15 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
   out.status = DistanceStatus::iteration_limit;
   constexpr std::size_t max_faces = 1 << 14;
   for (int e = 0; e < options.max_iterations * 4 && faces.size() < max_faces; ++e) {
+    // Nearest live face: a min-heap of (distance, face) with removed faces skipped lazily.
     int best = -1;
-    for (std::size_t f = 0; f < faces.size(); ++f) {
-      if (faces[f].alive && (best < 0 || faces[f].distance < faces[static_cast<std::size_t>(best)].distance)) {
-        best = static_cast<int>(f);
+    while (!queue.empty()) {
+      std::pop_heap(queue.begin(), queue.end(), std::greater<>{});
+      const int f = queue.back().second;
+      queue.pop_back();
+      if (faces[static_cast<std::size_t>(f)].alive) {
+        best = f;
+        break;
       }
     }
     if (best < 0 || !(faces[static_cast<std::size_t>(best)].distance < std::numeric_limits<U>::max())) {

@@ -78,6 +78,30 @@ class ConvexPolyhedron {
     }
     return vertices_[std::min(at[k], vertices_.size() - 1)];
   }
+  /// Index of a support vertex, found by climbing the vertex graph from `start`. For a linear
+  /// function on a convex polytope a vertex no worse than its neighbours is a global maximum, so
+  /// the climb is exact; from a nearby direction's answer it takes a few steps instead of a scan
+  /// of every vertex (what GJK and EPA do, query after query).
+  [[nodiscard]] std::size_t support_index(const Vec3<S>& n, std::size_t start) const {
+    std::size_t at = start < vertices_.size() ? start : 0;
+    S value = n.dot(vertices_[at]);
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (std::size_t k = neighbour_start_[at]; k < neighbour_start_[at + 1]; ++k) {
+        const std::size_t j = neighbours_[k];
+        const S v = n.dot(vertices_[j]);
+        if (v > value) {
+          value = v;
+          at = j;
+          moved = true;
+          break;
+        }
+      }
+    }
+    return at;
+  }
+  [[nodiscard]] const Vec3<S>& vertex(std::size_t i) const { return vertices_[i]; }
+
   [[nodiscard]] S support_value(const Vec3<S>& n) const {
     const std::size_t m = padded_;
     const S* x = soa_.data();
@@ -135,6 +159,8 @@ class ConvexPolyhedron {
   std::vector<Vec3<S>> vertices_;
   std::vector<S> soa_;  // x…, y…, z… blocks of padded_ entries each
   std::size_t padded_ = 0;
+  std::vector<std::size_t> neighbour_start_;  // vertex adjacency (CSR), from the edges
+  std::vector<std::size_t> neighbours_;
   std::vector<Face> faces_;
   std::vector<Vec3<S>> normals_;
   std::vector<Edge> edges_;
@@ -375,6 +401,21 @@ void ConvexPolyhedron<S>::finish() {
     sum += length * atan2(n1.cross(n2).norm(), n1.dot(n2));
   }
   mean_width_ = sum / (S(4) * S(std::numbers::pi_v<detail::underlying_t<S>>));
+
+  neighbour_start_.assign(vertices_.size() + 1, 0);
+  for (const auto& e : edges_) {
+    ++neighbour_start_[static_cast<std::size_t>(e.a) + 1];
+    ++neighbour_start_[static_cast<std::size_t>(e.b) + 1];
+  }
+  for (std::size_t i = 0; i < vertices_.size(); ++i) neighbour_start_[i + 1] += neighbour_start_[i];
+  neighbours_.assign(neighbour_start_.back(), 0);
+  {
+    std::vector<std::size_t> fill(neighbour_start_.begin(), neighbour_start_.end() - 1);
+    for (const auto& e : edges_) {
+      neighbours_[fill[static_cast<std::size_t>(e.a)]++] = static_cast<std::size_t>(e.b);
+      neighbours_[fill[static_cast<std::size_t>(e.b)]++] = static_cast<std::size_t>(e.a);
+    }
+  }
 
   padded_ = (vertices_.size() + 3) / 4 * 4;
   soa_.assign(3 * padded_, S(0));
