@@ -55,7 +55,8 @@ class ConvexPolyhedron {
   // The support scan is the hot loop of every phi-function: coordinates are kept a second time
   // as x…, y…, z… blocks padded to a multiple of four (by repeating a vertex), so that four
   // independent lanes break the dependency chain of the running maximum.
-  [[nodiscard]] Vec3<S> support(const Vec3<S>& n) const {
+  [[nodiscard]] Vec3<S> support(const Vec3<S>& n) const { return vertices_[scan_index(n)]; }
+  [[nodiscard]] std::size_t scan_index(const Vec3<S>& n) const {
     const std::size_t m = padded_;
     const S* x = soa_.data();
     const S* y = x + m;
@@ -76,7 +77,7 @@ class ConvexPolyhedron {
     for (std::size_t j = 1; j < 4; ++j) {
       if (best[j] > best[k]) k = j;
     }
-    return vertices_[std::min(at[k], vertices_.size() - 1)];
+    return std::min(at[k], vertices_.size() - 1);
   }
   /// Index of a support vertex, found by climbing the vertex graph from `start`. For a linear
   /// function on a convex polytope a vertex no worse than its neighbours is a global maximum, so
