@@ -22,7 +22,7 @@ void quasi_phi_value(benchmark::State& state, Get get) {
   for (auto _ : state) {
     const auto& p = pairs[i];
     benchmark::DoNotOptimize(quasi_phi(shape, p.pa, shape, p.pb, planes[i]));
-    i = (i + 1) % pairs.size();
+    if (++i == pairs.size()) i = 0;  // no division in the timed loop
   }
 }
 
@@ -35,7 +35,7 @@ void quasi_phi_angles(benchmark::State& state, Get get) {
     const auto& p = pairs[i];
     const SeparatingPlane<double> plane{p.a.euler[0], p.a.euler[1], 0.1};
     benchmark::DoNotOptimize(quasi_phi(shape, p.pa, shape, p.pb, plane.plane()));
-    i = (i + 1) % pairs.size();
+    if (++i == pairs.size()) i = 0;  // no division in the timed loop
   }
 }
 
@@ -52,7 +52,7 @@ void quasi_phi_grad(benchmark::State& state, Get get) {
   for (auto _ : state) {
     const SeparatingPlane<double> plane{pairs[i].a.euler[0], pairs[i].a.euler[1], 0.1};
     benchmark::DoNotOptimize(quasi_phi_gradient(shape, da[i], shape, db[i], plane));
-    i = (i + 1) % pairs.size();
+    if (++i == pairs.size()) i = 0;  // no division in the timed loop
   }
 }
 
@@ -64,7 +64,7 @@ void containment_value(benchmark::State& state, Get get) {
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(containment_phi(shape, pairs[i].pa, size));
-    i = (i + 1) % pairs.size();
+    if (++i == pairs.size()) i = 0;  // no division in the timed loop
   }
 }
 
@@ -78,7 +78,7 @@ void containment_grad(benchmark::State& state, Get get) {
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(containment_phi_gradient(shape, da[i], size));
-    i = (i + 1) % pairs.size();
+    if (++i == pairs.size()) i = 0;  // no division in the timed loop
   }
 }
 
@@ -89,7 +89,7 @@ void phi_exact(benchmark::State& state, Get get) {
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(phi(shape, pairs[i].pa, shape, pairs[i].pb));
-    i = (i + 1) % pairs.size();
+    if (++i == pairs.size()) i = 0;  // no division in the timed loop
   }
 }
 
@@ -101,7 +101,7 @@ void union_quasi_phi(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(quasi_phi(u, pairs[i].pa, u, pairs[i].pb, std::span<const Plane<double>>(planes)));
-    i = (i + 1) % pairs.size();
+    if (++i == pairs.size()) i = 0;  // no division in the timed loop
   }
 }
 
@@ -118,7 +118,7 @@ void union_quasi_phi_grad(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(quasi_phi_gradient(u, da[i], u, db[i], std::span<const SeparatingPlane<double>>(planes)));
-    i = (i + 1) % pairs.size();
+    if (++i == pairs.size()) i = 0;  // no division in the timed loop
   }
 }
 

@@ -50,7 +50,7 @@ void phipack_sd(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(signed_distance(shape, set.pairs[i].pa, shape, set.pairs[i].pb));
-    i = (i + 1) % set.pairs.size();
+    if (++i == set.pairs.size()) i = 0;  // no division in the timed loop
   }
   report(state, set, values);
 }
@@ -92,7 +92,7 @@ void fcl_sd(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(fcl_signed_distance(g, set.pairs[i]));
-    i = (i + 1) % set.pairs.size();
+    if (++i == set.pairs.size()) i = 0;  // no division in the timed loop
   }
   report(state, set, values);
 }
@@ -143,7 +143,7 @@ void ccd_sd(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(ccd_signed_distance<mpr>(shape, set.pairs[i]));
-    i = (i + 1) % set.pairs.size();
+    if (++i == set.pairs.size()) i = 0;  // no division in the timed loop
   }
   report(state, set, values);
 }

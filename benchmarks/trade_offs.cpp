@@ -39,7 +39,7 @@ void sd_poly(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(signed_distance(shape, pa[i], shape, pb[i]));
-    i = (i + 1) % pa.size();
+    if (++i == pa.size()) i = 0;  // no division in the timed loop
   }
   state.counters["median_err"] = median(err);
   state.counters["max_err"] = *std::max_element(err.begin(), err.end());
@@ -59,7 +59,7 @@ void sd_cylinder(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(signed_distance(c, pa[i], c, pb[i]));
-    i = (i + 1) % pa.size();
+    if (++i == pa.size()) i = 0;  // no division in the timed loop
   }
   state.counters["median_err"] = median(err);
   state.counters["max_err"] = *std::max_element(err.begin(), err.end());
@@ -78,7 +78,7 @@ void quasi_cube(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(quasi_phi(cube, pa[i], cube, pb[i], planes[i]));
-    i = (i + 1) % pa.size();
+    if (++i == pa.size()) i = 0;  // no division in the timed loop
   }
 }
 
@@ -100,7 +100,7 @@ void sd_prism(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(signed_distance(prism, pairs()[i].pa, prism, pairs()[i].pb));
-    i = (i + 1) % pairs().size();
+    if (++i == pairs().size()) i = 0;  // no division in the timed loop
   }
   state.counters["median_err"] = median(err);
   state.counters["max_err"] = *std::max_element(err.begin(), err.end());

@@ -11,6 +11,7 @@
 #include "phipack/phi/quasi_phi.hpp"
 #include "phipack/phi/separating_plane.hpp"
 #include "phipack/phi/union.hpp"
+#include "phipack/scene/shape_set.hpp"
 #include "phipack/shapes/convex_polyhedron.hpp"
 #include "phipack/shapes/convex_shape.hpp"
 #include "phipack/shapes/cuboid.hpp"
@@ -20,4 +21,3 @@
 #include "phipack/shapes/pieces.hpp"
 #include "phipack/shapes/shape_union.hpp"
 #include "phipack/shapes/sphere.hpp"
-#include "phipack/scene/shape_set.hpp"

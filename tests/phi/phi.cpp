@@ -33,5 +33,6 @@ TEST_CASE("generic phi is the signed distance, adjusted by rho", "[phi]") {
   REQUIRE(phi(cube, Placement<double>{}, ball, Placement<double>::translated({0, 0, 1.25}), 0.25) ==
           Approx(0).margin(1e-12));
   // Overlapping round shapes: EPA certifies to eps^(2/3) of the size (signed_distance.hpp).
-  REQUIRE(phi(cube, Placement<double>{}, ball, Placement<double>::translated({0, 0, 0.75})) == Approx(-0.25).margin(1e-10));
+  REQUIRE(phi(cube, Placement<double>{}, ball, Placement<double>::translated({0, 0, 0.75})) ==
+          Approx(-0.25).margin(1e-10));
 }
