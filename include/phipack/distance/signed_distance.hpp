@@ -86,6 +86,7 @@ struct SupportPair {
 template <class Shape, class S>
 concept ClimbableSupport = requires(const Shape& shape, const Vec3<S>& n, std::size_t i) {
   { shape.support_index(n, i) } -> std::convertible_to<std::size_t>;
+  { shape.scan_index(n) } -> std::convertible_to<std::size_t>;
   { shape.vertex(i) } -> std::convertible_to<Vec3<S>>;
 };
 
@@ -95,9 +96,18 @@ template <class Shape, class S>
 struct LocalSupport {
   const Shape& shape;
   mutable std::size_t hint = 0;
+  mutable Vec3<S> last = Vec3<S>::Zero();
   Vec3<S> operator()(const Vec3<S>& d) const {
     if constexpr (ClimbableSupport<Shape, S>) {
-      hint = shape.support_index(d, hint);
+      // Climb from the last answer when the direction moved little (a few steps); after a jump
+      // the climb would be long and a full scan of the vertices is cheaper.
+      const bool near = d.dot(last) > S(0.9) * d.norm() * last.norm();
+      last = d;
+      if (near) {
+        hint = shape.support_index(d, hint);
+        return shape.vertex(hint);
+      }
+      hint = shape.scan_index(d);
       return shape.vertex(hint);
     } else {
       return shape.support(d);
@@ -210,18 +220,23 @@ bool reduce_to_closest(Simplex<S>& s, Vec3<S>& closest) {
   };
   // In exact arithmetic the closest face contains the point just added (else it would not have
   // been added), so try those faces first and fall back to all of them only if round-off says no.
+  // When the projection onto the whole simplex falls inside it, no face can be nearer: done.
+  const unsigned all = (1u << s.size) - 1;
   const unsigned newest = 1u << (s.size - 1);
-  for (unsigned mask = newest; mask < (1u << s.size); ++mask) try_face(mask);
+  try_face(all);
+  if (!found) {
+    for (unsigned mask = newest; mask < all; ++mask) try_face(mask);
+  }
   for (unsigned mask = 1; !found && mask < newest; ++mask) try_face(mask);
   if (!found) return false;
-  Simplex<S> kept;
+  int kept = 0;  // compact in place: kept indices only move down
   for (int i = 0, m = 0; i < s.size; ++i) {
     if (best_mask & (1u << i)) {
-      kept.p[static_cast<std::size_t>(kept.size)] = s.p[static_cast<std::size_t>(i)];
-      kept.weight[static_cast<std::size_t>(kept.size++)] = best_lambda[static_cast<std::size_t>(m++)];
+      if (kept != i) s.p[static_cast<std::size_t>(kept)] = s.p[static_cast<std::size_t>(i)];
+      s.weight[static_cast<std::size_t>(kept++)] = best_lambda[static_cast<std::size_t>(m++)];
     }
   }
-  s = kept;
+  s.size = kept;
   return true;
 }
 

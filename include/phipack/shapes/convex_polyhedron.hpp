@@ -67,10 +67,9 @@ class ConvexPolyhedron {
     for (std::size_t i = 4; i < m; i += 4) {
       for (std::size_t k = 0; k < 4; ++k) {
         const S value = n[0] * x[i + k] + n[1] * y[i + k] + n[2] * z[i + k];
-        if (value > best[k]) {
-          best[k] = value;
-          at[k] = i + k;
-        }
+        const bool better = value > best[k];  // selects, not branches: the winner is unpredictable
+        best[k] = better ? value : best[k];
+        at[k] = better ? i + k : at[k];
       }
     }
     std::size_t k = 0;
