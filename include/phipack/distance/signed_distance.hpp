@@ -86,7 +86,7 @@ struct SupportPair {
 template <class Shape, class S>
 concept ClimbableSupport = requires(const Shape& shape, const Vec3<S>& n, std::size_t i) {
   { shape.support_index(n, i) } -> std::convertible_to<std::size_t>;
-  { shape.scan_index(n) } -> std::convertible_to<std::size_t>;
+  { shape.support_index(n) } -> std::convertible_to<std::size_t>;
   { shape.vertex(i) } -> std::convertible_to<Vec3<S>>;
 };
 
@@ -99,15 +99,14 @@ struct LocalSupport {
   mutable Vec3<S> last = Vec3<S>::Zero();
   Vec3<S> operator()(const Vec3<S>& d) const {
     if constexpr (ClimbableSupport<Shape, S>) {
-      // Climb from the last answer when the direction moved little (a few steps); after a jump
-      // the climb would be long and a full scan of the vertices is cheaper.
+      // Climb from the last answer when the direction moved little, else start afresh.
       const bool near = d.dot(last) > S(0.9) * d.norm() * last.norm();
       last = d;
       if (near) {
         hint = shape.support_index(d, hint);
         return shape.vertex(hint);
       }
-      hint = shape.scan_index(d);
+      hint = shape.support_index(d);
       return shape.vertex(hint);
     } else {
       return shape.support(d);
@@ -139,103 +138,102 @@ struct Simplex {
   int size = 0;
 };
 
-/// Projection of the origin onto the affine hull of the points idx[0..m): weights λ (summing to 1)
-/// and whether it lies strictly inside their hull. Closed forms for m ≤ 4; a face whose points
-/// are (nearly) affinely dependent has no well-defined projection and is refused.
-template <class S>
-bool project_on_face(const Simplex<S>& s, const std::array<int, 4>& idx, int m, std::array<S, 4>& lambda,
-                     Vec3<S>& point) {
-  const auto at = [&](int k) -> const Vec3<S>& {
-    return s.p[static_cast<std::size_t>(idx[static_cast<std::size_t>(k)])].w;
-  };
-  const Vec3<S>& x0 = at(0);
-  const S tiny = S(64) * S(epsilon<S>());
-  if (m == 1) {
-    lambda[0] = S(1);
-    point = x0;
-    return true;
-  }
-  if (m == 2) {
-    const Vec3<S> e = at(1) - x0;
-    const S g = e.squaredNorm();
-    if (!(g > S(0))) return false;
-    const S t = -x0.dot(e) / g;
-    lambda[0] = S(1) - t;
-    lambda[1] = t;
-    point = x0 + t * e;
-    return t > S(0) && t < S(1);
-  }
-  if (m == 3) {
-    const Vec3<S> e0 = at(1) - x0, e1 = at(2) - x0;
-    const S g00 = e0.squaredNorm(), g01 = e0.dot(e1), g11 = e1.squaredNorm();
-    const S r0 = -x0.dot(e0), r1 = -x0.dot(e1);
-    const S det = g00 * g11 - g01 * g01;
-    if (!(det > tiny * g00 * g11)) return false;
-    const S mu0 = (g11 * r0 - g01 * r1) / det, mu1 = (g00 * r1 - g01 * r0) / det;
-    lambda[0] = S(1) - mu0 - mu1;
-    lambda[1] = mu0;
-    lambda[2] = mu1;
-    point = x0 + mu0 * e0 + mu1 * e1;
-    return mu0 > S(0) && mu1 > S(0) && lambda[0] > S(0);
-  }
-  // m == 4: the projection is the origin itself; its weights are ratios of signed volumes.
-  const Vec3<S> e0 = at(1) - x0, e1 = at(2) - x0, e2 = at(3) - x0;
-  const S det = e0.dot(e1.cross(e2));
-  if (!(std::abs(det) > tiny * e0.norm() * e1.norm() * e2.norm())) return false;
-  const Vec3<S> o = -x0;
-  lambda[1] = o.dot(e1.cross(e2)) / det;
-  lambda[2] = e0.dot(o.cross(e2)) / det;
-  lambda[3] = e0.dot(e1.cross(o)) / det;
-  lambda[0] = S(1) - lambda[1] - lambda[2] - lambda[3];
-  point = Vec3<S>::Zero();
-  return lambda[0] > S(0) && lambda[1] > S(0) && lambda[2] > S(0) && lambda[3] > S(0);
-}
-
-/// Closest point to the origin of the hull of the simplex, by trying every face of it (at most
-/// 15) and keeping the nearest projection that falls inside its face: slower than Johnson's region
-/// tests but with no case analysis to get wrong. Shrinks the simplex to the points that carry it.
+/// Closest point to the origin of the hull of the simplex whose last point w was just added, and
+/// the simplex shrunk to the points that carry it. In exact arithmetic that point lies on a face
+/// containing w (else w would not have been added), so only those faces are tried: each is
+/// w + Σ μ_j (p_j − w), with μ from normal equations built once from the differences
+/// d_j = p_j − w (differences, not raw dot products, so nothing cancels when the simplex is far
+/// from the origin). The nearest projection that falls inside its face wins; {w} always does.
 template <class S>
 bool reduce_to_closest(Simplex<S>& s, Vec3<S>& closest) {
-  bool found = false;
-  S best = S(0);
-  unsigned best_mask = 0;
-  std::array<S, 4> best_lambda{};
-  const auto try_face = [&](unsigned mask) {
-    std::array<int, 4> idx{};
+  const int others = s.size - 1;
+  const Vec3<S> w = s.p[static_cast<std::size_t>(others)].w;
+  std::array<Vec3<S>, 3> d;
+  std::array<S, 3> b{};
+  std::array<std::array<S, 3>, 3> g{};
+  for (int j = 0; j < others; ++j) {
+    d[static_cast<std::size_t>(j)] = s.p[static_cast<std::size_t>(j)].w - w;
+    b[static_cast<std::size_t>(j)] = w.dot(d[static_cast<std::size_t>(j)]);
+  }
+  for (int j = 0; j < others; ++j) {
+    for (int k = j; k < others; ++k) {
+      g[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)] =
+          g[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)] =
+              d[static_cast<std::size_t>(j)].dot(d[static_cast<std::size_t>(k)]);
+    }
+  }
+  const S tiny = S(64) * S(epsilon<S>());
+  S best = w.squaredNorm();
+  unsigned best_mask = 0;  // subset of the other points, with w always in
+  std::array<S, 3> best_mu{};
+  closest = w;
+  const unsigned full = (1u << others) - 1;
+  // The whole simplex first: when its projection is inside, no face can be nearer.
+  for (unsigned step = 0; step <= full; ++step) {
+    const unsigned mask = step == 0 ? full : step;
+    if (mask == 0 || (step != 0 && mask == full)) continue;
+    std::array<int, 3> idx{};
     int m = 0;
-    for (int i = 0; i < s.size; ++i) {
-      if (mask & (1u << i)) idx[static_cast<std::size_t>(m++)] = i;
+    for (int j = 0; j < others; ++j) {
+      if (mask & (1u << j)) idx[static_cast<std::size_t>(m++)] = j;
     }
-    std::array<S, 4> lambda{};
-    Vec3<S> point;
-    if (!project_on_face(s, idx, m, lambda, point)) return;
+    const auto G = [&](int r, int c) {
+      return g[static_cast<std::size_t>(idx[static_cast<std::size_t>(r)])]
+              [static_cast<std::size_t>(idx[static_cast<std::size_t>(c)])];
+    };
+    const auto B = [&](int r) { return -b[static_cast<std::size_t>(idx[static_cast<std::size_t>(r)])]; };
+    std::array<S, 3> mu{};
+    if (m == 1) {
+      if (!(G(0, 0) > S(0))) continue;
+      mu[0] = B(0) / G(0, 0);
+    } else if (m == 2) {
+      const S det = G(0, 0) * G(1, 1) - G(0, 1) * G(0, 1);
+      if (!(det > tiny * G(0, 0) * G(1, 1))) continue;
+      mu[0] = (G(1, 1) * B(0) - G(0, 1) * B(1)) / det;
+      mu[1] = (G(0, 0) * B(1) - G(0, 1) * B(0)) / det;
+    } else {
+      // Cramer's rule on the symmetric 3×3 system.
+      const S c00 = G(1, 1) * G(2, 2) - G(1, 2) * G(1, 2), c01 = G(0, 2) * G(1, 2) - G(0, 1) * G(2, 2),
+              c02 = G(0, 1) * G(1, 2) - G(0, 2) * G(1, 1), c11 = G(0, 0) * G(2, 2) - G(0, 2) * G(0, 2),
+              c12 = G(0, 1) * G(0, 2) - G(0, 0) * G(1, 2), c22 = G(0, 0) * G(1, 1) - G(0, 1) * G(0, 1);
+      const S det = G(0, 0) * c00 + G(0, 1) * c01 + G(0, 2) * c02;
+      if (!(det > tiny * G(0, 0) * G(1, 1) * G(2, 2))) continue;
+      mu[0] = (c00 * B(0) + c01 * B(1) + c02 * B(2)) / det;
+      mu[1] = (c01 * B(0) + c11 * B(1) + c12 * B(2)) / det;
+      mu[2] = (c02 * B(0) + c12 * B(1) + c22 * B(2)) / det;
+    }
+    S sum = S(0);
+    bool inside = true;
+    Vec3<S> point = w;
+    for (int r = 0; r < m; ++r) {
+      inside = inside && mu[static_cast<std::size_t>(r)] > S(0);
+      sum += mu[static_cast<std::size_t>(r)];
+      point += mu[static_cast<std::size_t>(r)] * d[static_cast<std::size_t>(idx[static_cast<std::size_t>(r)])];
+    }
+    if (!inside || !(sum < S(1))) continue;
     const S norm2 = point.squaredNorm();
-    if (!found || norm2 < best) {
-      found = true;
+    if (norm2 < best || (step == 0)) {
       best = norm2;
-      closest = point;
       best_mask = mask;
-      best_lambda = lambda;
-    }
-  };
-  // In exact arithmetic the closest face contains the point just added (else it would not have
-  // been added), so try those faces first and fall back to all of them only if round-off says no.
-  // When the projection onto the whole simplex falls inside it, no face can be nearer: done.
-  const unsigned all = (1u << s.size) - 1;
-  const unsigned newest = 1u << (s.size - 1);
-  try_face(all);
-  if (!found) {
-    for (unsigned mask = newest; mask < all; ++mask) try_face(mask);
-  }
-  for (unsigned mask = 1; !found && mask < newest; ++mask) try_face(mask);
-  if (!found) return false;
-  int kept = 0;  // compact in place: kept indices only move down
-  for (int i = 0, m = 0; i < s.size; ++i) {
-    if (best_mask & (1u << i)) {
-      if (kept != i) s.p[static_cast<std::size_t>(kept)] = s.p[static_cast<std::size_t>(i)];
-      s.weight[static_cast<std::size_t>(kept++)] = best_lambda[static_cast<std::size_t>(m++)];
+      closest = point;
+      for (int r = 0; r < 3; ++r) best_mu[static_cast<std::size_t>(r)] = S(0);
+      for (int r = 0; r < m; ++r)
+        best_mu[static_cast<std::size_t>(idx[static_cast<std::size_t>(r)])] = mu[static_cast<std::size_t>(r)];
+      if (step == 0) break;
     }
   }
+  // Compact in place: kept points only move down; w goes last.
+  int kept = 0;
+  S sum = S(0);
+  for (int j = 0; j < others; ++j) {
+    if (best_mask & (1u << j)) {
+      if (kept != j) s.p[static_cast<std::size_t>(kept)] = s.p[static_cast<std::size_t>(j)];
+      s.weight[static_cast<std::size_t>(kept++)] = best_mu[static_cast<std::size_t>(j)];
+      sum += best_mu[static_cast<std::size_t>(j)];
+    }
+  }
+  if (kept != others) s.p[static_cast<std::size_t>(kept)] = s.p[static_cast<std::size_t>(others)];
+  s.weight[static_cast<std::size_t>(kept++)] = S(1) - sum;
   s.size = kept;
   return true;
 }

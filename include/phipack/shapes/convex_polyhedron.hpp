@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <numbers>
@@ -55,7 +56,54 @@ class ConvexPolyhedron {
   // The support scan is the hot loop of every phi-function: coordinates are kept a second time
   // as x…, y…, z… blocks padded to a multiple of four (by repeating a vertex), so that four
   // independent lanes break the dependency chain of the running maximum.
-  [[nodiscard]] Vec3<S> support(const Vec3<S>& n) const { return vertices_[scan_index(n)]; }
+  // Small polyhedra (the particles of a powder) are scanned, branch-free; larger ones climb the
+  // vertex graph from a cube-map start, which is exact and takes a few steps.
+  static constexpr std::size_t scan_limit = 32;
+
+  [[nodiscard]] Vec3<S> support(const Vec3<S>& n) const { return vertices_[support_index(n)]; }
+  [[nodiscard]] std::size_t support_index(const Vec3<S>& n) const {
+    return vertices_.size() <= scan_limit ? scan_index(n) : support_index(n, start_index(n));
+  }
+  [[nodiscard]] S support_value(const Vec3<S>& n) const {
+    if (vertices_.size() > scan_limit) return n.dot(support(n));
+    const std::size_t m = padded_;
+    const S* x = soa_.data();
+    const S* y = x + m;
+    const S* z = y + m;
+    std::array<S, 4> best;
+    for (std::size_t k = 0; k < 4; ++k) best[k] = n[0] * x[k] + n[1] * y[k] + n[2] * z[k];
+    for (std::size_t i = 4; i < m; i += 4) {
+      for (std::size_t k = 0; k < 4; ++k)
+        best[k] = std::max<S>(best[k], n[0] * x[i + k] + n[1] * y[i + k] + n[2] * z[i + k]);
+    }
+    return std::max<S>(std::max<S>(best[0], best[1]), std::max<S>(best[2], best[3]));
+  }
+
+  /// A good vertex to start climbing from for direction n: a lookup in a cube map of directions
+  /// (6 × 8 × 8 cells, each holding the support vertex of its centre direction), so that the climb
+  /// that follows takes zero or one step.
+  [[nodiscard]] std::size_t start_index(const Vec3<S>& n) const {
+    using std::abs;
+    const S ax = abs(n[0]), ay = abs(n[1]), az = abs(n[2]);
+    int axis = 0;
+    S major = ax;
+    if (ay > major) {
+      axis = 1;
+      major = ay;
+    }
+    if (az > major) {
+      axis = 2;
+      major = az;
+    }
+    if (!(major > S(0))) return 0;
+    const int face = 2 * axis + (n[axis] < S(0) ? 1 : 0);
+    const S u = n[(axis + 1) % 3] / major, v = n[(axis + 2) % 3] / major;  // in [−1, 1]
+    const auto cell = [](const S& t) {
+      const int c = static_cast<int>((t + S(1)) * S(cube_cells) / S(2));
+      return c < 0 ? 0 : (c >= cube_cells ? cube_cells - 1 : c);
+    };
+    return start_table_[static_cast<std::size_t>((face * cube_cells + cell(u)) * cube_cells + cell(v))];
+  }
   [[nodiscard]] std::size_t scan_index(const Vec3<S>& n) const {
     const std::size_t m = padded_;
     const S* x = soa_.data();
@@ -102,20 +150,6 @@ class ConvexPolyhedron {
   }
   [[nodiscard]] const Vec3<S>& vertex(std::size_t i) const { return vertices_[i]; }
 
-  [[nodiscard]] S support_value(const Vec3<S>& n) const {
-    const std::size_t m = padded_;
-    const S* x = soa_.data();
-    const S* y = x + m;
-    const S* z = y + m;
-    std::array<S, 4> best;
-    for (std::size_t k = 0; k < 4; ++k) best[k] = n[0] * x[k] + n[1] * y[k] + n[2] * z[k];
-    for (std::size_t i = 4; i < m; i += 4) {
-      for (std::size_t k = 0; k < 4; ++k)
-        best[k] = std::max<S>(best[k], n[0] * x[i + k] + n[1] * y[i + k] + n[2] * z[i + k]);
-    }
-    return std::max<S>(std::max<S>(best[0], best[1]), std::max<S>(best[2], best[3]));
-  }
-
   [[nodiscard]] S volume() const { return volume_; }
   [[nodiscard]] const Vec3<S>& centroid() const { return centroid_; }
   [[nodiscard]] S mean_width() const { return mean_width_; }
@@ -159,6 +193,8 @@ class ConvexPolyhedron {
   std::vector<Vec3<S>> vertices_;
   std::vector<S> soa_;  // x…, y…, z… blocks of padded_ entries each
   std::size_t padded_ = 0;
+  static constexpr int cube_cells = 8;
+  std::vector<std::uint32_t> start_table_;    // 6 · cube_cells² start vertices
   std::vector<std::size_t> neighbour_start_;  // vertex adjacency (CSR), from the edges
   std::vector<std::size_t> neighbours_;
   std::vector<Face> faces_;
@@ -422,6 +458,21 @@ void ConvexPolyhedron<S>::finish() {
   for (std::size_t i = 0; i < padded_; ++i) {
     const Vec3<S>& v = vertices_[std::min(i, vertices_.size() - 1)];
     for (std::size_t c = 0; c < 3; ++c) soa_[c * padded_ + i] = v[static_cast<Eigen::Index>(c)];
+  }
+
+  start_table_.assign(static_cast<std::size_t>(6 * cube_cells * cube_cells), 0);
+  for (int face = 0; face < 6; ++face) {
+    const int axis = face / 2;
+    for (int a = 0; a < cube_cells; ++a) {
+      for (int b = 0; b < cube_cells; ++b) {
+        Vec3<S> n;
+        n[axis] = face % 2 == 0 ? S(1) : S(-1);
+        n[(axis + 1) % 3] = (S(2) * S(a) + S(1)) / S(cube_cells) - S(1);
+        n[(axis + 2) % 3] = (S(2) * S(b) + S(1)) / S(cube_cells) - S(1);
+        start_table_[static_cast<std::size_t>((face * cube_cells + a) * cube_cells + b)] =
+            static_cast<std::uint32_t>(scan_index(n));
+      }
+    }
   }
 
   bounding_radius_ = S(0);
