@@ -18,6 +18,13 @@ target_compile_features(phipack INTERFACE cxx_std_20)
 target_include_directories(phipack INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(phipack INTERFACE Eigen3::Eigen Qhull::qhull_r)
+# The NLP adapters are headers too; they need their backend's library, linked when it is found.
+# The geometry headers never include them.
+find_package(NLopt CONFIG QUIET)
+set(PHIPACK_WITH_NLOPT ${NLopt_FOUND})
+if(PHIPACK_WITH_NLOPT)
+  target_link_libraries(phipack INTERFACE NLopt::nlopt)
+endif()
 
 install(TARGETS phipack EXPORT phipackTargets)
 install(DIRECTORY include/phipack DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

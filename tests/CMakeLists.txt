@@ -17,7 +17,11 @@ add_executable(phipack-tests
   phi/union.cpp
   distance/signed_distance.cpp
   distance/extremes.cpp)
+if(PHIPACK_WITH_NLOPT)
+  target_sources(phipack-tests PRIVATE nlp/nlopt_backend.cpp)
+endif()
 target_include_directories(phipack-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(phipack-tests PRIVATE phipack::phipack phipack_warnings Catch2::Catch2WithMain)
+find_package(Threads REQUIRED)
+target_link_libraries(phipack-tests PRIVATE phipack::phipack phipack_warnings Catch2::Catch2WithMain Threads::Threads)
 catch_discover_tests(phipack-tests TEST_SPEC "~[slow]")
 catch_discover_tests(phipack-tests TEST_SPEC "[slow]" TEST_PREFIX "slow:" PROPERTIES LABELS slow)
