@@ -18,7 +18,7 @@ add_executable(phipack-tests
   distance/signed_distance.cpp
   distance/extremes.cpp)
 if(PHIPACK_WITH_NLOPT)
-  target_sources(phipack-tests PRIVATE nlp/nlopt_backend.cpp)
+  target_sources(phipack-tests PRIVATE nlp/nlopt_backend.cpp nlp/packing_problem.cpp)
 endif()
 target_include_directories(phipack-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
