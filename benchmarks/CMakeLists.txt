@@ -16,3 +16,10 @@ add_executable(phipack-bench
   trade_offs.cpp)
 target_include_directories(phipack-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(phipack-bench PRIVATE phipack::phipack phipack_warnings benchmark::benchmark_main fcl PkgConfig::CCD)
+
+if(PHIPACK_WITH_NLOPT)
+  find_package(fmt REQUIRED)
+  add_executable(phipack-nlp-trade nlp_trade.cpp)
+  target_link_libraries(phipack-nlp-trade PRIVATE phipack::phipack phipack_warnings fmt::fmt)
+  target_compile_definitions(phipack-nlp-trade PRIVATE PHIPACK_WITH_IPOPT=$<BOOL:${PHIPACK_WITH_IPOPT}>)
+endif()

@@ -1,3 +1,11 @@
 find_package(fmt REQUIRED)
+find_package(CLI11 CONFIG QUIET)
+
 add_executable(phipack-tour tour.cpp)
 target_link_libraries(phipack-tour PRIVATE phipack::phipack phipack_warnings fmt::fmt)
+
+if(PHIPACK_WITH_NLOPT AND CLI11_FOUND)
+  add_executable(phipack-pack-box pack_min_volume.cpp)
+  target_link_libraries(phipack-pack-box PRIVATE phipack::phipack phipack_warnings fmt::fmt CLI11::CLI11)
+  target_compile_definitions(phipack-pack-box PRIVATE PHIPACK_WITH_IPOPT=$<BOOL:${PHIPACK_WITH_IPOPT}>)
+endif()
