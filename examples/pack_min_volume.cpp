@@ -10,8 +10,8 @@
 #include <phipack/nlp/ipopt_backend.hpp>
 #endif
 
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include <cmath>
 #include <map>
@@ -50,7 +50,8 @@ int main(int argc, char** argv) {
   }
   packing.add_pairs_within(1e9);  // every pair: objects travel far in a least-volume solve
   const double start = 1.6 * side;
-  packing.set_variable_container({start, start, 1.6 * std::ceil(double(count) / (side * side))}, {0.5, 0.5, 0.5}, {100, 100, 100});
+  packing.set_variable_container({start, start, 1.6 * std::ceil(double(count) / (side * side))}, {0.5, 0.5, 0.5},
+                                 {100, 100, 100});
   packing.minimise_container_volume();
   const nlp::Problem problem = packing.build();
   fmt::print("{} polyhedra ({} hull points each), {} pairs, {} variables, {} constraints\n", count, points,
@@ -87,8 +88,8 @@ int main(int argc, char** argv) {
 
   const Vec3<double> box = packing.container(r.x);
   fmt::print("{}: {} after {} evaluations in {:.3f} s\n", backend, nlp::to_string(r.status), r.evaluations, r.seconds);
-  fmt::print("box {:.4f} x {:.4f} x {:.4f}, volume {:.5f}, packing density {:.4f}\n", box[0], box[1], box[2], box.prod(),
-             volume / box.prod());
+  fmt::print("box {:.4f} x {:.4f} x {:.4f}, volume {:.5f}, packing density {:.4f}\n", box[0], box[1], box[2],
+             box.prod(), volume / box.prod());
 
   // Certificate: every pair's signed distance and every particle's containment slack.
   double closest = 1e300, slack = 1e300;
@@ -96,7 +97,8 @@ int main(int argc, char** argv) {
     const auto pi = to_placement(packing.pose(r.x, i));
     slack = std::min(slack, containment_phi(packing.shape(i), pi, box));
     for (int j = i + 1; j < packing.object_count(); ++j) {
-      closest = std::min(closest, signed_distance(packing.shape(i), pi, packing.shape(j), to_placement(packing.pose(r.x, j))).value);
+      closest = std::min(
+          closest, signed_distance(packing.shape(i), pi, packing.shape(j), to_placement(packing.pose(r.x, j))).value);
     }
   }
   fmt::print("certified: smallest pair distance {:+.3e}, smallest containment slack {:+.3e}\n", closest, slack);
