@@ -85,6 +85,28 @@ TEST_CASE("NLopt backend: failures are statuses", "[nlp][nlopt][errors]") {
     REQUIRE(r.status != Status::converged);
     REQUIRE(r.max_violation > 0.5);
   }
+  {
+    // Derivative-free COBYLA on HS71 needs thousands of evaluations; a microsecond is not enough.
+    NloptSolver hurried;
+    hurried.algorithm = NloptAlgorithm::cobyla;
+    hurried.max_evaluations = 1000000;
+    hurried.max_seconds = 1e-6;
+    REQUIRE(hurried.solve(hs71()).status == Status::time_limit);
+  }
+  {
+    // Unbounded: minimise x with nothing to stop it. Whatever SLSQP does, it is a status.
+    Problem p;
+    p.add_variable(0.0);
+    p.set_objective([](std::span<const double> x, std::span<double> g) {
+      if (!g.empty()) g[0] = 1;
+      return x[0];
+    });
+    NloptSolver limited;
+    limited.max_evaluations = 200;
+    const Result r = limited.solve(p);
+    CAPTURE(to_string(r.status), r.objective);
+    REQUIRE(r.status != Status::converged);
+  }
   REQUIRE(solver.solve(Problem{}).status == Status::invalid_problem);
   Problem bad;
   REQUIRE_THROWS_AS(bad.add_variable(0.0, 1.0, -1.0), std::invalid_argument);
