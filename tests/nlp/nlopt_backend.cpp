@@ -94,7 +94,7 @@ TEST_CASE("NLopt backend: failures are statuses", "[nlp][nlopt][errors]") {
     REQUIRE(hurried.solve(hs71()).status == Status::time_limit);
   }
   {
-    // Unbounded: minimise x with nothing to stop it. Whatever SLSQP does, it is a status.
+    // Unbounded: minimise x with nothing to stop it: a status, not a crash or a wrong "infeasible".
     Problem p;
     p.add_variable(0.0);
     p.set_objective([](std::span<const double> x, std::span<double> g) {
@@ -105,7 +105,7 @@ TEST_CASE("NLopt backend: failures are statuses", "[nlp][nlopt][errors]") {
     limited.max_evaluations = 200;
     const Result r = limited.solve(p);
     CAPTURE(to_string(r.status), r.objective);
-    REQUIRE(r.status != Status::converged);
+    REQUIRE((r.status == Status::numerical_error || r.status == Status::iteration_limit));
   }
   REQUIRE(solver.solve(Problem{}).status == Status::invalid_problem);
   Problem bad;

@@ -137,12 +137,7 @@ class IpoptProblem : public Ipopt::TNLP {
       return false;
     }
   }
-  static bool finite(std::span<const double> v) {
-    for (double x : v) {
-      if (!std::isfinite(x)) return false;
-    }
-    return true;
-  }
+  static bool finite(std::span<const double> v) { return finite_all(v); }
 
   const Problem& problem_;
   Result& result_;
@@ -213,6 +208,10 @@ inline Result IpoptSolver::solve(const Problem& problem) const {
   if (tnlp->nan && result.status != Status::converged && result.message.empty())
     result.status = Status::numerical_error;
   try {
+    if (!detail::finite_all(result.x)) {  // the iterates ran away: an unbounded problem, or worse
+      result.status = Status::numerical_error;
+      result.message = "phipack::nlp: the iterates diverged (is the problem unbounded?)";
+    }
     result.objective = problem.objective(result.x);
     result.max_violation = problem.max_violation(result.x);
     if (result.status == Status::converged && !(result.max_violation <= 1e3 * constraint_tolerance)) {

@@ -67,13 +67,6 @@ struct NloptContext {
   bool nan = false;
 };
 
-inline bool finite_all(std::span<const double> v) {
-  for (double x : v) {
-    if (!std::isfinite(x)) return false;
-  }
-  return true;
-}
-
 inline double nlopt_objective(unsigned n, const double* x, double* grad, void* data) {
   auto& c = *static_cast<NloptContext*>(data);
   try {
@@ -259,6 +252,10 @@ inline Result NloptSolver::solve(const Problem& problem) const {
   }
   // The neutral figures are measured afresh, not taken from the backend.
   try {
+    if (!detail::finite_all(result.x)) {  // the iterates ran away: an unbounded problem, or worse
+      result.status = Status::numerical_error;
+      result.message = "phipack::nlp: the iterates diverged (is the problem unbounded?)";
+    }
     result.objective = problem.objective(result.x);
     result.max_violation = problem.max_violation(result.x);
     // NLopt's gradient methods may stop a little outside the requested constraint tolerance (MMA:

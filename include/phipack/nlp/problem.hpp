@@ -190,6 +190,15 @@ inline const char* to_string(Status s) {
   return "?";
 }
 
+namespace detail {
+inline bool finite_all(std::span<const double> v) {
+  for (double x : v) {
+    if (!std::isfinite(x)) return false;
+  }
+  return true;
+}
+}  // namespace detail
+
 /// A backend is anything with solve(problem) → Result.
 template <class B>
 concept Backend = requires(const B& backend, const Problem& problem) {
