@@ -86,7 +86,7 @@ struct SupportPair {
 template <class Shape, class S>
 concept ClimbableSupport = requires(const Shape& shape, const Vec3<S>& n, std::size_t i) {
   { shape.support_index(n, i) } -> std::convertible_to<std::size_t>;
-  { shape.support_index(n) } -> std::convertible_to<std::size_t>;
+  { shape.start_index(n) } -> std::convertible_to<std::size_t>;
   { shape.vertex(i) } -> std::convertible_to<Vec3<S>>;
 };
 
@@ -99,14 +99,15 @@ struct LocalSupport {
   mutable Vec3<S> last = Vec3<S>::Zero();
   Vec3<S> operator()(const Vec3<S>& d) const {
     if constexpr (ClimbableSupport<Shape, S>) {
-      // Climb from the last answer when the direction moved little, else start afresh.
+      // Climb from the last answer when the direction moved little, else from the shape's own
+      // start for that direction: successive queries of GJK and EPA make climbs short.
       const bool near = d.dot(last) > S(0.9) * d.norm() * last.norm();
       last = d;
       if (near) {
         hint = shape.support_index(d, hint);
         return shape.vertex(hint);
       }
-      hint = shape.support_index(d);
+      hint = shape.support_index(d, shape.start_index(d));
       return shape.vertex(hint);
     } else {
       return shape.support(d);
