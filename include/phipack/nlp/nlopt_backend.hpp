@@ -216,6 +216,11 @@ inline Result NloptSolver::solve(const Problem& problem) const {
       r = nlopt::ROUNDOFF_LIMITED;
     } catch (const nlopt::forced_stop&) {
       r = nlopt::FORCED_STOP;
+    } catch (const std::invalid_argument&) {
+      throw;
+    } catch (const std::runtime_error& e) {  // NLopt's generic failure: still report what was spent
+      r = nlopt::FAILURE;
+      result.message = e.what();
     }
     result.evaluations = opt.get_numevals();
     result.iterations = result.evaluations;
