@@ -477,17 +477,10 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
   make_face(0, 1, 3);
   make_face(0, 3, 2);
   make_face(1, 2, 3);
+  // Who is across each edge of those four faces (edge k joins v[k] and v[k+1]).
+  constexpr int tetra_adjacency[4][3] = {{2, 3, 1}, {0, 3, 2}, {1, 3, 0}, {0, 2, 1}};
   for (std::size_t f = 0; f < 4; ++f) {
-    for (int k = 0; k < 3; ++k) {
-      const int i = faces[f].v[static_cast<std::size_t>(k)], j = faces[f].v[static_cast<std::size_t>((k + 1) % 3)];
-      for (std::size_t g = 0; g < 4; ++g) {
-        for (int l = 0; l < 3; ++l) {
-          if (faces[g].v[static_cast<std::size_t>(l)] == j && faces[g].v[static_cast<std::size_t>((l + 1) % 3)] == i) {
-            faces[f].adj[static_cast<std::size_t>(k)] = static_cast<int>(g);
-          }
-        }
-      }
-    }
+    for (std::size_t k = 0; k < 3; ++k) faces[f].adj[k] = tetra_adjacency[f][k];
   }
 
   S depth_lower = S(0);  // distance from the origin to the polytope's boundary (polytope ⊂ D)
