@@ -101,7 +101,8 @@ struct LocalSupport {
     if constexpr (ClimbableSupport<Shape, S>) {
       // Climb from the last answer when the direction moved little, else from the shape's own
       // start for that direction: successive queries of GJK and EPA make climbs short.
-      const bool near = d.dot(last) > S(0.9) * d.norm() * last.norm();
+      const S along = d.dot(last);  // cos(angle) > 0.9, without square roots
+      const bool near = along > S(0) && along * along > S(0.81) * d.squaredNorm() * last.squaredNorm();
       last = d;
       if (near) {
         hint = shape.support_index(d, hint);
