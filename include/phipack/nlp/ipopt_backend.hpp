@@ -35,7 +35,6 @@ class IpoptProblem : public Ipopt::TNLP {
  public:
   IpoptProblem(const Problem& p, Result& r) : problem_(p), result_(r), structure_(p.jacobian_structure()) {
     values_.resize(static_cast<std::size_t>(p.constraint_count()));
-    jac_.resize(structure_.size());
   }
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac, Ipopt::Index& nnz_h,
@@ -143,7 +142,6 @@ class IpoptProblem : public Ipopt::TNLP {
   Result& result_;
   std::vector<JacobianEntry> structure_;
   std::vector<double> values_;
-  std::vector<double> jac_;
 };
 
 inline std::mutex& ipopt_mutex() {
@@ -156,12 +154,7 @@ inline std::mutex& ipopt_mutex() {
 inline Result IpoptSolver::solve(const Problem& problem) const {
   const auto t0 = std::chrono::steady_clock::now();
   Result result;
-  result.x = problem.start();
-  if (problem.variable_count() == 0 || !problem.has_objective()) {
-    result.status = Status::invalid_problem;
-    result.message = "phipack::nlp: a problem needs variables and an objective";
-    return result;
-  }
+  if (!detail::start_result(problem, result)) return result;
   std::lock_guard lock(detail::ipopt_mutex());
   Ipopt::SmartPtr<detail::IpoptProblem> tnlp = new detail::IpoptProblem(problem, result);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
@@ -207,20 +200,7 @@ inline Result IpoptSolver::solve(const Problem& problem) const {
   if (!result.message.empty() && result.status != Status::converged) result.status = Status::callback_error;
   if (tnlp->nan && result.status != Status::converged && result.message.empty())
     result.status = Status::numerical_error;
-  try {
-    if (!detail::finite_all(result.x)) {  // the iterates ran away: an unbounded problem, or worse
-      result.status = Status::numerical_error;
-      result.message = "phipack::nlp: the iterates diverged (is the problem unbounded?)";
-    }
-    result.objective = problem.objective(result.x);
-    result.max_violation = problem.max_violation(result.x);
-    if (result.status == Status::converged && !(result.max_violation <= 1e3 * constraint_tolerance)) {
-      result.status = Status::infeasible;
-    }
-  } catch (const std::exception& e) {
-    if (result.message.empty()) result.message = e.what();
-  }
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  detail::finish_result(problem, result, constraint_tolerance, t0);
   return result;
 }
 

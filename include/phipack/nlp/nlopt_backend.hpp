@@ -150,13 +150,8 @@ inline nlopt::algorithm nlopt_algorithm(NloptAlgorithm a) {
 inline Result NloptSolver::solve(const Problem& problem) const {
   const auto t0 = std::chrono::steady_clock::now();
   Result result;
-  result.x = problem.start();
+  if (!detail::start_result(problem, result)) return result;
   const auto n = static_cast<unsigned>(problem.variable_count());
-  if (n == 0 || !problem.has_objective()) {
-    result.status = Status::invalid_problem;
-    result.message = "phipack::nlp: a problem needs variables and an objective";
-    return result;
-  }
   detail::NloptContext context{problem,
                                std::vector<double>(static_cast<std::size_t>(problem.constraint_count())),
                                std::vector<double>(static_cast<std::size_t>(problem.nonzero_count())),
@@ -255,23 +250,7 @@ inline Result NloptSolver::solve(const Problem& problem) const {
     result.status = Status::failure;
     result.message = e.what();
   }
-  // The neutral figures are measured afresh, not taken from the backend.
-  try {
-    if (!detail::finite_all(result.x)) {  // the iterates ran away: an unbounded problem, or worse
-      result.status = Status::numerical_error;
-      result.message = "phipack::nlp: the iterates diverged (is the problem unbounded?)";
-    }
-    result.objective = problem.objective(result.x);
-    result.max_violation = problem.max_violation(result.x);
-    // NLopt's gradient methods may stop a little outside the requested constraint tolerance (MMA:
-    // 2e-7 on HS76 for 1e-9 asked); only a violation beyond a thousand times it counts as failure.
-    if (result.status == Status::converged && !(result.max_violation <= 1e3 * constraint_tolerance)) {
-      result.status = Status::infeasible;
-    }
-  } catch (const std::exception& e) {
-    if (result.message.empty()) result.message = e.what();
-  }
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  detail::finish_result(problem, result, constraint_tolerance, t0);
   return result;
 }
 

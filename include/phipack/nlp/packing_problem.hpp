@@ -17,7 +17,6 @@
 #include "phipack/scene/shape_set.hpp"
 
 #include <memory>
-#include <optional>
 
 namespace phipack::nlp {
 

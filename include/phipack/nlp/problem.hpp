@@ -13,6 +13,7 @@
 #pragma once
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <concepts>
 #include <functional>
@@ -196,6 +197,37 @@ inline bool finite_all(std::span<const double> v) {
     if (!std::isfinite(x)) return false;
   }
   return true;
+}
+
+/// The result every backend starts from; false (and status invalid_problem) when there is
+/// nothing to solve.
+inline bool start_result(const Problem& problem, Result& result) {
+  result.x = problem.start();
+  if (problem.variable_count() > 0 && problem.has_objective()) return true;
+  result.status = Status::invalid_problem;
+  result.message = "phipack::nlp: a problem needs variables and an objective";
+  return false;
+}
+
+/// Fills the neutral figures afresh at result.x, not from the backend's own report. Backends may
+/// stop a little outside the constraint tolerance they were given (NLopt's MMA: 2e-7 on HS76 for
+/// 1e-9 asked), so only a violation beyond a thousand times it turns `converged` into `infeasible`.
+inline void finish_result(const Problem& problem, Result& result, double constraint_tolerance,
+                          std::chrono::steady_clock::time_point started) {
+  try {
+    if (!finite_all(result.x)) {  // the iterates ran away: an unbounded problem, or worse
+      result.status = Status::numerical_error;
+      result.message = "phipack::nlp: the iterates diverged (is the problem unbounded?)";
+    }
+    result.objective = problem.objective(result.x);
+    result.max_violation = problem.max_violation(result.x);
+    if (result.status == Status::converged && !(result.max_violation <= 1e3 * constraint_tolerance)) {
+      result.status = Status::infeasible;
+    }
+  } catch (const std::exception& e) {
+    if (result.message.empty()) result.message = e.what();
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 }
 }  // namespace detail
 

@@ -33,10 +33,6 @@ constexpr std::size_t part_count() {
     return 1;
   }
 }
-template <class Object>
-struct object_scalar {
-  using type = typename Object::scalar_type;
-};
 }  // namespace detail
 
 template <class T>
