@@ -9,3 +9,12 @@ if(PHIPACK_WITH_NLOPT AND CLI11_FOUND)
   target_link_libraries(phipack-pack-box PRIVATE phipack::phipack phipack_warnings fmt::fmt CLI11::CLI11)
   target_compile_definitions(phipack-pack-box PRIVATE PHIPACK_WITH_IPOPT=$<BOOL:${PHIPACK_WITH_IPOPT}>)
 endif()
+
+find_package(nlohmann_json 3 QUIET)
+find_package(Threads REQUIRED)
+if(PHIPACK_WITH_NLOPT AND CLI11_FOUND AND nlohmann_json_FOUND)
+  add_executable(phipack-pour pour/pour.cpp)
+  target_link_libraries(phipack-pour PRIVATE phipack::phipack phipack_warnings fmt::fmt CLI11::CLI11
+                                             nlohmann_json::nlohmann_json Threads::Threads)
+  target_compile_definitions(phipack-pour PRIVATE PHIPACK_WITH_IPOPT=$<BOOL:${PHIPACK_WITH_IPOPT}>)
+endif()

@@ -68,6 +68,12 @@ class PackingProblem {
     model_->container_upper = upper;
     model_->variable_container = true;
   }
+  /// Which container walls are constraints (containment_phi_split's bit mask; all six by
+  /// default). Walls the objects cannot reach may be left out to keep the NLP small.
+  void set_walls(unsigned walls) {
+    if (walls > all_walls) throw invalid_input("phipack: the wall mask has six bits");
+    model_->walls = walls;
+  }
   void set_min_distance(double rho) {
     if (!(rho >= 0)) throw invalid_input("phipack: the minimum distance must be zero or positive");
     model_->rho = rho;
@@ -118,6 +124,7 @@ class PackingProblem {
     Vec3<double> container_lower = Vec3<double>::Zero(), container_upper = Vec3<double>::Zero();
     bool variable_container = false;
     double rho = 0;
+    unsigned walls = all_walls;
     std::vector<int> offsets;  // per object, −1 when fixed (filled by build)
     int container_at = -1;
     int planes_at = 0;
@@ -259,17 +266,23 @@ Problem PackingProblem<Shapes...>::build() const {
     p.add_constraints(std::move(block));
   }
 
-  // One block per free object: containment, six rows per piece.
-  for (std::size_t i = 0; i < m->objects.size(); ++i) {
+  // One block per free object: containment, one row per piece and wall.
+  std::vector<int> wall_axes;
+  for (int face = 0; face < 6; ++face) {
+    if (m->walls & (1u << face)) wall_axes.push_back(face / 2);
+  }
+  const int walls = static_cast<int>(wall_axes.size());
+  for (std::size_t i = 0; i < m->objects.size() && walls > 0; ++i) {
     const int v = m->offsets[i];
     if (v < 0) continue;
     const int pieces = static_cast<int>(std::visit([](const auto& s) { return piece_count(s); }, m->objects[i].shape));
     const int vc = m->variable_container ? m->container_at : -1;
     ConstraintBlock block;
-    block.rows = 6 * pieces;
+    block.rows = walls * pieces;
     for (int r = 0; r < block.rows; ++r) {
       for (int c = 0; c < 6; ++c) block.structure.push_back({r, v + c});
-      if (vc >= 0) block.structure.push_back({r, vc + (r % 6) / 2});  // only its own axis's size
+      if (vc >= 0)
+        block.structure.push_back({r, vc + wall_axes[static_cast<std::size_t>(r % walls)]});  // own axis only
     }
     block.evaluate = [m, i, vc](std::span<const double> x, std::span<double> values, std::span<double> jac) {
       const auto d = differentiable(m->pose(x, static_cast<int>(i)));
@@ -277,12 +290,15 @@ Problem PackingProblem<Shapes...>::build() const {
       std::size_t row = 0, entry = 0;
       std::visit(
           [&](const auto& s) {
-            containment_phi_split(s, d, size, m->rho, [&](const ContainmentGradient<double>& t) {
-              values[row++] = t.value;
-              if (jac.empty()) return;
-              for (int c = 0; c < 6; ++c) jac[entry++] = t.d_pose[c];
-              if (vc >= 0) jac[entry++] = t.d_size[t.face / 2];
-            });
+            containment_phi_split(
+                s, d, size, m->rho,
+                [&](const ContainmentGradient<double>& t) {
+                  values[row++] = t.value;
+                  if (jac.empty()) return;
+                  for (int c = 0; c < 6; ++c) jac[entry++] = t.d_pose[c];
+                  if (vc >= 0) jac[entry++] = t.d_size[t.face / 2];
+                },
+                m->walls);
           },
           m->objects[i].shape);
     };

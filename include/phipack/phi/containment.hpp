@@ -82,14 +82,22 @@ ContainmentGradient<scalar_of<Shape>> containment_phi_gradient(const Shape& shap
   return best;
 }
 
-/// Calls out(ContainmentGradient) for every piece and each of the six faces (6 · piece_count).
+/// Every face of the container as a bit mask for containment_phi_split: bit 2·axis is the wall at
+/// 0, bit 2·axis + 1 the wall at size[axis].
+inline constexpr unsigned all_walls = 0x3fu;
+
+/// Calls out(ContainmentGradient) for every piece and each face in `walls` (all six by default:
+/// 6 · piece_count calls). Leaving out walls an object cannot reach keeps an NLP small.
 template <ConvexShape Shape, class Out>
 void containment_phi_split(const Shape& shape, const DifferentiablePlacement<scalar_of<Shape>>& at,
-                           const Vec3<scalar_of<Shape>>& size, const scalar_of<Shape>& rho, Out&& out) {
+                           const Vec3<scalar_of<Shape>>& size, const scalar_of<Shape>& rho, Out&& out,
+                           unsigned walls = all_walls) {
   using S = scalar_of<Shape>;
   for_each_piece(shape, [&](const auto& piece) {
     const auto local = [&](const Vec3<S>& d) { return Vec3<S>(piece.support(d)); };
-    for (int face = 0; face < 6; ++face) out(detail::containment_face<S>(local, at, size, face, rho));
+    for (int face = 0; face < 6; ++face) {
+      if (walls & (1u << face)) out(detail::containment_face<S>(local, at, size, face, rho));
+    }
   });
 }
 

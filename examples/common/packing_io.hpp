@@ -1,0 +1,241 @@
+// The packing file format shared by the example programs, and the meshes and pictures made from
+// a packing. A packing is a list of shapes (full geometry) and a list of objects, each a shape
+// index, a position and a 3×3 rotation matrix; a world point is  position + rotation · local.
+//
+//   {
+//     "format": "phipack-packing", "version": 1, "units": "um",
+//     "container": {"type": "cuboid", "size": [l, w, h]},          // Ω = [0,l] × [0,w] × [0,h]
+//     "shapes": [
+//       {"type": "convex_polyhedron", "vertices": [[x,y,z], ...], "faces": [[i,j,k,...], ...]},
+//       {"type": "cylinder", "radius": r, "length": L},                 // axis local z, centred
+//       {"type": "oblique_cylinder", "radius": r, "height": H, "shear": [sx, sy]},
+//       {"type": "sphere", "radius": r}
+//     ],
+//     "objects": [{"shape": 0, "position": [x,y,z], "rotation": [[r00,r01,r02],[r10,...],[...]]}, ...]
+//   }
+//
+// Faces list vertex indices counter-clockwise seen from outside. Nothing here is part of the
+// library: the examples need nlohmann-json, the library does not.
+#pragma once
+
+#include <phipack/phipack.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace phipack_examples {
+
+using phipack::Mat3;
+using phipack::Placement;
+using phipack::Vec3;
+
+/// A triangle mesh in world coordinates (for PLY, and for pictures).
+struct Mesh {
+  std::vector<Vec3<double>> vertices;
+  std::vector<std::array<int, 3>> triangles;
+};
+
+inline nlohmann::json to_json(const Vec3<double>& v) { return {v[0], v[1], v[2]}; }
+inline nlohmann::json to_json(const Mat3<double>& m) {
+  return {{m(0, 0), m(0, 1), m(0, 2)}, {m(1, 0), m(1, 1), m(1, 2)}, {m(2, 0), m(2, 1), m(2, 2)}};
+}
+
+inline nlohmann::json shape_json(const phipack::ConvexPolyhedron<double>& p) {
+  nlohmann::json v = nlohmann::json::array(), f = nlohmann::json::array();
+  for (const auto& x : p.vertices()) v.push_back(to_json(x));
+  for (const auto& face : p.faces()) f.push_back(face);
+  return {{"type", "convex_polyhedron"}, {"vertices", v}, {"faces", f}};
+}
+inline nlohmann::json shape_json(const phipack::Cylinder<double>& c) {
+  return {{"type", "cylinder"}, {"radius", c.radius()}, {"length", c.length()}};
+}
+inline nlohmann::json shape_json(const phipack::ObliqueCylinder<double>& c) {
+  return {{"type", "oblique_cylinder"},
+          {"radius", c.radius()},
+          {"height", c.height()},
+          {"shear", {c.shear()[0], c.shear()[1]}}};
+}
+inline nlohmann::json shape_json(const phipack::Sphere<double>& s) {
+  return {{"type", "sphere"}, {"radius", s.radius()}};
+}
+
+/// Local-frame mesh of a shape; round shapes get `segments` around.
+inline Mesh local_mesh(const phipack::ConvexPolyhedron<double>& p, int /*segments*/ = 0) {
+  Mesh m{p.vertices(), {}};
+  for (const auto& face : p.faces()) {
+    for (std::size_t k = 1; k + 1 < face.size(); ++k) m.triangles.push_back({face[0], face[k], face[k + 1]});
+  }
+  return m;
+}
+/// Two discs (bottom centre b, top centre t, radius r, in planes z = const) joined by a side.
+inline Mesh disc_pair_mesh(const Vec3<double>& b, const Vec3<double>& t, double r, int segments) {
+  Mesh m;
+  for (int ring = 0; ring < 2; ++ring) {
+    const Vec3<double>& c = ring == 0 ? b : t;
+    for (int k = 0; k < segments; ++k) {
+      const double a = 2 * std::numbers::pi * k / segments;
+      m.vertices.push_back(c + Vec3<double>(r * std::cos(a), r * std::sin(a), 0));
+    }
+  }
+  const int n = segments;
+  for (int k = 0; k < n; ++k) {
+    const int k1 = (k + 1) % n;
+    m.triangles.push_back({k, k1, n + k1});
+    m.triangles.push_back({k, n + k1, n + k});
+  }
+  for (int k = 1; k + 1 < n; ++k) {
+    m.triangles.push_back({0, k + 1, k});          // bottom, facing −z
+    m.triangles.push_back({n, n + k, n + k + 1});  // top, facing +z
+  }
+  return m;
+}
+inline Mesh local_mesh(const phipack::Cylinder<double>& c, int segments = 48) {
+  return disc_pair_mesh({0, 0, -c.length() / 2}, {0, 0, c.length() / 2}, c.radius(), segments);
+}
+inline Mesh local_mesh(const phipack::ObliqueCylinder<double>& c, int segments = 48) {
+  const Vec3<double> t = c.top_center();
+  return disc_pair_mesh(-t, t, c.radius(), segments);
+}
+
+/// The mesh of a placed shape in world coordinates.
+template <class Shape>
+Mesh world_mesh(const Shape& shape, const Placement<double>& at, int segments = 48) {
+  Mesh m = local_mesh(shape, segments);
+  for (auto& v : m.vertices) v = at.to_world(v);
+  return m;
+}
+
+/// Appends b to a.
+inline void append(Mesh& a, const Mesh& b) {
+  const int base = static_cast<int>(a.vertices.size());
+  a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
+  for (const auto& t : b.triangles) a.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+}
+
+/// ASCII PLY with one colour per object (`colours[k]` for the triangles of mesh k).
+inline void write_ply(const std::string& path, const std::vector<Mesh>& meshes,
+                      const std::vector<std::array<int, 3>>& colours) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  std::size_t nv = 0, nf = 0;
+  for (const auto& m : meshes) {
+    nv += m.vertices.size();
+    nf += m.triangles.size();
+  }
+  out << "ply\nformat ascii 1.0\ncomment phipack packing\nelement vertex " << nv
+      << "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\n"
+         "property uchar blue\nelement face "
+      << nf << "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (std::size_t k = 0; k < meshes.size(); ++k) {
+    for (const auto& v : meshes[k].vertices) {
+      out << v[0] << ' ' << v[1] << ' ' << v[2] << ' ' << colours[k][0] << ' ' << colours[k][1] << ' ' << colours[k][2]
+          << '\n';
+    }
+  }
+  std::size_t base = 0;
+  for (const auto& m : meshes) {
+    for (const auto& t : m.triangles) out << "3 " << t[0] + base << ' ' << t[1] + base << ' ' << t[2] + base << '\n';
+    base += m.vertices.size();
+  }
+}
+
+/// Convex hull of 2-D points (monotone chain), counter-clockwise.
+inline std::vector<std::array<double, 2>> hull_2d(std::vector<std::array<double, 2>> p) {
+  std::sort(p.begin(), p.end());
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  if (p.size() < 3) return p;
+  std::vector<std::array<double, 2>> h(2 * p.size());
+  const auto cross = [](const auto& o, const auto& a, const auto& b) {
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+  };
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
+    h[k++] = p[i - 1];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+/// An SVG of meshes projected on a plane: `u`, `v` pick the world axes drawn right and up, `depth`
+/// the axis towards the viewer (drawn last = in front). Each object is its projected outline.
+struct SvgView {
+  int u = 0, v = 2, depth = 1;
+  bool depth_towards_viewer = false;  ///< true: larger depth coordinate is nearer
+  std::string title;
+};
+inline void write_svg(const std::string& path, const std::vector<Mesh>& meshes,
+                      const std::vector<std::array<int, 3>>& colours, const Vec3<double>& box, const SvgView& view,
+                      double pixels = 800) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  const double W = box[view.u], H = box[view.v];
+  const double scale = pixels / std::max(W, H), margin = 20;
+  const double width = W * scale + 2 * margin, height = H * scale + 2 * margin + 20;
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
+      << "\" viewBox=\"0 0 " << width << ' ' << height
+      << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  out << "<text x=\"" << margin << "\" y=\"16\" font-family=\"sans-serif\" font-size=\"13\">" << view.title
+      << "</text>\n";
+  out << "<rect x=\"" << margin << "\" y=\"" << margin + 20 << "\" width=\"" << W * scale << "\" height=\"" << H * scale
+      << "\" fill=\"none\" stroke=\"black\"/>\n";
+  std::vector<std::pair<double, std::size_t>> order;
+  for (std::size_t k = 0; k < meshes.size(); ++k) {
+    double d = 0;
+    for (const auto& p : meshes[k].vertices) d += p[view.depth];
+    d /= std::max<std::size_t>(1, meshes[k].vertices.size());
+    order.push_back({view.depth_towards_viewer ? d : -d, k});
+  }
+  std::sort(order.begin(), order.end());  // far first
+  for (const auto& [d, k] : order) {
+    std::vector<std::array<double, 2>> pts;
+    for (const auto& p : meshes[k].vertices) pts.push_back({p[view.u], p[view.v]});
+    const auto h = hull_2d(pts);
+    out << "<polygon fill=\"rgb(" << colours[k][0] << ',' << colours[k][1] << ',' << colours[k][2]
+        << ")\" stroke=\"black\" stroke-width=\"0.4\" points=\"";
+    for (const auto& q : h) out << margin + q[0] * scale << ',' << margin + 20 + (H - q[1]) * scale << ' ';
+    out << "\"/>\n";
+  }
+  out << "</svg>\n";
+}
+
+/// A colour per index from a fixed palette.
+inline std::array<int, 3> palette(std::size_t k) {
+  static constexpr std::array<std::array<int, 3>, 9> colours{{{31, 119, 180},
+                                                              {255, 127, 14},
+                                                              {44, 160, 44},
+                                                              {214, 39, 40},
+                                                              {148, 103, 189},
+                                                              {140, 86, 75},
+                                                              {227, 119, 194},
+                                                              {127, 127, 127},
+                                                              {188, 189, 34}}};
+  return colours[k % colours.size()];
+}
+
+/// Writes text atomically: to a temporary file, then renamed, so a killed run never leaves half a file.
+inline void write_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw std::runtime_error("cannot write " + tmp);
+    out << text;
+    if (!out.flush()) throw std::runtime_error("cannot write " + tmp);
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace phipack_examples
