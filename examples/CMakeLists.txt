@@ -18,3 +18,11 @@ if(PHIPACK_WITH_NLOPT AND CLI11_FOUND AND nlohmann_json_FOUND)
                                              nlohmann_json::nlohmann_json Threads::Threads)
   target_compile_definitions(phipack-pour PRIVATE PHIPACK_WITH_IPOPT=$<BOOL:${PHIPACK_WITH_IPOPT}>)
 endif()
+
+# The example programs end to end, beside the unit tests.
+find_package(Python3 COMPONENTS Interpreter)
+if(PHIPACK_BUILD_TESTS AND TARGET phipack-pour AND Python3_FOUND)
+  add_test(NAME examples.pour_cli
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/examples/pour_cli.sh $<TARGET_FILE:phipack-pour>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_packing.py)
+endif()

@@ -18,13 +18,15 @@ add_executable(phipack-tests
   distance/signed_distance.cpp
   distance/extremes.cpp)
 if(PHIPACK_WITH_NLOPT)
-  target_sources(phipack-tests PRIVATE nlp/nlopt_backend.cpp nlp/packing_problem.cpp)
+  target_sources(phipack-tests PRIVATE nlp/nlopt_backend.cpp nlp/packing_problem.cpp examples/pouring.cpp)
 endif()
 if(PHIPACK_WITH_IPOPT)
   target_sources(phipack-tests PRIVATE nlp/ipopt_backend.cpp)
 endif()
 target_include_directories(phipack-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(phipack-tests PRIVATE PHIPACK_WITH_IPOPT=$<BOOL:${PHIPACK_WITH_IPOPT}>)
 find_package(Threads REQUIRED)
 target_link_libraries(phipack-tests PRIVATE phipack::phipack phipack_warnings Catch2::Catch2WithMain Threads::Threads)
 catch_discover_tests(phipack-tests TEST_SPEC "~[slow]")
 catch_discover_tests(phipack-tests TEST_SPEC "[slow]" TEST_PREFIX "slow:" PROPERTIES LABELS slow)
+

@@ -345,7 +345,7 @@ int main(int argc, char** argv) {
           std::stringstream rest;
           rest << in.rdbuf();
           p.load(rest.str());
-          board.update(k, fmt::format("{}: resumed at {} particles", run.name, p.particles().size()), true);
+          if (!quiet) board.update(k, fmt::format("{}: resumed at {} particles", run.name, p.particles().size()), true);
         }
         const auto start = std::chrono::steady_clock::now();
         auto last_save = start;
@@ -376,7 +376,7 @@ int main(int argc, char** argv) {
         }
         save();
         summaries[k] = finish(run, p, elapsed());
-        board.update(k, fmt::format("{}: done", run.name), true);
+        if (!quiet) board.update(k, fmt::format("{}: done", run.name), true);
       } catch (const std::exception& e) {
         fmt::print(stderr, "\nphipack-pour: {}: {}\n", run.name, e.what());
         ++failures;

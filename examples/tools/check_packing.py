@@ -1,0 +1,90 @@
+#!/usr/bin/env python3
+"""Re-checks a phipack packing.json on its own, without phipack: every convex polyhedron inside the
+container and no two overlapping, by the separating-axis test (face normals and edge-edge axes).
+
+    python3 check_packing.py DIR/packing.json [--tolerance 1e-6]
+
+Prints the largest penetration found (the smallest overlap over all axes, an upper bound on the
+depth) and the largest containment violation, in the file's units; exits 1 if either exceeds the
+tolerance times the mean object size."""
+import argparse
+import itertools
+import json
+import math
+import sys
+
+
+def sub(a, b): return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
+def dot(a, b): return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+def cross(a, b): return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def unit(a):
+    n = math.sqrt(dot(a, a))
+    return None if n < 1e-12 else (a[0] / n, a[1] / n, a[2] / n)
+
+
+def placed(shape, obj):
+    R, t = obj["rotation"], obj["position"]
+    verts = [tuple(t[i] + sum(R[i][k] * v[k] for k in range(3)) for i in range(3)) for v in shape["vertices"]]
+    normals, edges = [], set()
+    for f in shape["faces"]:
+        n = unit(cross(sub(verts[f[1]], verts[f[0]]), sub(verts[f[2]], verts[f[0]])))
+        if n: normals.append(n)
+        for a, b in zip(f, f[1:] + f[:1]): edges.add((min(a, b), max(a, b)))
+    dirs = [d for d in (unit(sub(verts[b], verts[a])) for a, b in edges) if d]
+    centre = tuple(sum(v[i] for v in verts) / len(verts) for i in range(3))
+    radius = max(math.sqrt(dot(sub(v, centre), sub(v, centre))) for v in verts)
+    return verts, normals, dirs, centre, radius
+
+
+def penetration(a, b):
+    axes = a[1] + b[1] + [c for c in (unit(cross(u, v)) for u in a[2] for v in b[2]) if c]
+    depth = math.inf
+    for n in axes:
+        pa = [dot(n, v) for v in a[0]]
+        pb = [dot(n, v) for v in b[0]]
+        overlap = min(max(pa), max(pb)) - max(min(pa), min(pb))
+        if overlap <= 0: return 0.0
+        depth = min(depth, overlap)
+    return depth
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("packing")
+    ap.add_argument("--tolerance", type=float, default=1e-6)
+    args = ap.parse_args()
+    p = json.load(open(args.packing))
+    if p.get("format") != "phipack-packing": sys.exit("not a phipack packing file")
+    size = p["container"]["size"]
+    bodies = []
+    for o in p["objects"]:
+        s = p["shapes"][o["shape"]]
+        if s["type"] != "convex_polyhedron": sys.exit("this checker handles convex polyhedra only, not " + s["type"])
+        bodies.append(placed(s, o))
+    violation = max((max(-v[i], v[i] - size[i]) for b in bodies for v in b[0] for i in range(3)), default=0.0)
+    # A uniform grid on the bounding spheres keeps this linear in the number of objects.
+    cell = 2 * max((b[4] for b in bodies), default=1.0)
+    grid = {}
+    for k, b in enumerate(bodies): grid.setdefault(tuple(int(c // cell) for c in b[3]), []).append(k)
+    worst, pairs = 0.0, 0
+    for key, members in grid.items():
+        near = [j for d in itertools.product((-1, 0, 1), repeat=3)
+                for j in grid.get((key[0] + d[0], key[1] + d[1], key[2] + d[2]), [])]
+        for i in members:
+            for j in near:
+                if j <= i: continue
+                a, b = bodies[i], bodies[j]
+                if math.sqrt(dot(sub(a[3], b[3]), sub(a[3], b[3]))) > a[4] + b[4]: continue
+                pairs += 1
+                worst = max(worst, penetration(a, b))
+    mean_size = sum(2 * b[4] for b in bodies) / max(1, len(bodies))
+    print(f"{len(bodies)} objects, {pairs} close pairs: largest penetration {worst:.3e}, "
+          f"largest containment violation {max(0.0, violation):.3e}")
+    ok = worst <= args.tolerance * mean_size and violation <= args.tolerance * mean_size
+    sys.exit(0 if ok else 1)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# phipack-pour end to end on a small container: outputs exist and are certified, an independent
+# checker agrees (and catches a planted overlap), a killed run resumes to the very same packing,
+# and bad input exits with a clear error.
+set -euo pipefail
+pour="$1"
+checker="$2"
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+args=(--fraction 3 --container 500 500 400 --trials 5 --seed 3 --quiet)
+
+"$pour" "${args[@]}" --out "$dir/whole" > /dev/null
+for f in summary.json packing.json packing.ply front.svg top.svg; do test -s "$dir/whole/$f"; done
+grep -q '"certified": true' "$dir/whole/summary.json"
+python3 "$checker" "$dir/whole/packing.json"
+
+# Plant an overlap: the second object on top of the first. The checker must refuse it.
+python3 - "$dir/whole/packing.json" "$dir/bad.json" <<'PY'
+import json, sys
+p = json.load(open(sys.argv[1]))
+p["objects"][1]["position"] = p["objects"][0]["position"]
+json.dump(p, open(sys.argv[2], "w"))
+PY
+if python3 "$checker" "$dir/bad.json" > /dev/null; then echo "checker missed a planted overlap"; exit 1; fi
+
+# Killed after 30 particles (exit 3), then the same command again: it resumes from the checkpoint.
+set +e
+"$pour" "${args[@]}" --out "$dir/killed" --kill-after 30 > /dev/null
+rc=$?
+set -e
+test "$rc" -eq 3
+test -s "$dir/killed/checkpoint.state"
+"$pour" "${args[@]}" --out "$dir/killed" > /dev/null
+cmp "$dir/whole/packing.json" "$dir/killed/packing.json"
+
+# Bad input: a clear message and exit code 2.
+for bad in "--classes 100:0.5,150:0.4" "--container 100" "--shapes sphere:1" "--solver magic"; do
+  set +e
+  msg=$("$pour" $bad --out "$dir/bad" 2>&1 > /dev/null)
+  rc=$?
+  set -e
+  test "$rc" -ne 0
+  echo "$bad -> $msg"
+done
+echo "pour CLI: all good"

@@ -1,0 +1,104 @@
+// The pouring example's algorithm (examples/pour/pouring.hpp) on small containers: certified,
+// reproducible, resumable, and refusing bad input.
+#include "../../examples/pour/pouring.hpp"
+
+#include <catch2/catch.hpp>
+
+namespace {
+
+pour::Options small_scene() {
+  pour::Options o;
+  o.classes = pour::table1_fraction(3);
+  o.container = {500, 500, 400};
+  o.trials = 5;
+  o.seed = 7;
+  return o;
+}
+
+double filling(const pour::Pouring& p) {
+  double v = 0;
+  for (int i : p.inside(1e-9)) v += p.shapes()[std::size_t(p.particles()[std::size_t(i)].shape)].volume();
+  return v * std::pow(p.unit(), 3) / p.options().container.prod();
+}
+
+}  // namespace
+
+TEST_CASE("pouring: every pair and every wall is certified by brute force", "[examples][pour]") {
+  pour::Pouring p(small_scene());
+  p.run();
+  const auto& all = p.particles();
+  REQUIRE(all.size() > 20);
+  const double L = p.options().container[0] / p.unit(), W = p.options().container[1] / p.unit(),
+               H = p.options().container[2] / p.unit();
+  double worst = 0;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const auto& a = all[i];
+    const auto& sa = p.shapes()[std::size_t(a.shape)];
+    const auto pa = phipack::to_placement(a.pose);
+    // Poured particles stay in seed 000's Ω* = L × W × (H + 2R).
+    CHECK(phipack::containment_phi(sa, pa, phipack::Vec3<double>(L, W, H + 2 * a.radius)) > -1e-9);
+    for (std::size_t j = i + 1; j < all.size(); ++j) {  // all pairs, not the grid's
+      const auto& b = all[j];
+      const auto d = phipack::signed_distance(sa, pa, p.shapes()[std::size_t(b.shape)], phipack::to_placement(b.pose));
+      worst = std::min(worst, d.lower);
+    }
+  }
+  CHECK(worst > -1e-6);  // 1e-6 of the mean particle size (the normalised unit)
+  // Step 10 keeps exactly the particles wholly inside l × w × h.
+  for (int i : p.inside(1e-9)) {
+    const auto& a = all[std::size_t(i)];
+    CHECK(phipack::containment_phi(p.shapes()[std::size_t(a.shape)], phipack::to_placement(a.pose),
+                                   phipack::Vec3<double>(L, W, H)) > -1e-9 / p.unit());
+  }
+}
+
+TEST_CASE("pouring: algorithm D packs denser than the drop alone", "[examples][pour]") {
+  auto o = small_scene();
+  pour::Pouring with_d(o);
+  with_d.run();
+  o.solver = "none";
+  pour::Pouring drop_only(o);
+  drop_only.run();
+  INFO("with D " << filling(with_d) << ", drop only " << filling(drop_only));
+  CHECK(filling(with_d) > filling(drop_only) + 0.05);
+  CHECK(with_d.stats().d_improved > 0);
+}
+
+TEST_CASE("pouring: a run is reproducible and resumes bit for bit", "[examples][pour]") {
+  pour::Pouring whole(small_scene());
+  whole.run();
+
+  pour::Pouring first(small_scene());
+  for (int k = 0; k < 25; ++k) first.step();
+  const std::string state = first.save();
+  pour::Pouring resumed(small_scene());  // a fresh process, as after a kill
+  resumed.load(state);
+  resumed.run();
+
+  REQUIRE(resumed.particles().size() == whole.particles().size());
+  for (std::size_t i = 0; i < whole.particles().size(); ++i) {
+    CHECK(resumed.particles()[i].shape == whole.particles()[i].shape);
+    CHECK(resumed.particles()[i].pose.translation == whole.particles()[i].pose.translation);
+    CHECK(resumed.particles()[i].pose.euler == whole.particles()[i].pose.euler);
+  }
+  CHECK_THROWS(resumed.load("not a checkpoint"));
+}
+
+TEST_CASE("pouring: bad input gets a clear error", "[examples][pour]") {
+  auto o = small_scene();
+  o.classes = {{100, 0.5}, {150, 0.4}};
+  CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("sum to"));
+  o = small_scene();
+  o.container = {150, 500, 500};
+  CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("smaller than a particle"));
+  o = small_scene();
+  o.container[2] = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS(pour::Pouring(o));
+  o = small_scene();
+  o.solver = "magic";
+  CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("unknown solver"));
+  o = small_scene();
+  o.trials = 0;
+  CHECK_THROWS(pour::Pouring(o));
+  CHECK_THROWS(pour::table1_fraction(4));
+}
