@@ -318,9 +318,10 @@ class Pouring {
       const auto& s = shapes_[k];
       if (o_.classes[k % o_.classes.size()].share > 0 && o_.types[k / o_.classes.size()].share > 0 &&
           2 * s.bounding_radius() >= std::min({L_, W_, H_})) {
-        throw std::invalid_argument("the container is smaller than a particle (" +
-                                    o_.types[k / o_.classes.size()].name + ", " +
-                                    std::to_string(o_.classes[k % o_.classes.size()].feret) + ")");
+        std::ostringstream what;
+        what << "the container is smaller than a particle (" << o_.types[k / o_.classes.size()].name << ", Feret "
+             << o_.classes[k % o_.classes.size()].feret << ", bounding diameter " << 2 * s.bounding_radius() * r_ << ")";
+        throw std::invalid_argument(what.str());
       }
     }
     delta_ = o_.layer * max_radius_;  // step 2
