@@ -26,3 +26,13 @@ if(PHIPACK_BUILD_TESTS AND TARGET phipack-pour AND Python3_FOUND)
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/examples/pour_cli.sh $<TARGET_FILE:phipack-pour>
                    ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_packing.py)
 endif()
+
+if(CLI11_FOUND AND nlohmann_json_FOUND)
+  add_executable(phipack-platform platform/platform.cpp)
+  target_link_libraries(phipack-platform PRIVATE phipack::phipack phipack_warnings fmt::fmt CLI11::CLI11
+                                                 nlohmann_json::nlohmann_json)
+endif()
+if(PHIPACK_BUILD_TESTS AND TARGET phipack-platform AND Python3_FOUND)
+  add_test(NAME examples.platform_cli
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/examples/platform_cli.sh $<TARGET_FILE:phipack-platform>)
+endif()

@@ -20,6 +20,7 @@ add_executable(phipack-tests
 if(PHIPACK_WITH_NLOPT)
   target_sources(phipack-tests PRIVATE nlp/nlopt_backend.cpp nlp/packing_problem.cpp examples/pouring.cpp)
 endif()
+target_sources(phipack-tests PRIVATE examples/platform.cpp)
 if(PHIPACK_WITH_IPOPT)
   target_sources(phipack-tests PRIVATE nlp/ipopt_backend.cpp)
 endif()

@@ -100,6 +100,8 @@ std::string fingerprint(const Options& o) {
   j["model"] = o.model;
   j["drop"] = o.drop;
   j["turn_trials"] = o.turn_trials;
+  j["shakes"] = o.shakes;
+  j["evaluations"] = o.evaluations;
   j["misses"] = o.misses;
   j["max_particles"] = o.max_particles;
   j["margin"] = o.margin;
@@ -277,6 +279,11 @@ int main(int argc, char** argv) {
                  "S: lowest (seed 000: lowest feasible z, cavities too) or fall (first contact from above)");
   app.add_flag("--turn-trials", base.turn_trials,
                "S: a new random orientation for every trial (seed 000: one per particle)");
+  app.add_option("--evaluations", base.evaluations, "D: most evaluations per NLP")->check(CLI::Range(1, 100000));
+  app.add_option("--shake-threads", base.shake_threads, "threads for the shakes (same result for any number)")
+      ->check(CLI::Range(1, 64));
+  app.add_option("--shakes", base.shakes, "D: random turns of a settled particle, kept if it settles lower")
+      ->check(CLI::Range(0, 100));
   app.add_option("--turn", base.turn, "D's change per round of each Euler angle, radians")->check(CLI::PositiveNumber);
   app.add_option("--model", base.model,
                  "D's phi-functions: distance (signed distance) or planes (seed 000's quasi-phi)");

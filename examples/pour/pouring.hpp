@@ -29,11 +29,13 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace pour {
@@ -87,16 +89,19 @@ struct Options {
   /// D's phi-functions: "planes" (seed 000: quasi-phi-functions, three plane variables per
   /// neighbour) or "distance" (the signed distance itself as the phi-function: six variables in all).
   std::string model = "distance";
-  double tolerance = 1e-7;  ///< D's relative x tolerance
-  int rounds = 8;           ///< at most this many D rounds (D5: while z decreases)
-  double layer = 4;         ///< Δ = layer × largest bounding radius (seed 000: 4)
-  double step = 0.25;       ///< δ: D's move per round in each coordinate, in units of r
-  double turn = 0.2;        ///< D's change per round of each Euler angle, radians
-  int misses = 30;          ///< stop after this many particles in a row found no room (S fails)
-  long max_particles = 0;   ///< 0: until the container is full
+  double tolerance = 1e-12;  ///< D's relative x tolerance
+  int rounds = 8;            ///< at most this many D rounds (D5: while z decreases)
+  double layer = 4;          ///< Δ = layer × largest bounding radius (seed 000: 4)
+  double step = 0.25;        ///< δ: D's move per round in each coordinate, in units of r
+  double turn = 0.2;         ///< D's change per round of each Euler angle, radians
+  int misses = 30;           ///< stop after this many particles in a row found no room (S fails)
+  long max_particles = 0;    ///< 0: until the container is full
   /// S: "lowest" (seed 000's S5: the lowest feasible z on the line, cavities included) or "fall"
   /// (first contact falling from above the pile: physical pouring).
   std::string drop = "lowest";
+  int evaluations = 200;     ///< D: most evaluations (iterations for IPOPT) per NLP
+  int shake_threads = 2;     ///< threads for the shakes (the result does not depend on it)
+  int shakes = 0;            ///< D: random turns of a settled particle, kept when it then settles lower
   bool turn_trials = false;  ///< S: a new random orientation for every trial (seed 000 fixes it per particle)
   double margin = 1e-7;      ///< ρ kept between particles in D, units of r (round-off head-room)
 };
@@ -169,7 +174,10 @@ class Pouring {
       return;
     }
     misses_in_row_ = 0;
-    if (o_.solver != "none") algorithm_d(p);
+    if (o_.solver != "none") {
+      algorithm_d(p, stats_);
+      shake(p);
+    }
     stats_.d_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     add(p);
     update_layer(p);
@@ -228,7 +236,8 @@ class Pouring {
     s << "phipack-pour-state 1\n" << rng_ << '\n';
     s << h_max_ << ' ' << delta_ << ' ' << misses_in_row_ << ' ' << done_ << '\n';
     s << stats_.placed << ' ' << stats_.attempts << ' ' << stats_.misses_total << ' ' << stats_.d_solves << ' '
-      << stats_.d_improved << ' ' << stats_.d_rejected << ' ' << stats_.s_seconds << ' ' << stats_.d_seconds << '\n';
+      << stats_.d_improved << ' ' << stats_.d_rejected << ' ' << stats_.s_seconds << ' ' << stats_.d_seconds << ' '
+      << stats_.used_pairs << ' ' << stats_.evaluations << '\n';
     s << particles_.size() << '\n';
     for (const auto& p : particles_) {
       s << p.shape;
@@ -247,7 +256,7 @@ class Pouring {
     s >> rng_;
     s >> h_max_ >> delta_ >> misses_in_row_ >> done_;
     s >> stats_.placed >> stats_.attempts >> stats_.misses_total >> stats_.d_solves >> stats_.d_improved >>
-        stats_.d_rejected >> stats_.s_seconds >> stats_.d_seconds;
+        stats_.d_rejected >> stats_.s_seconds >> stats_.d_seconds >> stats_.used_pairs >> stats_.evaluations;
     std::size_t n = 0;
     s >> n;
     particles_.clear();
@@ -320,7 +329,8 @@ class Pouring {
           2 * s.bounding_radius() >= std::min({L_, W_, H_})) {
         std::ostringstream what;
         what << "the container is smaller than a particle (" << o_.types[k / o_.classes.size()].name << ", Feret "
-             << o_.classes[k % o_.classes.size()].feret << ", bounding diameter " << 2 * s.bounding_radius() * r_ << ")";
+             << o_.classes[k % o_.classes.size()].feret << ", bounding diameter " << 2 * s.bounding_radius() * r_
+             << ")";
         throw std::invalid_argument(what.str());
       }
     }
@@ -370,6 +380,50 @@ class Pouring {
   /// particle never reaches a frozen one.
   [[nodiscard]] double z_floor(double radius) const { return lower_limit() + radius; }
 
+  /// Shakes: the settled particle turned a little at random, lifted, dropped and settled again;
+  /// the lowest result is kept if it is lower. SLSQP can stop at a kink of the distance (faces
+  /// touching); a shake steps past it. The shakes are independent, so they run on threads; the
+  /// turns are drawn first, so the result does not depend on the number of threads.
+  void shake(Particle& p) {
+    if (o_.shakes <= 0) return;
+    std::vector<Vec3<double>> turns(std::size_t(o_.shakes));
+    for (auto& e : turns) {
+      e = p.pose.euler;
+      for (int a = 0; a < 3; ++a) e[a] += o_.turn * (2 * uniform() - 1);
+    }
+    std::vector<Particle> out(turns.size(), p);
+    std::vector<Stats> stats(turns.size());
+    std::vector<char> ok(turns.size(), 0);
+    const auto work = [&](std::size_t k) {
+      Particle q = make_particle(p.shape, {p.pose.translation + Vec3<double>(0, 0, 2 * p.radius), turns[k]});
+      std::vector<int> around;
+      query(q.pose.translation, q.radius + max_radius_, lower_limit(), around);
+      if (!repair(q, around)) return;
+      q = make_particle(
+          q.shape,
+          {{q.pose.translation[0], q.pose.translation[1], fall(shapes_[std::size_t(q.shape)], q.pose)}, q.pose.euler});
+      algorithm_d(q, stats[k]);
+      out[k] = q;
+      ok[k] = 1;
+    };
+    const std::size_t threads = std::min<std::size_t>(std::size_t(std::max(1, o_.shake_threads)), turns.size());
+    std::vector<std::thread> pool;
+    for (std::size_t t = 1; t < threads; ++t)
+      pool.emplace_back([&, t] {
+        for (std::size_t k = t; k < turns.size(); k += threads) work(k);
+      });
+    for (std::size_t k = 0; k < turns.size(); k += threads) work(k);
+    for (auto& t : pool) t.join();
+    for (std::size_t k = 0; k < turns.size(); ++k) {
+      stats_.d_solves += stats[k].d_solves;
+      stats_.d_improved += stats[k].d_improved;
+      stats_.d_rejected += stats[k].d_rejected;
+      stats_.used_pairs += stats[k].used_pairs;
+      stats_.evaluations += stats[k].evaluations;
+      if (ok[k] && out[k].pose.translation[2] < p.pose.translation[2]) p = out[k];
+    }
+  }
+
   // ---- Algorithm S
   Particle algorithm_s(int shape) {
     const auto& s = shapes_[std::size_t(shape)];
@@ -400,7 +454,8 @@ class Pouring {
   /// line, each neighbour's overlap is an interval (convexity); the lowest point left uncovered is
   /// found bottom-up: a candidate inside some interval jumps to that interval's upper end, found by
   /// Newton's method from above, until no neighbour covers it.
-  double lowest_feasible(const Poly& s, Pose<double> pose) {
+  double lowest_feasible(const Poly& s, Pose<double> pose) const {
+    std::vector<int> near_;
     const double R = s.bounding_radius();
     const auto at0 = phipack::to_placement(Pose<double>{{0, 0, 0}, pose.euler});
     const double below = phipack::support_value(s, at0, Vec3<double>(0, 0, -1));
@@ -415,6 +470,7 @@ class Pouring {
         const auto& q = particles_[std::size_t(j)];
         if (c - below > q.top || c + above < q.bottom) continue;  // the extents in z do not meet
         pose.translation[2] = c;
+        if ((pose.translation - q.pose.translation).squaredNorm() > std::pow(R + q.radius + o_.margin, 2)) continue;
         const auto& qs = shapes_[std::size_t(q.shape)];
         const auto at_q = phipack::to_placement(q.pose);
         if (phipack::signed_distance(s, phipack::to_placement(pose), qs, at_q).value >= o_.margin) continue;
@@ -433,7 +489,9 @@ class Pouring {
 
   /// The lowest z reached by falling straight down from a feasible pose, x, y and angles fixed:
   /// first contact with a particle whose x-y extent overlaps (S4's Ξ), the floor or the layer's limit.
-  double fall(const Poly& s, Pose<double> pose) {
+  double fall(const Poly& s, Pose<double> pose) const {
+    std::vector<int> near_;
+    std::vector<std::pair<double, int>> order_;
     const double R = s.bounding_radius();
     const double below =
         phipack::support_value(s, phipack::to_placement(Pose<double>{{0, 0, 0}, pose.euler}), Vec3<double>(0, 0, -1));
@@ -474,7 +532,7 @@ class Pouring {
   }
 
   // ---- Algorithm D
-  void algorithm_d(Particle& p) {
+  void algorithm_d(Particle& p, Stats& stats) const {
     const auto& s = shapes_[std::size_t(p.shape)];
     const double R = p.radius, move = o_.step, turn = o_.turn;
     // How far any point of the particle can travel in one round: translation by at most `move`
@@ -517,10 +575,10 @@ class Pouring {
       // that then slides without turning usually still descends, so D alternates to such a round.
       const double t = turning ? turn : 0;
       for (int k = 0; k < 3; ++k) problem.set_bounds(v + 3 + k, p.pose.euler[k] - t, p.pose.euler[k] + t);
-      ++stats_.d_solves;
+      ++stats.d_solves;
       const auto result = solve(problem);
-      stats_.used_pairs += long(used.size());
-      stats_.evaluations += result.evaluations;
+      stats.used_pairs += long(used.size());
+      stats.evaluations += result.evaluations;
       if (result.x.empty()) break;
       const Pose<double> next = packing.pose(result.x, 0);
       if (!(next.translation[2] < c[2] - 1e-9 * std::max(1.0, c[2]))) {
@@ -534,7 +592,7 @@ class Pouring {
       // infeasible end point is first pushed out of what it touches.
       Particle candidate = make_particle(p.shape, next);
       if (!repair(candidate, near) || !(candidate.pose.translation[2] < c[2])) {
-        ++stats_.d_rejected;
+        ++stats.d_rejected;
         break;
       }
       // D moved the particle off its support: let it fall to the next contact before the next round.
@@ -543,7 +601,7 @@ class Pouring {
         candidate = make_particle(
             p.shape, {{candidate.pose.translation[0], candidate.pose.translation[1], landed}, candidate.pose.euler});
       p = candidate;
-      ++stats_.d_improved;
+      ++stats.d_improved;
     }
   }
 
@@ -557,14 +615,20 @@ class Pouring {
     for (int r = 0; r < block.rows; ++r) {
       for (int c = 0; c < 6; ++c) block.structure.push_back({r, c});
     }
-    block.evaluate = [this, shape, used](std::span<const double> x, std::span<double> values, std::span<double> jac) {
+    // Each pair starts GJK from its last normal: the optimiser's iterates are close together.
+    auto hints = std::make_shared<std::vector<Vec3<double>>>(used.size(), Vec3<double>::Zero());
+    block.evaluate = [this, shape, used, hints](std::span<const double> x, std::span<double> values,
+                                                std::span<double> jac) {
       const Pose<double> pose{Vec3<double>(x[0], x[1], x[2]), Vec3<double>(x[3], x[4], x[5])};
       const auto d_at = phipack::differentiable(pose);
       const auto& s = shapes_[std::size_t(shape)];
+      phipack::SignedDistanceOptions<double> options;
       for (std::size_t r = 0; r < used.size(); ++r) {
         const auto& q = particles_[std::size_t(used[r])];
-        const auto d =
-            phipack::signed_distance(s, d_at.placement, shapes_[std::size_t(q.shape)], phipack::to_placement(q.pose));
+        options.hint = (*hints)[r];
+        const auto d = phipack::signed_distance(s, d_at.placement, shapes_[std::size_t(q.shape)],
+                                                phipack::to_placement(q.pose), options);
+        (*hints)[r] = d.normal;
         values[r] = d.value - o_.margin;
         if (jac.empty()) continue;
         const Vec3<double> local = d_at.placement.rotation.transpose() * (d.point_a - pose.translation);
@@ -582,7 +646,7 @@ class Pouring {
       phipack::nlp::IpoptSolver solver;
       solver.tolerance = o_.tolerance;
       solver.constraint_tolerance = 1e-10;
-      solver.max_iterations = 200;
+      solver.max_iterations = o_.evaluations;
       return solver.solve(problem);
     }
 #endif
@@ -591,7 +655,7 @@ class Pouring {
     solver.relative_x_tolerance = o_.tolerance;
     solver.relative_f_tolerance = o_.tolerance * 1e-2;
     solver.constraint_tolerance = 1e-10;
-    solver.max_evaluations = 200;
+    solver.max_evaluations = o_.evaluations;
     return solver.solve(problem);
   }
 
@@ -702,8 +766,6 @@ class Pouring {
   double cell_ = 1;
   int nx_ = 1, ny_ = 1, nz_ = 1;
   std::vector<std::vector<int>> cells_;
-  std::vector<int> near_;  // scratch
-  std::vector<std::pair<double, int>> order_;
 };
 
 }  // namespace pour

@@ -55,6 +55,9 @@ struct SignedDistanceOptions {
   /// 0 means default_relative_tolerance<S>().
   S relative_tolerance = S(0);
   int max_iterations = 128;
+  /// Warm start: a direction from A towards B to start from, e.g. the normal of a nearby earlier
+  /// solve (an optimiser's previous iterate). Zero: start towards B's centre. Only speed changes.
+  Vec3<S> hint = Vec3<S>::Zero();
 };
 
 template <class S>
@@ -336,7 +339,9 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
   // ---- GJK: distance of the origin to D.
   detail::Simplex<S> simplex;
   // Start from D's extreme point towards B's centre: a point of D usually close to the origin.
-  simplex.p[0] = support(support.tb.squaredNorm() > S(0) ? support.tb : Vec3<S>(Vec3<S>::UnitX()));
+  // With a hint n (the last normal), D's support along n is the last closest point.
+  const Vec3<S> start_dir = options.hint.squaredNorm() > S(0) ? options.hint : support.tb;
+  simplex.p[0] = support(start_dir.squaredNorm() > S(0) ? start_dir : Vec3<S>(Vec3<S>::UnitX()));
   simplex.weight[0] = S(1);
   simplex.size = 1;
   Vec3<S> v = simplex.p[0].w;
