@@ -23,19 +23,22 @@ def run(exe, args, out):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("exe")
-    ap.add_argument("--scaling", default="1,4,16,100")
+    ap.add_argument("--scaling", default="1,4,16,64")
+    ap.add_argument("--scaling-args", default="--shakes 0 --evaluations 100",
+                    help="settings of the scaling runs (cheaper than the defaults, to reach 10^5 particles in minutes)")
     ap.add_argument("--quick", action="store_true", help="fewer settings")
     a = ap.parse_args()
     tmp = tempfile.mkdtemp()
     sweeps = [
-        ("trials g", "--trials", ["1", "5", "20", "60"] if a.quick else ["1", "5", "20", "60", "100"]),
-        ("D tolerance", "--tolerance", ["1e-3", "1e-5", "1e-7", "1e-9"]),
+        ("trials g", "--trials", ["1", "5", "20", "60"]),
+        ("D tolerance", "--tolerance", ["1e-6", "1e-9", "1e-12"]),
+        ("D evaluations", "--evaluations", ["60", "120", "200"]),
+        ("shakes", "--shakes", ["0", "1", "2", "4"]),
         ("active layer (bounding radii)", "--layer", ["2", "4", "8"]),
-        ("polyhedron points", "--irregular-points", ["8", "16", "30", "60"]),
-        ("D rounds", "--rounds", ["0", "2", "8", "30"]),
+        ("polyhedron points", "--irregular-points", ["8", "16", "30"]),
         ("S", "--drop", ["fall", "lowest"]),
-        ("D phi-functions", "--model", ["distance"] if a.quick else ["distance", "planes"]),
     ]
+    if a.quick: sweeps = sweeps[:2]
     print("| setting | value | filling factor | particles | wall time (s) | S time (s) | D time (s) | contacts/particle |")
     print("|---|---|---:|---:|---:|---:|---:|---:|")
     for name, flag, values in sweeps:
@@ -45,11 +48,13 @@ def main():
             print(f"| {name} | {v} | {100 * s['filling_factor']:.2f} % | {s['particles']} | {s['seconds']:.1f} | "
                   f"{st['seconds_s']:.1f} | {st['seconds_d']:.1f} | {s['mean_contacts_per_particle']:.2f} |", flush=True)
     print()
+    print(f"scaling runs: fraction 1, {a.scaling_args}")
     print("| base (µm) | height (µm) | particles poured | wall time (s) | µs per particle | filling factor |")
     print("|---|---:|---:|---:|---:|---:|")
     for k in [int(x) for x in a.scaling.split(",")]:
         side = 2000 * math.sqrt(k)
-        s = run(a.exe, ["--fraction", "1", "--container", f"{side:.0f}", f"{side:.0f}", "2000"], os.path.join(tmp, "s"))
+        s = run(a.exe, ["--fraction", "1", "--container", f"{side:.0f}", f"{side:.0f}", "2000"] + a.scaling_args.split(),
+                os.path.join(tmp, "s"))
         print(f"| {side:.0f} × {side:.0f} | 2000 | {s['poured']} | {s['seconds']:.1f} | "
               f"{1e6 * s['seconds'] / s['poured']:.0f} | {100 * s['filling_factor']:.2f} % |", flush=True)
 

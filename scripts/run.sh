@@ -1,13 +1,17 @@
 #!/usr/bin/env bash
-# The main job: builds the example programs and runs them at a size that finishes in minutes.
-# Until the pouring and platform examples exist: the tour of phi-function values and signed
-# distances, then seed 000's model (3)-(4) for six polyhedra in a box of least volume.
+# The main job: builds the example programs and runs the two reference experiments at full size,
+# printing our figures beside the papers':
+#   seed 001  phipack-platform: CG1–CG3 on the 102 × 64 mm platform (about a second);
+#   seed 000  phipack-pour: Table 1's three fractions in the 2000³ µm container (a few minutes).
+# Outputs (summary.json, packing.json, PLY, SVG) go to out/platform and out/pour/fraction-N.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh   # installs the Debian packages on a fresh machine; a no-op after that
 build=${BUILD_DIR:-build}
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release > /dev/null
-cmake --build "$build" -j "$(nproc)" --target phipack-tour phipack-pack-box
-"$build/examples/phipack-tour"
+cmake --build "$build" -j "$(nproc)" --target phipack-platform phipack-pour
+echo "== seed 001: lattice sections on the build platform (paper: 450 / 400 / 221 single type, 109 mix, 9 platforms for 988 each)"
+"$build/examples/phipack-platform" --out out/platform
 echo
-"$build/examples/phipack-pack-box" --count 6 --seed 1
+echo "== seed 000: pouring polyhedral powder (paper's Table 2 beside ours)"
+"$build/examples/phipack-pour" --fraction 1 2 3 --out out/pour "$@"

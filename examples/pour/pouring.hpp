@@ -98,10 +98,10 @@ struct Options {
   long max_particles = 0;    ///< 0: until the container is full
   /// S: "lowest" (seed 000's S5: the lowest feasible z on the line, cavities included) or "fall"
   /// (first contact falling from above the pile: physical pouring).
-  std::string drop = "lowest";
-  int evaluations = 200;     ///< D: most evaluations (iterations for IPOPT) per NLP
+  std::string drop = "fall";
+  int evaluations = 120;     ///< D: most evaluations (iterations for IPOPT) per NLP
   int shake_threads = 2;     ///< threads for the shakes (the result does not depend on it)
-  int shakes = 0;            ///< D: random turns of a settled particle, kept when it then settles lower
+  int shakes = 2;            ///< D: random turns of a settled particle, kept when it then settles lower
   bool turn_trials = false;  ///< S: a new random orientation for every trial (seed 000 fixes it per particle)
   double margin = 1e-7;      ///< ρ kept between particles in D, units of r (round-off head-room)
 };

@@ -120,3 +120,20 @@ TEST_CASE("random cylinder and oblique cylinder pairs lie between inscribed and 
     REQUIRE(value <= inner + 1e-10);
   }
 }
+
+TEST_CASE("signed distance: a warm-start hint changes nothing but the start", "[distance]") {
+  using namespace phipack;
+  std::mt19937_64 rng(11);
+  const auto a = random_convex_polyhedron<double>(rng), b = random_convex_polyhedron<double>(rng);
+  for (int k = 0; k < 200; ++k) {
+    const Pose<double> pa{{0, 0, 0}, {0.1 * k, 0.7, 0.3}};
+    const Pose<double> pb{{0.2 + 0.01 * k, 0.5, 0.4 - 0.005 * k}, {0.5, 1.1, 0.2 * k}};
+    const auto plain = signed_distance(a, to_placement(pa), b, to_placement(pb));
+    SignedDistanceOptions<double> o;
+    o.hint = k % 3 == 0 ? Vec3<double>(plain.normal) : Vec3<double>(-plain.normal + Vec3<double>(0.3, 0.1, 0));
+    const auto hinted = signed_distance(a, to_placement(pa), b, to_placement(pb), o);
+    CHECK(hinted.value == Approx(plain.value).margin(1e-12));
+    CHECK(hinted.lower <= plain.upper + 1e-12);
+    CHECK(plain.lower <= hinted.upper + 1e-12);
+  }
+}
