@@ -141,3 +141,29 @@ TEST_CASE("packing problems reject what they cannot model", "[nlp][packing][erro
   pk.minimise_container_volume();
   REQUIRE_THROWS_AS(pk.build(), invalid_input);  // fixed container
 }
+
+TEST_CASE("walls left out of the NLP are not constraints, the rest still bind", "[nlp][packing]") {
+  const auto cube = platonic_solid<double>(PlatonicSolid::cube, 1.0);
+  const auto rows = [&](unsigned walls) {
+    Packing pk;
+    pk.add_object(cube, {{1, 1, 1}, {0.1, 0.2, 0.3}});
+    pk.set_container({2, 2, 2});
+    if (walls != all_walls) pk.set_walls(walls);
+    pk.minimise_coordinate(0, 2);
+    return pk.build().constraint_count();
+  };
+  CHECK(rows(all_walls) == 6 * 8);
+  CHECK(rows(1u << 4) == 8);  // the floor only
+  CHECK(rows(0) == 0);
+  Packing bad;
+  CHECK_THROWS(bad.set_walls(1u << 6));
+  // Only the floor: a cube minimising z rests on it (z = 1/2) though it starts far from the walls.
+  Packing pk;
+  const int c = pk.add_object(cube, {{5, 5, 3}, {0, 0, 0}});
+  pk.set_container({2, 2, 10});
+  pk.set_walls(1u << 4);
+  pk.minimise_coordinate(c, 2);
+  const Result r = NloptSolver{}.solve(pk.build());
+  REQUIRE(r.ok());
+  CHECK(r.objective == Approx(0.5).epsilon(1e-6));
+}
