@@ -23,10 +23,10 @@ TEST_CASE("NLopt backend solves Hock-Schittkowski 35, 71 and 76 to their publish
   for (const Case& c :
        {Case{"HS35", hs35, 1.0 / 9.0}, Case{"HS71", hs71, 17.0140172891}, Case{"HS76", hs76, -4.6818181818}}) {
     for (const auto algorithm : all_algorithms) {
-      // MMA and CCSA have no equality constraints; inside AUGLAG_EQ they stop at 17.07 on HS71's
-      // sphere equality instead of 17.014 (measured), so HS71 is left to the other three.
-      const bool no_equalities = algorithm == NloptAlgorithm::mma || algorithm == NloptAlgorithm::ccsaq;
-      if (no_equalities && c.make == hs71) continue;
+      // MMA has no equality constraints; inside AUGLAG_EQ it stops at 17.0725 on HS71's sphere
+      // equality instead of 17.014 (measured; tighter inner tolerances make it erratic, up to
+      // 28.97), so HS71 is left to the other four. CCSAQ inside AUGLAG_EQ reaches it.
+      if (algorithm == NloptAlgorithm::mma && c.make == hs71) continue;
       NloptSolver solver;
       solver.algorithm = algorithm;
       solver.max_evaluations = 20000;
