@@ -15,6 +15,7 @@ pkgs=(
   libbenchmark-dev         # benchmarks
   nlohmann-json3-dev libcli11-dev   # example programs: scene files, command lines
   libfcl-dev libccd-dev    # peers the benchmarks compare against
+  python3                  # the example tests' independent packing checker, benchmark table scripts
 )
 optional=(coinor-libipopt-dev)
 missing=()
