@@ -276,10 +276,9 @@ int main(int argc, char** argv) {
     const std::string caption = fmt::format("{}: {} ({})", name, counts_text(lo.first.counts),
                                             fmt::format("min distance {:.6f} mm", cert.min_distance));
     phipack_examples::write_svg(stem + "-top.svg", meshes, colours, box, {0, 1, 2, true, caption + ", top view"}, 900);
-    const Vec3<double> side(scene.x, scene.height / 4, scene.height / 4);
+    // The side view frames the lowest 20 mm of the building space: the parts are 12.5 mm tall.
     phipack_examples::write_svg(stem + "-side.svg", meshes, colours, Vec3<double>(scene.x, scene.y, 20),
                                 {0, 2, 1, false, caption + ", side view"}, 900);
-    (void)side;
     boards_json.push_back({{"name", name},
                            {"file", stem + ".json"},
                            {"counts", lo.first.counts},

@@ -484,9 +484,8 @@ inline std::vector<Placed> place(const Combiner& c, const Layout& l, std::vector
     }
   }
   if (!l.rows_along_x) {
-    double lowest = std::numeric_limits<double>::infinity();
-    for (const auto& p : out) lowest = std::min(lowest, p.position[0]);
-    // Every part is shifted by the same amount; its world extent is checked by the certificate.
+    // The quarter turn put the section at x ≤ 0: every part moves by the same amount, just enough
+    // to bring the lowest extent to x = 0 (the certificate checks the rest).
     double shift = 0;
     for (const auto& p : out) {
       const auto at = phipack::to_placement(p.o->rotation);
@@ -495,7 +494,6 @@ inline std::vector<Placed> place(const Combiner& c, const Layout& l, std::vector
       shift = std::max(shift, low - p.position[0]);
     }
     for (auto& p : out) p.position[0] += shift;
-    (void)lowest;
   }
   return out;
 }
