@@ -164,9 +164,12 @@ nlohmann::json finish(const Run& run, const Pouring& p, double seconds) {
   std::vector<std::array<int, 3>> colours;
   nlohmann::json shapes = nlohmann::json::array(), objects = nlohmann::json::array();
   std::map<int, int> shape_index;
+  std::map<int, Poly> scaled;
   for (int i : keep) {
     const int s = p.particles()[std::size_t(i)].shape;
-    const Poly shape = p.shape_in_container_units(s);
+    auto cached = scaled.find(s);  // one scaled copy per shape, not per particle
+    if (cached == scaled.end()) cached = scaled.emplace(s, p.shape_in_container_units(s)).first;
+    const Poly& shape = cached->second;
     const auto pose = p.pose_in_container_units(i);
     const auto at = phipack::to_placement(pose);
     max_violation = std::max(max_violation, -phipack::containment_phi(shape, at, box));

@@ -339,24 +339,18 @@ class Pouring {
 
   // ---- Algorithms Q and G: the first index whose cumulative share reaches a uniform draw
   double uniform() { return phipack::detail::unit_uniform(rng_); }
-  int algorithm_q() {
-    const double p = uniform();
-    double P = 0;
-    for (std::size_t m = 0; m < o_.classes.size(); ++m) {
-      P += o_.classes[m].share;
-      if (p < P) return int(m);
+  template <class Items>
+  int draw(const Items& items) {
+    const double u = uniform();
+    double cumulative = 0;
+    for (std::size_t m = 0; m < items.size(); ++m) {
+      cumulative += items[m].share;
+      if (u < cumulative) return int(m);
     }
-    return int(o_.classes.size()) - 1;
+    return int(items.size()) - 1;  // shares summing to 1 − round-off
   }
-  int algorithm_g() {
-    const double f = uniform();
-    double F = 0;
-    for (std::size_t l = 0; l < o_.types.size(); ++l) {
-      F += o_.types[l].share;
-      if (f < F) return int(l);
-    }
-    return int(o_.types.size()) - 1;
-  }
+  int algorithm_q() { return draw(o_.classes); }
+  int algorithm_g() { return draw(o_.types); }
 
   /// Euler angles of a uniformly random rotation (z-x-z: cos θ2 uniform).
   Vec3<double> random_orientation() {
@@ -716,41 +710,36 @@ class Pouring {
         int(particles_.size()));
     particles_.push_back(p);
   }
-  /// Particles whose centre lies within `radius` (per coordinate) of c, skipping the frozen ones
-  /// (top below `above`): cells wholly below the layer are never visited.
-  void query(const Vec3<double>& c, double radius, double above, std::vector<int>& out) const {
-    const double zlow = std::max(c[2] - radius, above - max_radius_);
-    for (int k = clampi(zlow, nz_); k <= clampi(c[2] + radius, nz_); ++k) {
-      for (int j = clampi(c[1] - radius, ny_); j <= clampi(c[1] + radius, ny_); ++j) {
-        for (int i = clampi(c[0] - radius, nx_); i <= clampi(c[0] + radius, nx_); ++i) {
+  /// Calls f(id) for every active particle (top not below `above`) in the cells that hold centres
+  /// in the box lo..hi: cells wholly below the layer are never visited.
+  template <class F>
+  void for_each_in_cells(const Vec3<double>& lo, const Vec3<double>& hi, double above, F&& f) const {
+    for (int k = clampi(std::max(lo[2], above - max_radius_), nz_); k <= clampi(hi[2], nz_); ++k) {
+      for (int j = clampi(lo[1], ny_); j <= clampi(hi[1], ny_); ++j) {
+        for (int i = clampi(lo[0], nx_); i <= clampi(hi[0], nx_); ++i) {
           for (int id :
-               cells_[(std::size_t(k) * std::size_t(ny_) + std::size_t(j)) * std::size_t(nx_) + std::size_t(i)]) {
-            const auto& q = particles_[std::size_t(id)];
-            if (q.top < above) continue;
-            if ((q.pose.translation - c).cwiseAbs().maxCoeff() <= radius) out.push_back(id);
-          }
+               cells_[(std::size_t(k) * std::size_t(ny_) + std::size_t(j)) * std::size_t(nx_) + std::size_t(i)])
+            if (particles_[std::size_t(id)].top >= above) f(id);
         }
       }
     }
   }
+  /// Particles whose centre lies within `radius` (per coordinate) of c, skipping the frozen ones.
+  void query(const Vec3<double>& c, double radius, double above, std::vector<int>& out) const {
+    const Vec3<double> r = Vec3<double>::Constant(radius);
+    for_each_in_cells(c - r, c + r, above, [&](int id) {
+      if ((particles_[std::size_t(id)].pose.translation - c).cwiseAbs().maxCoeff() <= radius) out.push_back(id);
+    });
+  }
   /// S4's Ξ: active particles with |x − x_j| < R + R_j and |y − y_j| < R + R_j.
   void column(double x, double y, double R, std::vector<int>& out) const {
     const double reach = R + max_radius_;
-    const double above = lower_limit();
-    for (int k = clampi(above - max_radius_, nz_); k <= clampi(h_max_ + max_radius_, nz_); ++k) {
-      for (int j = clampi(y - reach, ny_); j <= clampi(y + reach, ny_); ++j) {
-        for (int i = clampi(x - reach, nx_); i <= clampi(x + reach, nx_); ++i) {
-          for (int id :
-               cells_[(std::size_t(k) * std::size_t(ny_) + std::size_t(j)) * std::size_t(nx_) + std::size_t(i)]) {
-            const auto& q = particles_[std::size_t(id)];
-            if (q.top < above) continue;
-            if (std::abs(q.pose.translation[0] - x) < R + q.radius &&
-                std::abs(q.pose.translation[1] - y) < R + q.radius)
-              out.push_back(id);
-          }
-        }
-      }
-    }
+    for_each_in_cells(
+        {x - reach, y - reach, -1e300}, {x + reach, y + reach, h_max_ + max_radius_}, lower_limit(), [&](int id) {
+          const auto& q = particles_[std::size_t(id)];
+          if (std::abs(q.pose.translation[0] - x) < R + q.radius && std::abs(q.pose.translation[1] - y) < R + q.radius)
+            out.push_back(id);
+        });
   }
 
   Options o_;
