@@ -11,6 +11,7 @@ if(NOT benchmark_FOUND OR NOT fcl_FOUND OR NOT CCD_FOUND)
 endif()
 
 add_executable(phipack-bench
+  close_pairs.cpp
   phi_functions.cpp
   signed_distance_peers.cpp
   trade_offs.cpp)

@@ -10,6 +10,7 @@ add_executable(phipack-tests
   shapes/round_shapes.cpp
   shapes/shape_union.cpp
   shapes/user_shape.cpp
+  scene/close_pairs.cpp
   scene/shape_set.cpp
   phi/quasi_phi.cpp
   phi/containment.cpp

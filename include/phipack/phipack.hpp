@@ -11,6 +11,7 @@
 #include "phipack/phi/quasi_phi.hpp"
 #include "phipack/phi/separating_plane.hpp"
 #include "phipack/phi/union.hpp"
+#include "phipack/scene/close_pairs.hpp"
 #include "phipack/scene/shape_set.hpp"
 #include "phipack/shapes/convex_polyhedron.hpp"
 #include "phipack/shapes/convex_shape.hpp"

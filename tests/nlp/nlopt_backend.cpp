@@ -23,10 +23,8 @@ TEST_CASE("NLopt backend solves Hock-Schittkowski 35, 71 and 76 to their publish
   for (const Case& c :
        {Case{"HS35", hs35, 1.0 / 9.0}, Case{"HS71", hs71, 17.0140172891}, Case{"HS76", hs76, -4.6818181818}}) {
     for (const auto algorithm : all_algorithms) {
-      // MMA has no equality constraints; inside AUGLAG_EQ it stops at 17.0725 on HS71's sphere
-      // equality instead of 17.014 (measured; tighter inner tolerances make it erratic, up to
-      // 28.97), so HS71 is left to the other four. CCSAQ inside AUGLAG_EQ reaches it.
-      if (algorithm == NloptAlgorithm::mma && c.make == hs71) continue;
+      // MMA and CCSAQ have no equality constraints: the backend puts them inside AUGLAG_EQ with
+      // a tight dual tolerance, which is what makes HS71 reachable for MMA.
       NloptSolver solver;
       solver.algorithm = algorithm;
       solver.max_evaluations = 20000;

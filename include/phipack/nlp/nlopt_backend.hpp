@@ -170,11 +170,19 @@ inline Result NloptSolver::solve(const Problem& problem) const {
     // which puts only the equalities into its augmented Lagrangian.
     const bool wrap_equalities = splits_equalities && equalities > 0;
     nlopt::opt opt(wrap_equalities ? nlopt::LD_AUGLAG_EQ : detail::nlopt_algorithm(algorithm), n);
+    // MMA and CCSA solve a dual subproblem per step to NLopt's default 1e-9; on a curved equality
+    // such as HS71's sphere that is too loose for the outer penalty to settle (MMA stopped at
+    // 17.0725 or 28.96 instead of 17.0140, measured), and 1e-14 reaches the optimum.
+    const auto tighten_dual = [&](nlopt::opt& o) {
+      if (splits_equalities) o.set_param("dual_ftol_rel", 1e-14);
+    };
+    tighten_dual(opt);
     if (wrap_equalities) {
       nlopt::opt inner(detail::nlopt_algorithm(algorithm), n);
       inner.set_xtol_rel(std::max(relative_x_tolerance, 1e-8));
-      inner.set_ftol_rel(std::max(relative_f_tolerance, 1e-10));
+      inner.set_ftol_rel(std::max(relative_f_tolerance, 1e-8));
       inner.set_maxeval(max_evaluations);
+      tighten_dual(inner);
       opt.set_local_optimizer(inner);
     }
     if (algorithm == NloptAlgorithm::auglag_lbfgs) {

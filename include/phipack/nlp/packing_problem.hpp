@@ -14,6 +14,7 @@
 #pragma once
 
 #include "phipack/nlp/problem.hpp"
+#include "phipack/scene/close_pairs.hpp"
 #include "phipack/scene/shape_set.hpp"
 
 #include <memory>
@@ -45,14 +46,13 @@ class PackingProblem {
 
   /// Adds every pair whose bounding spheres, at the start poses, come within `reach` of each other.
   void add_pairs_within(double reach) {
-    const auto& o = model_->objects;
-    for (std::size_t i = 0; i < o.size(); ++i) {
-      for (std::size_t j = i + 1; j < o.size(); ++j) {
-        const double gap = (o[i].start.translation - o[j].start.translation).norm() - bounding_radius(o[i].shape) -
-                           bounding_radius(o[j].shape);
-        if (gap <= reach) add_pair(static_cast<int>(i), static_cast<int>(j));
-      }
+    std::vector<Vec3<double>> centres;
+    std::vector<double> radii;
+    for (const auto& o : model_->objects) {
+      centres.push_back(o.start.translation);
+      radii.push_back(bounding_radius(o.shape));
     }
+    for (const auto& [i, j] : close_pairs(centres, radii, reach)) add_pair(i, j);
   }
 
   void set_container(const Vec3<double>& size) {
