@@ -37,8 +37,8 @@ void close_pairs_grid(benchmark::State& state) {
     benchmark::DoNotOptimize(found.data());
   }
   state.counters["pairs"] = double(pairs);
-  state.counters["ns_per_object"] =
-      benchmark::Counter(double(state.range(0)), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_object"] = benchmark::Counter(
+      double(state.range(0)), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void close_pairs_double_loop(benchmark::State& state) {
@@ -54,6 +54,14 @@ void close_pairs_double_loop(benchmark::State& state) {
   state.counters["pairs"] = double(pairs);
 }
 
-BENCHMARK(close_pairs_grid)->Name("close_pairs/grid")->RangeMultiplier(10)->Range(100, 100000)->Unit(benchmark::kMicrosecond);
-BENCHMARK(close_pairs_double_loop)->Name("close_pairs/double_loop")->RangeMultiplier(10)->Range(100, 10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(close_pairs_grid)
+    ->Name("close_pairs/grid")
+    ->RangeMultiplier(10)
+    ->Range(100, 100000)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(close_pairs_double_loop)
+    ->Name("close_pairs/double_loop")
+    ->RangeMultiplier(10)
+    ->Range(100, 10000)
+    ->Unit(benchmark::kMicrosecond);
 }  // namespace

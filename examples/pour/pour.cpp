@@ -6,6 +6,7 @@
 // Every run writes DIR/summary.json, DIR/packing.json (the format of examples/common/packing_io.hpp),
 // DIR/packing.ply (ParaView, MeshLab), DIR/front.svg and DIR/top.svg, and checkpoints its state to
 // DIR/checkpoint.state: the same command after a kill continues where it stopped.
+#include "../common/covered_fraction.hpp"
 #include "../common/packing_io.hpp"
 #include "pouring.hpp"
 
@@ -54,7 +55,8 @@ std::vector<std::pair<std::string, double>> parse_list(const std::string& text, 
   return out;
 }
 
-std::vector<pour::ShapeType> parse_shapes(const std::string& text, std::uint64_t seed, int variants, int points) {
+std::vector<pour::ShapeType> parse_shapes(const std::string& text, std::uint64_t seed, int variants, int points,
+                                          double aspect) {
   static const std::map<std::string, phipack::PlatonicSolid> platonic{
       {"tetrahedron", phipack::PlatonicSolid::tetrahedron},
       {"cube", phipack::PlatonicSolid::cube},
@@ -64,7 +66,7 @@ std::vector<pour::ShapeType> parse_shapes(const std::string& text, std::uint64_t
   std::vector<pour::ShapeType> out;
   for (const auto& [name, share] : parse_list(text, "--shapes")) {
     if (name == "irregular") {
-      for (auto& t : pour::irregular_types(seed, variants, points, share)) out.push_back(std::move(t));
+      for (auto& t : pour::irregular_types(seed, variants, points, share, aspect)) out.push_back(std::move(t));
     } else if (platonic.count(name)) {
       out.push_back(
           {name, phipack::platonic_solid<double>(platonic.at(name)).centered().scaled_to_mean_width(1.0), share});
@@ -83,11 +85,20 @@ std::vector<pour::ShapeType> parse_shapes(const std::string& text, std::uint64_t
   return out;
 }
 
+/// Each shape type's name, share and the volume of its prototype (mean width 1).
+nlohmann::json shape_names(const Options& o) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& t : o.types)
+    j.push_back({{"name", t.name}, {"share", t.share}, {"volume_at_unit_mean_width", t.prototype.volume()}});
+  return j;
+}
+
 /// Options that change the result (the checkpoint must match them to resume).
 std::string fingerprint(const Options& o) {
   nlohmann::json j;
   for (const auto& c : o.classes) j["classes"].push_back({c.feret, c.share});
-  for (const auto& t : o.types) j["types"].push_back({t.name, t.share, t.prototype.vertices().size()});
+  for (const auto& t : o.types)
+    j["types"].push_back({t.name, t.share, t.prototype.vertices().size(), t.prototype.volume()});
   j["container"] = phipack_examples::to_json(o.container);
   j["seed"] = o.seed;
   j["trials"] = o.trials;
@@ -105,6 +116,8 @@ std::string fingerprint(const Options& o) {
   j["misses"] = o.misses;
   j["max_particles"] = o.max_particles;
   j["margin"] = o.margin;
+  j["finish"] = o.finish;
+  j["lid_misses"] = o.lid_misses;
   return j.dump();
 }
 
@@ -182,6 +195,22 @@ nlohmann::json finish(const Run& run, const Pouring& p, double seconds) {
     meshes.push_back(phipack_examples::world_mesh(shape, at));
     colours.push_back(phipack_examples::palette(std::size_t(p.shape_class(s))));
   }
+  // The interior: the box one largest particle diameter away from every wall and the lid.
+  std::vector<phipack_examples::PlacedPolyhedron> placed;
+  for (int i : keep)
+    placed.push_back(
+        {&scaled.at(p.particles()[std::size_t(i)].shape), phipack::to_placement(p.pose_in_container_units(i))});
+  double largest = 0;
+  for (const auto& [k, shape] : scaled) largest = std::max(largest, shape.bounding_radius());
+  const double margin = 2 * largest;
+  nlohmann::json interior = nullptr;
+  if ((box.array() > 2 * margin).all()) {
+    constexpr int lattice = 100;
+    const Vec3<double> lo = Vec3<double>::Constant(margin), hi = box - Vec3<double>::Constant(margin);
+    interior = {{"filling_factor", phipack_examples::covered_fraction(placed, lo, hi, lattice)},
+                {"margin", margin},
+                {"lattice", lattice}};
+  }
   nlohmann::json packing{{"format", "phipack-packing"},
                          {"version", 1},
                          {"units", "um"},
@@ -204,6 +233,7 @@ nlohmann::json finish(const Run& run, const Pouring& p, double seconds) {
   nlohmann::json summary{
       {"run", run.name},
       {"filling_factor", volume / box.prod()},
+      {"interior", interior},
       {"particles", keep.size()},
       {"poured", p.particles().size()},
       {"deleted_outside", long(p.particles().size()) - long(keep.size())},
@@ -228,12 +258,17 @@ nlohmann::json finish(const Run& run, const Pouring& p, double seconds) {
         {"turn", o.turn},
         {"model", o.model},
         {"drop", o.drop},
+        {"finish", o.finish},
+        {"lid_misses", o.lid_misses},
         {"turn_trials", o.turn_trials},
         {"shape_types", o.types.size()},
-        {"vertices_per_type", o.types.front().prototype.vertices().size()}}},
+        {"vertices_per_type", o.types.front().prototype.vertices().size()},
+        {"shape_names", shape_names(o)}}},
       {"stats",
        {{"attempts", st.attempts},
         {"misses", st.misses_total},
+        {"cut_before_levelling", st.cut},
+        {"levelled", st.levelled},
         {"d_solves", st.d_solves},
         {"d_improved", st.d_improved},
         {"d_pairs_per_solve", double(st.used_pairs) / double(std::max(1L, st.d_solves))},
@@ -258,6 +293,7 @@ int main(int argc, char** argv) {
   std::vector<double> container{2000, 2000, 2000};
   Options base;
   int variants = 12, points = 16, threads = 1;
+  double aspect = 0.7;
   double checkpoint_seconds = 20;
   long kill_after = 0;
   bool fresh = false, quiet = false;
@@ -269,6 +305,8 @@ int main(int argc, char** argv) {
                  "shape types name:share,... with names irregular, tetrahedron, cube, octahedron, dodecahedron, "
                  "icosahedron, hull=FILE (x y z per line)");
   app.add_option("--irregular-types", variants, "irregular prototypes")->check(CLI::Range(1, 1000));
+  app.add_option("--irregular-aspect", aspect, "irregular hulls: the two shorter semi-axes are drawn in [this, 1]")
+      ->check(CLI::Range(0.05, 1.0));
   app.add_option("--irregular-points", points, "random points per irregular hull")->check(CLI::Range(4, 1000));
   app.add_option("--seed", base.seed, "random seed");
   app.add_option("--trials", base.trials, "g: random drops per particle (algorithm S)")->check(CLI::Range(1, 100));
@@ -292,6 +330,10 @@ int main(int argc, char** argv) {
                  "D's phi-functions: distance (signed distance) or planes (seed 000's quasi-phi)");
   app.add_option("--misses", base.misses, "stop after this many particles in a row find no room")
       ->check(CLI::Range(1, 100000));
+  app.add_option("--finish", base.finish,
+                 "level (step 10, then refill the top under a flat lid at h) or cut (step 10 only: seed 000)");
+  app.add_option("--lid-misses", base.lid_misses, "levelling stops after this many particles in a row find no room")
+      ->check(CLI::Range(1, 100000));
   app.add_option("--max-particles", base.max_particles, "stop after this many particles (0: until full)");
   app.add_option("--threads", threads, "independent runs at a time")->check(CLI::Range(1, 64));
   app.add_option("--checkpoint-seconds", checkpoint_seconds, "seconds between checkpoints")->check(CLI::PositiveNumber);
@@ -307,7 +349,7 @@ int main(int argc, char** argv) {
     if (container.size() == 1) container = {container[0], container[0], container[0]};
     if (container.size() != 3) throw std::invalid_argument("--container takes one or three values");
     base.container = {container[0], container[1], container[2]};
-    base.types = parse_shapes(shapes_text, base.seed, variants, points);
+    base.types = parse_shapes(shapes_text, base.seed, variants, points, aspect);
     if (!classes_text.empty()) {
       if (!fractions.empty()) throw std::invalid_argument("give either --fraction or --classes");
       base.classes.clear();
@@ -369,9 +411,10 @@ int main(int argc, char** argv) {
         while (!p.done()) {
           p.step();
           if (!quiet) {
-            board.update(k, fmt::format("{} {} {:>6} particles, height {:.0f}/{:.0f}, {:.0f} s", run.name,
+            board.update(k, fmt::format("{} {} {:>6} particles, height {:.0f}/{:.0f}{}, {:.0f} s", run.name,
                                         bar(p.height_reached() / run.options.container[2]), p.particles().size(),
-                                        p.height_reached(), run.options.container[2], elapsed()));
+                                        p.height_reached(), run.options.container[2],
+                                        p.levelling() ? ", levelling" : "", elapsed()));
           }
           const auto now = std::chrono::steady_clock::now();
           if (now - last_save > std::chrono::duration<double>(checkpoint_seconds)) {

@@ -12,6 +12,11 @@
 //            again: the cell grid is queried only inside the layer); Δ grows ×1.1 when a particle
 //            lands on its lower limit.
 //   Step 10  particles not wholly inside l × w × h are deleted.
+//   Levelling (beyond seed 000, on by default, `finish = "cut"` turns it off): step 10 leaves a
+//            rough top in which a layer of about one particle is half empty. As a recoater blade
+//            or a strike-off would, the pour then goes on under a flat lid at h: step 10 is applied
+//            first, and from then on only particles that end wholly inside l × w × h are kept,
+//            until `lid_misses` in a row find no such room.
 //
 // Everything is reproducible from the options (one std::mt19937_64 stream), and the whole state
 // can be saved between two particles and resumed bit for bit.
@@ -99,22 +104,27 @@ struct Options {
   /// S: "lowest" (seed 000's S5: the lowest feasible z on the line, cavities included) or "fall"
   /// (first contact falling from above the pile: physical pouring).
   std::string drop = "fall";
-  int evaluations = 120;     ///< D: most evaluations (iterations for IPOPT) per NLP
-  int shake_threads = 2;     ///< threads for the shakes (the result does not depend on it)
-  int shakes = 2;            ///< D: random turns of a settled particle, kept when it then settles lower
-  bool turn_trials = false;  ///< S: a new random orientation for every trial (seed 000 fixes it per particle)
-  double margin = 1e-7;      ///< ρ kept between particles in D, units of r (round-off head-room)
+  int evaluations = 120;         ///< D: most evaluations (iterations for IPOPT) per NLP
+  int shake_threads = 2;         ///< threads for the shakes (the result does not depend on it)
+  int shakes = 2;                ///< D: random turns of a settled particle, kept when it then settles lower
+  bool turn_trials = false;      ///< S: a new random orientation for every trial (seed 000 fixes it per particle)
+  double margin = 1e-7;          ///< ρ kept between particles in D, units of r (round-off head-room)
+  std::string finish = "level";  ///< "level": refill the top under a lid after step 10; "cut": step 10 only
+  int lid_misses = 100;          ///< levelling stops after this many particles in a row found no room
 };
 
-/// `count` irregular blocky prototypes: hulls of `points` random points on ellipsoids with random
-/// semi-axes in [0.7, 1] (HDH titanium powder is blocky and irregular; seed 000 gives no shapes).
-inline std::vector<ShapeType> irregular_types(std::uint64_t seed, int count = 12, int points = 16, double share = 1) {
+/// `count` irregular blocky prototypes: hulls of `points` random points on ellipsoids whose two
+/// shorter semi-axes are drawn in [aspect, 1] (HDH titanium powder is blocky and irregular; seed
+/// 000 gives no shapes).
+inline std::vector<ShapeType> irregular_types(std::uint64_t seed, int count = 12, int points = 16, double share = 1,
+                                              double aspect = 0.7) {
   std::mt19937_64 rng(seed ^ 0x5eed0000u);
   std::vector<ShapeType> out;
   for (int k = 0; k < count; ++k) {
     phipack::RandomPolyhedronOptions<double> o;
     o.points = points;
-    o.aspect = {1.0, 0.7 + 0.3 * phipack::detail::unit_uniform(rng), 0.7 + 0.3 * phipack::detail::unit_uniform(rng)};
+    const double b = aspect + (1 - aspect) * phipack::detail::unit_uniform(rng);
+    o.aspect = {1.0, b, aspect + (1 - aspect) * phipack::detail::unit_uniform(rng)};
     out.push_back({"irregular-" + std::to_string(k), phipack::random_convex_polyhedron<double>(rng, o), share / count});
   }
   return out;
@@ -131,6 +141,8 @@ struct Particle {
 struct Stats {
   long used_pairs = 0, evaluations = 0, placed = 0, attempts = 0, misses_total = 0, d_solves = 0, d_improved = 0,
        d_rejected = 0;
+  long cut = 0;       ///< particles deleted by step 10 before levelling
+  long levelled = 0;  ///< particles placed under the lid
   double s_seconds = 0, d_seconds = 0;
 };
 
@@ -148,6 +160,7 @@ class Pouring {
   [[nodiscard]] const Stats& stats() const { return stats_; }
   [[nodiscard]] double unit() const { return r_; }
   [[nodiscard]] double height_reached() const { return h_max_ * r_; }
+  [[nodiscard]] bool levelling() const { return lid_; }
   [[nodiscard]] const std::vector<Particle>& particles() const { return particles_; }
   [[nodiscard]] const std::vector<Poly>& shapes() const { return shapes_; }  ///< normalised
   [[nodiscard]] int shape_class(int shape) const { return shape % int(o_.classes.size()); }
@@ -168,20 +181,33 @@ class Pouring {
     Particle p = algorithm_s(shape);
     auto t1 = std::chrono::steady_clock::now();
     stats_.s_seconds += std::chrono::duration<double>(t1 - t0).count();
-    if (!(p.pose.translation[2] <= H_ + p.radius)) {  // seed 000: no room in L × W × (H + 2R)
+    const auto miss = [&] {
       ++stats_.misses_total;
-      if (++misses_in_row_ >= o_.misses) done_ = true;
+      if (++misses_in_row_ < (lid_ ? o_.lid_misses : o_.misses)) return;
+      if (!lid_ && o_.finish == "level") {
+        put_on_lid();
+      } else {
+        done_ = true;
+      }
+    };
+    if (!(p.pose.translation[2] <= H_ + p.radius)) {  // seed 000: no room in L × W × (H + 2R)
+      miss();
       return;
     }
-    misses_in_row_ = 0;
     if (o_.solver != "none") {
       algorithm_d(p, stats_);
       shake(p);
     }
     stats_.d_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    if (lid_ && !(p.top <= H_)) {  // under the lid only what ends wholly inside counts
+      miss();
+      return;
+    }
+    misses_in_row_ = 0;
     add(p);
     update_layer(p);
     ++stats_.placed;
+    if (lid_) ++stats_.levelled;
   }
 
   void run(const std::function<void(const Pouring&)>& progress = {}) {
@@ -233,8 +259,9 @@ class Pouring {
   [[nodiscard]] std::string save() const {
     std::ostringstream s;
     s.precision(17);
-    s << "phipack-pour-state 1\n" << rng_ << '\n';
-    s << h_max_ << ' ' << delta_ << ' ' << misses_in_row_ << ' ' << done_ << '\n';
+    s << "phipack-pour-state 2\n" << rng_ << '\n';
+    s << h_max_ << ' ' << delta_ << ' ' << misses_in_row_ << ' ' << done_ << ' ' << lid_ << ' ' << stats_.cut << ' '
+      << stats_.levelled << '\n';
     s << stats_.placed << ' ' << stats_.attempts << ' ' << stats_.misses_total << ' ' << stats_.d_solves << ' '
       << stats_.d_improved << ' ' << stats_.d_rejected << ' ' << stats_.s_seconds << ' ' << stats_.d_seconds << ' '
       << stats_.used_pairs << ' ' << stats_.evaluations << '\n';
@@ -252,9 +279,12 @@ class Pouring {
     std::string magic;
     int version = 0;
     s >> magic >> version;
-    if (magic != "phipack-pour-state" || version != 1) throw std::runtime_error("not a phipack-pour checkpoint");
+    if (magic != "phipack-pour-state" || (version != 1 && version != 2))
+      throw std::runtime_error("not a phipack-pour checkpoint");
     s >> rng_;
     s >> h_max_ >> delta_ >> misses_in_row_ >> done_;
+    lid_ = false;
+    if (version >= 2) s >> lid_ >> stats_.cut >> stats_.levelled;
     s >> stats_.placed >> stats_.attempts >> stats_.misses_total >> stats_.d_solves >> stats_.d_improved >>
         stats_.d_rejected >> stats_.s_seconds >> stats_.d_seconds >> stats_.used_pairs >> stats_.evaluations;
     std::size_t n = 0;
@@ -305,6 +335,9 @@ class Pouring {
       throw std::invalid_argument("unknown drop '" + o_.drop + "' (lowest or fall)");
     if (o_.model != "planes" && o_.model != "distance")
       throw std::invalid_argument("unknown D model '" + o_.model + "' (planes or distance)");
+    if (o_.finish != "level" && o_.finish != "cut")
+      throw std::invalid_argument("unknown finish '" + o_.finish + "' (level or cut)");
+    if (o_.lid_misses < 1) throw std::invalid_argument("lid misses must be at least 1");
     if (o_.solver != "slsqp" && o_.solver != "ipopt" && o_.solver != "none")
       throw std::invalid_argument("unknown solver '" + o_.solver + "' (slsqp, ipopt or none)");
 #if !PHIPACK_WITH_IPOPT
@@ -390,6 +423,8 @@ class Pouring {
     std::vector<char> ok(turns.size(), 0);
     const auto work = [&](std::size_t k) {
       Particle q = make_particle(p.shape, {p.pose.translation + Vec3<double>(0, 0, 2 * p.radius), turns[k]});
+      if (lid_ && q.top > H_)  // lifted no higher than the lid
+        q = make_particle(q.shape, {q.pose.translation - Vec3<double>(0, 0, q.top - H_), q.pose.euler});
       std::vector<int> around;
       query(q.pose.translation, q.radius + max_radius_, lower_limit(), around);
       if (!repair(q, around)) return;
@@ -550,8 +585,8 @@ class Pouring {
         used.push_back(j);
         if (o_.model == "planes") packing.add_pair(0, packing.add_object(shapes_[std::size_t(q.shape)], q.pose, true));
       }
-      unsigned walls = 0;                                                   // only the walls within reach
-      const Vec3<double> c = p.pose.translation, size(L_, W_, H_ + 2 * R);  // Ω* of seed 000: L × W × (H + 2R)
+      unsigned walls = 0;                                                  // only the walls within reach
+      const Vec3<double> c = p.pose.translation, size(L_, W_, top_of(R));  // Ω* of seed 000: L × W × (H + 2R)
       for (int axis = 0; axis < 3; ++axis) {
         if (c[axis] - R - reach <= 0) walls |= 1u << (2 * axis);
         if (c[axis] + R + reach >= size[axis]) walls |= 1u << (2 * axis + 1);
@@ -661,7 +696,7 @@ class Pouring {
     const double tol = 1e-9, push = 1e-7;
     for (int attempt = 0; attempt < 4; ++attempt) {
       const auto at = phipack::to_placement(p.pose);
-      const Vec3<double> size(L_, W_, H_ + 2 * p.radius);
+      const Vec3<double> size(L_, W_, top_of(p.radius));
       double worst = -tol;
       Vec3<double> shift = Vec3<double>::Zero();
       for (int axis = 0; axis < 3; ++axis) {
@@ -684,6 +719,26 @@ class Pouring {
       p = make_particle(p.shape, {p.pose.translation + shift, p.pose.euler});
     }
     return false;
+  }
+
+  /// Ω*'s height for a particle of bounding radius R: seed 000's H + 2R, or the lid h when levelling.
+  [[nodiscard]] double top_of(double R) const { return lid_ ? H_ : H_ + 2 * R; }
+
+  /// Levelling begins: step 10 now, then the lid. The grid is rebuilt over the kept particles.
+  void put_on_lid() {
+    const std::vector<int> keep = inside(0.0);
+    std::vector<Particle> kept;
+    for (int i : keep) kept.push_back(particles_[std::size_t(i)]);
+    stats_.cut += long(particles_.size() - kept.size());
+    particles_.clear();
+    grid_init();
+    h_max_ = 0;
+    for (const auto& q : kept) {
+      add(q);
+      h_max_ = std::max(h_max_, q.top);
+    }
+    lid_ = true;
+    misses_in_row_ = 0;
   }
 
   // ---- Step 7
@@ -750,6 +805,7 @@ class Pouring {
   double h_max_ = 0, delta_ = 0;
   int misses_in_row_ = 0;
   bool done_ = false;
+  bool lid_ = false;
   std::vector<Particle> particles_;
   Stats stats_;
   double cell_ = 1;

@@ -44,6 +44,9 @@ TEST_CASE("pouring: every pair and every wall is certified by brute force", "[ex
     }
   }
   CHECK(worst > -1e-6);  // 1e-6 of the mean particle size (the normalised unit)
+  // Levelling (the default) ran, and after it every particle is wholly inside l × w × h.
+  REQUIRE(p.levelling());
+  CHECK(p.inside(1e-9).size() == all.size());
   // Step 10 keeps exactly the particles wholly inside l × w × h.
   for (int i : p.inside(1e-9)) {
     const auto& a = all[std::size_t(i)];
@@ -64,24 +67,47 @@ TEST_CASE("pouring: algorithm D packs denser than the drop alone", "[examples][p
   CHECK(with_d.stats().d_improved > 0);
 }
 
+TEST_CASE("pouring: levelling adds particles under the lid to what step 10 keeps", "[examples][pour]") {
+  auto o = small_scene();
+  pour::Pouring level(o);
+  level.run();
+  o.finish = "cut";
+  pour::Pouring cut(o);
+  cut.run();
+  // The pour before the lid is the same random stream, so levelling can only add.
+  INFO("level " << filling(level) << ", cut " << filling(cut));
+  CHECK(level.stats().cut == long(cut.particles().size() - cut.inside(0.0).size()));
+  CHECK(level.stats().levelled > 0);
+  CHECK(filling(level) > filling(cut));
+  CHECK_FALSE(cut.levelling());
+}
+
 TEST_CASE("pouring: a run is reproducible and resumes bit for bit", "[examples][pour]") {
   pour::Pouring whole(small_scene());
   whole.run();
 
-  pour::Pouring first(small_scene());
-  for (int k = 0; k < 25; ++k) first.step();
-  const std::string state = first.save();
-  pour::Pouring resumed(small_scene());  // a fresh process, as after a kill
-  resumed.load(state);
-  resumed.run();
+  // Resume once during the pour and once under the lid.
+  for (const bool under_lid : {false, true}) {
+    pour::Pouring first(small_scene());
+    for (int k = 0; k < 25; ++k) first.step();
+    while (under_lid && !first.levelling()) first.step();
+    for (int k = 0; under_lid && k < 10; ++k) first.step();
+    REQUIRE_FALSE(first.done());
+    const std::string state = first.save();
+    pour::Pouring resumed(small_scene());  // a fresh process, as after a kill
+    resumed.load(state);
+    resumed.run();
 
-  REQUIRE(resumed.particles().size() == whole.particles().size());
-  for (std::size_t i = 0; i < whole.particles().size(); ++i) {
-    CHECK(resumed.particles()[i].shape == whole.particles()[i].shape);
-    CHECK(resumed.particles()[i].pose.translation == whole.particles()[i].pose.translation);
-    CHECK(resumed.particles()[i].pose.euler == whole.particles()[i].pose.euler);
+    INFO("resumed under the lid: " << under_lid);
+    REQUIRE(resumed.particles().size() == whole.particles().size());
+    for (std::size_t i = 0; i < whole.particles().size(); ++i) {
+      CHECK(resumed.particles()[i].shape == whole.particles()[i].shape);
+      CHECK(resumed.particles()[i].pose.translation == whole.particles()[i].pose.translation);
+      CHECK(resumed.particles()[i].pose.euler == whole.particles()[i].pose.euler);
+    }
+    CHECK(resumed.stats().levelled == whole.stats().levelled);
+    CHECK_THROWS(resumed.load("not a checkpoint"));
   }
-  CHECK_THROWS(resumed.load("not a checkpoint"));
 }
 
 TEST_CASE("pouring: bad input gets a clear error", "[examples][pour]") {
@@ -97,6 +123,9 @@ TEST_CASE("pouring: bad input gets a clear error", "[examples][pour]") {
   o = small_scene();
   o.solver = "magic";
   CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("unknown solver"));
+  o = small_scene();
+  o.finish = "smooth";
+  CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("unknown finish"));
   o = small_scene();
   o.trials = 0;
   CHECK_THROWS(pour::Pouring(o));

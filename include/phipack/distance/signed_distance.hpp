@@ -287,6 +287,7 @@ struct EpaScratch {
   std::vector<int> stack;
   std::vector<HorizonEdge> horizon;
   std::vector<std::pair<S, int>> queue;
+  std::vector<int> starting_at;  // new face starting at each vertex, within one expansion
 };
 
 }  // namespace detail
@@ -415,6 +416,7 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
   auto& stack = scratch.stack;
   auto& horizon = scratch.horizon;
   auto& queue = scratch.queue;
+  auto& starting_at = scratch.starting_at;
   queue.clear();
   verts.assign(simplex.p.begin(), simplex.p.begin() + simplex.size);
   faces.clear();
@@ -561,14 +563,14 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
       }
     }
     // New faces (from, to, w): across (to, w) is the new face starting at `to`, across (w, from)
-    // the one ending at `from`.
+    // the one ending at `from`. The horizon is a closed loop, so every `to` starts one new face.
+    starting_at.resize(verts.size());
+    for (std::size_t g = first_new; g < faces.size(); ++g)
+      starting_at[static_cast<std::size_t>(faces[g].v[0])] = static_cast<int>(g);
     for (std::size_t f = first_new; f < faces.size(); ++f) {
-      for (std::size_t g = first_new; g < faces.size(); ++g) {
-        if (faces[g].v[0] == faces[f].v[1]) {
-          faces[f].adj[1] = static_cast<int>(g);
-          faces[g].adj[2] = static_cast<int>(f);
-        }
-      }
+      const int g = starting_at[static_cast<std::size_t>(faces[f].v[1])];
+      faces[f].adj[1] = g;
+      faces[static_cast<std::size_t>(g)].adj[2] = static_cast<int>(f);
     }
     ++out.iterations;
   }

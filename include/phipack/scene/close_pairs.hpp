@@ -11,10 +11,10 @@
 #include "phipack/core/types.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <array>
 #include <utility>
 #include <vector>
 
