@@ -194,6 +194,12 @@ class Pouring {
       miss();
       return;
     }
+    // Under the lid, a particle whose lowest drop still sticks out by more than half its radius is
+    // not worth a D solve: D rarely lowers it that far (a measured shortcut; misses cost D time).
+    if (lid_ && p.top > H_ + 0.5 * p.radius) {
+      miss();
+      return;
+    }
     if (o_.solver != "none") {
       algorithm_d(p, stats_);
       shake(p);
