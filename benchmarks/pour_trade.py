@@ -37,15 +37,19 @@ def main():
         ("active layer (bounding radii)", "--layer", ["2", "4", "8"]),
         ("polyhedron points", "--irregular-points", ["8", "16", "30"]),
         ("S", "--drop", ["fall", "lowest"]),
+        ("finish", "--finish", ["cut", "level"]),
+        ("irregular aspect", "--irregular-aspect", ["0.4", "0.7", "1.0"]),
     ]
     if a.quick: sweeps = sweeps[:2]
-    print("| setting | value | filling factor | particles | wall time (s) | S time (s) | D time (s) | contacts/particle |")
-    print("|---|---|---:|---:|---:|---:|---:|---:|")
+    print("| setting | value | filling factor | interior | particles | wall time (s) | S time (s) | D time (s) | contacts/particle |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|")
     for name, flag, values in sweeps:
         for v in values:
             s = run(a.exe, ["--fraction", "1", flag, v], os.path.join(tmp, "t"))
             st = s["stats"]
-            print(f"| {name} | {v} | {100 * s['filling_factor']:.2f} % | {s['particles']} | {s['seconds']:.1f} | "
+            inner = s.get("interior") or {}
+            inner = f"{100 * inner['filling_factor']:.2f} %" if "filling_factor" in inner else "—"
+            print(f"| {name} | {v} | {100 * s['filling_factor']:.2f} % | {inner} | {s['particles']} | {s['seconds']:.1f} | "
                   f"{st['seconds_s']:.1f} | {st['seconds_d']:.1f} | {s['mean_contacts_per_particle']:.2f} |", flush=True)
     print()
     print(f"scaling runs: fraction 1, {a.scaling_args}")

@@ -14,4 +14,6 @@ echo "== seed 001: lattice sections on the build platform (paper: 450 / 400 / 22
 "$build/examples/phipack-platform" --out out/platform
 echo
 echo "== seed 000: pouring polyhedral powder (paper's Table 2 beside ours)"
-"$build/examples/phipack-pour" --fraction 1 2 3 --out out/pour "$@"
+# --fresh: the main job's figures always come from a whole run of this build (a checkpoint left by an
+# earlier build or other options would otherwise be refused); phipack-pour without it resumes.
+"$build/examples/phipack-pour" --fraction 1 2 3 --out out/pour --fresh "$@"

@@ -443,8 +443,9 @@ int main(int argc, char** argv) {
   if (killed) return 3;
 
   fmt::print(
-      "| run | particles | filling factor | paper experimental | paper computed | time | max overlap | certified |\n");
-  fmt::print("|---|---:|---:|---:|---:|---:|---:|---|\n");
+      "| run | particles | filling factor | interior | paper experimental | paper computed | time | max overlap | "
+      "certified |\n");
+  fmt::print("|---|---:|---:|---:|---:|---:|---:|---:|---|\n");
   bool all_certified = failures == 0;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const auto& s = summaries[k];
@@ -456,9 +457,11 @@ int main(int argc, char** argv) {
                                 : "-";
     const std::string cmp =
         s.contains("paper") ? fmt::format("{:.2f} %", 100 * s["paper"]["computed_filling_factor"].get<double>()) : "-";
-    fmt::print("| {} | {} | {:.2f} % | {} | {} | {:.1f} s | {:.2e} | {} |\n", runs[k].name, s["particles"].get<long>(),
-               100 * s["filling_factor"].get<double>(), exp, cmp, s["seconds"].get<double>(),
-               s["max_overlap"].get<double>(), ok ? "yes" : "NO");
+    const std::string interior =
+        s["interior"].is_null() ? "-" : fmt::format("{:.2f} %", 100 * s["interior"]["filling_factor"].get<double>());
+    fmt::print("| {} | {} | {:.2f} % | {} | {} | {} | {:.1f} s | {:.2e} | {} |\n", runs[k].name,
+               s["particles"].get<long>(), 100 * s["filling_factor"].get<double>(), interior, exp, cmp,
+               s["seconds"].get<double>(), s["max_overlap"].get<double>(), ok ? "yes" : "NO");
   }
   return all_certified ? 0 : 1;
 }
