@@ -197,6 +197,7 @@ nlohmann::json finish(const Run& run, const Pouring& p, double seconds) {
   }
   // The interior: the box one largest particle diameter away from every wall and the lid.
   std::vector<phipack_examples::PlacedPolyhedron> placed;
+  placed.reserve(keep.size());
   for (int i : keep)
     placed.push_back(
         {&scaled.at(p.particles()[std::size_t(i)].shape), phipack::to_placement(p.pose_in_container_units(i))});
