@@ -19,7 +19,8 @@ add_executable(phipack-tests
   distance/signed_distance.cpp
   distance/extremes.cpp)
 if(PHIPACK_WITH_NLOPT)
-  target_sources(phipack-tests PRIVATE nlp/nlopt_backend.cpp nlp/packing_problem.cpp examples/pouring.cpp)
+  target_sources(phipack-tests PRIVATE nlp/nlopt_backend.cpp nlp/packing_problem.cpp examples/pouring.cpp
+                 examples/covered_fraction.cpp)
 endif()
 target_sources(phipack-tests PRIVATE examples/platform.cpp)
 if(PHIPACK_WITH_IPOPT)

@@ -3,9 +3,10 @@
 // next to them (what a bulk density measured in a large vessel compares with).
 //
 // A point is inside a placed polyhedron when it is behind every face plane; candidates come from a
-// grid of bounding spheres. The lattice has n³ cell centres, so the answer is deterministic, and
-// its error is that of a midpoint rule on the particles' surfaces: about (surface / volume) · h / 4
-// for lattice spacing h, 1e-3 for n = 100 in a box of ten particle sizes.
+// grid of bounding spheres. The lattice has n³ cell centres, so the answer is deterministic. For
+// randomly turned particles its error is about that of as many random points, √(f(1 − f)/n³):
+// 5e-4 for n = 100. A face lying along the lattice planes is the worst case, off by up to about
+// (surface / volume) · h / 4 of that particle's volume for lattice spacing h (tested).
 #pragma once
 
 #include <phipack/phipack.hpp>
