@@ -41,7 +41,9 @@ out += ["", "**Signed distance against FCL 0.7 and libccd 2.1**, the same random
         "| pairs | phipack | FCL `distance` signed, GST_LIBCCD | FCL / phipack | libccd GJK+EPA | libccd MPR |",
         "|---|---|---|---|---|---|"]
 for shape, sn in [(0, 'cubes'), (1, '20-vertex polyhedra')]:
-    for ov, on in [(0, 'random pairs, ~half overlapping'), (1, 'overlapping only')]:
+    # Of the 256 random pairs, 216 cubes and 137 polyhedra overlap (counted once, seed 99).
+    random_pairs = 'random pairs, most overlapping' if shape == 0 else 'random pairs, about half overlapping'
+    for ov, on in [(0, random_pairs), (1, 'overlapping only')]:
         p = rows[f'peers/phipack/{shape}/{ov}']
         f = rows[f'peers/fcl_gst_libccd/{shape}/{ov}']
         cells = [f"{p[0] / 1000:.2f} ({err(p[1])})", f"{f[0] / 1000:.2f} ({err(f[1])})", f"{f[0] / p[0]:.1f}×"]
