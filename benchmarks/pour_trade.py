@@ -38,6 +38,8 @@ def main():
         ("polyhedron points", "--irregular-points", ["8", "16", "30"]),
         ("S", "--drop", ["fall", "lowest"]),
         ("finish", "--finish", ["cut", "level"]),
+        ("D turn per round (rad)", "--turn", ["0.2", "0.4", "0.6", "1.0"]),
+        ("D screening share", "--screen", ["0", "0.25", "1"]),
         ("irregular aspect", "--irregular-aspect", ["0.4", "0.7", "1.0"]),
     ]
     if a.quick: sweeps = sweeps[:2]

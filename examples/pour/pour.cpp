@@ -118,6 +118,7 @@ std::string fingerprint(const Options& o) {
   j["margin"] = o.margin;
   j["finish"] = o.finish;
   j["lid_misses"] = o.lid_misses;
+  j["screen"] = o.screen;
   return j.dump();
 }
 
@@ -261,6 +262,7 @@ nlohmann::json finish(const Run& run, const Pouring& p, double seconds) {
         {"drop", o.drop},
         {"finish", o.finish},
         {"lid_misses", o.lid_misses},
+        {"screen", o.screen},
         {"turn_trials", o.turn_trials},
         {"shape_types", o.types.size()},
         {"vertices_per_type", o.types.front().prototype.vertices().size()},
@@ -275,6 +277,7 @@ nlohmann::json finish(const Run& run, const Pouring& p, double seconds) {
         {"d_pairs_per_solve", double(st.used_pairs) / double(std::max(1L, st.d_solves))},
         {"d_evaluations_per_solve", double(st.evaluations) / double(std::max(1L, st.d_solves))},
         {"d_rejected_by_certificate", st.d_rejected},
+        {"d_rounds_regenerated", st.d_regenerated},
         {"seconds_s", st.s_seconds},
         {"seconds_d", st.d_seconds}}}};
   if (run.fraction != 0) {
@@ -327,6 +330,9 @@ int main(int argc, char** argv) {
   app.add_option("--shakes", base.shakes, "D: random turns of a settled particle, kept if it settles lower")
       ->check(CLI::Range(0, 100));
   app.add_option("--turn", base.turn, "D's change per round of each Euler angle, radians")->check(CLI::PositiveNumber);
+  app.add_option("--screen", base.screen,
+                 "D: share of the turning reach screened into the NLP at once (1: all; the rest join on contact)")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--model", base.model,
                  "D's phi-functions: distance (signed distance) or planes (seed 000's quasi-phi)");
   app.add_option("--misses", base.misses, "stop after this many particles in a row find no room")

@@ -36,6 +36,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -98,17 +99,21 @@ struct Options {
   int rounds = 8;            ///< at most this many D rounds (D5: while z decreases)
   double layer = 4;          ///< Δ = layer × largest bounding radius (seed 000: 4)
   double step = 0.25;        ///< δ: D's move per round in each coordinate, in units of r
-  double turn = 0.2;         ///< D's change per round of each Euler angle, radians
+  double turn = 0.6;         ///< D's change per round of each Euler angle, radians (and the shakes')
   int misses = 30;           ///< stop after this many particles in a row found no room (S fails)
   long max_particles = 0;    ///< 0: until the container is full
   /// S: "lowest" (seed 000's S5: the lowest feasible z on the line, cavities included) or "fall"
   /// (first contact falling from above the pile: physical pouring).
   std::string drop = "fall";
-  int evaluations = 120;         ///< D: most evaluations (iterations for IPOPT) per NLP
-  int shake_threads = 2;         ///< threads for the shakes (the result does not depend on it)
-  int shakes = 2;                ///< D: random turns of a settled particle, kept when it then settles lower
-  bool turn_trials = false;      ///< S: a new random orientation for every trial (seed 000 fixes it per particle)
-  double margin = 1e-7;          ///< ρ kept between particles in D, units of r (round-off head-room)
+  int evaluations = 120;     ///< D: most evaluations (iterations for IPOPT) per NLP
+  int shake_threads = 2;     ///< threads for the shakes (the result does not depend on it)
+  int shakes = 2;            ///< D: random turns of a settled particle, kept when it then settles lower
+  bool turn_trials = false;  ///< S: a new random orientation for every trial (seed 000 fixes it per particle)
+  double margin = 1e-7;      ///< ρ kept between particles in D, units of r (round-off head-room)
+  /// D's screening: neighbours within √3·step + screen·3·turn·R become constraints at once (1: the
+  /// full bound on how far a round moves any point); the others join only if a solution comes
+  /// within 2ρ of them, and the round is solved again.
+  double screen = 0.25;
   std::string finish = "level";  ///< "level": refill the top under a lid after step 10; "cut": step 10 only
   int lid_misses = 100;          ///< levelling stops after this many particles in a row found no room
 };
@@ -141,8 +146,9 @@ struct Particle {
 struct Stats {
   long used_pairs = 0, evaluations = 0, placed = 0, attempts = 0, misses_total = 0, d_solves = 0, d_improved = 0,
        d_rejected = 0;
-  long cut = 0;       ///< particles deleted by step 10 before levelling
-  long levelled = 0;  ///< particles placed under the lid
+  long d_regenerated = 0;  ///< D rounds solved again with neighbours the screening had left out
+  long cut = 0;            ///< particles deleted by step 10 before levelling
+  long levelled = 0;       ///< particles placed under the lid
   double s_seconds = 0, d_seconds = 0;
 };
 
@@ -267,7 +273,7 @@ class Pouring {
     s.precision(17);
     s << "phipack-pour-state 2\n" << rng_ << '\n';
     s << h_max_ << ' ' << delta_ << ' ' << misses_in_row_ << ' ' << done_ << ' ' << lid_ << ' ' << stats_.cut << ' '
-      << stats_.levelled << '\n';
+      << stats_.levelled << ' ' << stats_.d_regenerated << '\n';
     s << stats_.placed << ' ' << stats_.attempts << ' ' << stats_.misses_total << ' ' << stats_.d_solves << ' '
       << stats_.d_improved << ' ' << stats_.d_rejected << ' ' << stats_.s_seconds << ' ' << stats_.d_seconds << ' '
       << stats_.used_pairs << ' ' << stats_.evaluations << '\n';
@@ -290,7 +296,7 @@ class Pouring {
     s >> rng_;
     s >> h_max_ >> delta_ >> misses_in_row_ >> done_;
     lid_ = false;
-    if (version >= 2) s >> lid_ >> stats_.cut >> stats_.levelled;
+    if (version >= 2) s >> lid_ >> stats_.cut >> stats_.levelled >> stats_.d_regenerated;
     s >> stats_.placed >> stats_.attempts >> stats_.misses_total >> stats_.d_solves >> stats_.d_improved >>
         stats_.d_rejected >> stats_.s_seconds >> stats_.d_seconds >> stats_.used_pairs >> stats_.evaluations;
     std::size_t n = 0;
@@ -335,6 +341,7 @@ class Pouring {
     if (!positive(o_.container[0]) || !positive(o_.container[1]) || !positive(o_.container[2]))
       throw std::invalid_argument("the container needs three positive, finite sides");
     if (o_.trials < 1 || o_.trials > 100) throw std::invalid_argument("the trials g must be in [1, 100] (seed 000)");
+    if (!(o_.screen >= 0 && o_.screen <= 1)) throw std::invalid_argument("the screen share must be in [0, 1]");
     if (!positive(o_.tolerance) || !positive(o_.layer) || !positive(o_.step) || !(o_.margin >= 0))
       throw std::invalid_argument("tolerance, layer and step must be positive; margin >= 0");
     if (o_.drop != "lowest" && o_.drop != "fall")
@@ -453,6 +460,7 @@ class Pouring {
       stats_.d_solves += stats[k].d_solves;
       stats_.d_improved += stats[k].d_improved;
       stats_.d_rejected += stats[k].d_rejected;
+      stats_.d_regenerated += stats[k].d_regenerated;
       stats_.used_pairs += stats[k].used_pairs;
       stats_.evaluations += stats[k].evaluations;
       if (ok[k] && out[k].pose.translation[2] < p.pose.translation[2]) p = out[k];
@@ -573,6 +581,11 @@ class Pouring {
     // How far any point of the particle can travel in one round: translation by at most `move`
     // per coordinate, each Euler angle by at most `turn` (a rotation of at most 3·turn).
     const double reach = std::sqrt(3.0) * move + 3 * turn * R;
+    // Most rounds turn the particle far less than that bound, so with the distance model the
+    // neighbours are screened with a fraction `screen` of the turning part, and any neighbour the
+    // solution then comes within 2ρ of joins Ξ_k and the round is solved again (constraint
+    // generation): the NLPs stay small and nothing in reach is left unchecked.
+    const double screen = o_.model == "distance" ? std::sqrt(3.0) * move + o_.screen * 3 * turn * R : reach;
     std::vector<int> near, used;
     bool turning = true;
     for (int round = 0; round < o_.rounds; ++round) {  // D2–D5
@@ -580,42 +593,70 @@ class Pouring {
       used.clear();
       query(p.pose.translation, R + max_radius_ + reach, lower_limit(), near);
       const auto at = phipack::to_placement(p.pose);
-      phipack::nlp::PackingProblem<Poly> packing;
-      packing.add_object(s, p.pose);
       for (int j : near) {
         const auto& q = particles_[std::size_t(j)];
-        if ((q.pose.translation - p.pose.translation).norm() - q.radius - R > reach) continue;
+        if ((q.pose.translation - p.pose.translation).norm() - q.radius - R > screen) continue;
         // Ξ_k: only neighbours this round can reach become constraints.
-        if (phipack::signed_distance(s, at, shapes_[std::size_t(q.shape)], phipack::to_placement(q.pose)).value > reach)
+        if (phipack::signed_distance(s, at, shapes_[std::size_t(q.shape)], phipack::to_placement(q.pose)).value >
+            screen)
           continue;
         used.push_back(j);
-        if (o_.model == "planes") packing.add_pair(0, packing.add_object(shapes_[std::size_t(q.shape)], q.pose, true));
       }
-      unsigned walls = 0;                                                  // only the walls within reach
-      const Vec3<double> c = p.pose.translation, size(L_, W_, top_of(R));  // Ω* of seed 000: L × W × (H + 2R)
-      for (int axis = 0; axis < 3; ++axis) {
-        if (c[axis] - R - reach <= 0) walls |= 1u << (2 * axis);
-        if (c[axis] + R + reach >= size[axis]) walls |= 1u << (2 * axis + 1);
-      }
-      packing.set_container(size);
-      packing.set_walls(walls);
-      packing.set_min_distance(o_.margin);
-      packing.minimise_coordinate(0, 2);
-      phipack::nlp::Problem problem = packing.build();
-      if (o_.model == "distance") add_distance_constraints(problem, p.shape, used);
-      const int v = packing.object_variable(0);
-      for (int k = 0; k < 3; ++k) problem.set_bounds(v + k, c[k] - move, c[k] + move);
-      problem.set_bounds(v + 2, std::max(c[2] - move, z_floor(R)), c[2] + move);
+      const Vec3<double> c = p.pose.translation;
       // SLSQP can stall where the signed distance has a kink in the angles (faces touching); a round
       // that then slides without turning usually still descends, so D alternates to such a round.
       const double t = turning ? turn : 0;
-      for (int k = 0; k < 3; ++k) problem.set_bounds(v + 3 + k, p.pose.euler[k] - t, p.pose.euler[k] + t);
-      ++stats.d_solves;
-      const auto result = solve(problem);
-      stats.used_pairs += long(used.size());
-      stats.evaluations += result.evaluations;
-      if (result.x.empty()) break;
-      const Pose<double> next = packing.pose(result.x, 0);
+      std::optional<Pose<double>> found;
+      for (int pass = 0; pass < 4; ++pass) {
+        phipack::nlp::PackingProblem<Poly> packing;
+        packing.add_object(s, p.pose);
+        if (o_.model == "planes") {
+          for (int j : used)
+            packing.add_pair(0, packing.add_object(shapes_[std::size_t(particles_[std::size_t(j)].shape)],
+                                                   particles_[std::size_t(j)].pose, true));
+        }
+        unsigned walls = 0;                          // only the walls within reach
+        const Vec3<double> size(L_, W_, top_of(R));  // Ω* of seed 000: L × W × (H + 2R)
+        for (int axis = 0; axis < 3; ++axis) {
+          if (c[axis] - R - reach <= 0) walls |= 1u << (2 * axis);
+          if (c[axis] + R + reach >= size[axis]) walls |= 1u << (2 * axis + 1);
+        }
+        packing.set_container(size);
+        packing.set_walls(walls);
+        packing.set_min_distance(o_.margin);
+        packing.minimise_coordinate(0, 2);
+        phipack::nlp::Problem problem = packing.build();
+        if (o_.model == "distance") add_distance_constraints(problem, p.shape, used);
+        const int v = packing.object_variable(0);
+        for (int k = 0; k < 3; ++k) problem.set_bounds(v + k, c[k] - move, c[k] + move);
+        problem.set_bounds(v + 2, std::max(c[2] - move, z_floor(R)), c[2] + move);
+        for (int k = 0; k < 3; ++k) problem.set_bounds(v + 3 + k, p.pose.euler[k] - t, p.pose.euler[k] + t);
+        ++stats.d_solves;
+        const auto result = solve(problem);
+        stats.used_pairs += long(used.size());
+        stats.evaluations += result.evaluations;
+        if (result.x.empty()) break;
+        found = packing.pose(result.x, 0);
+        if (screen >= reach) break;
+        // Neighbours left out that the solution comes too close to join, and the round runs again.
+        const auto at_next = phipack::to_placement(*found);
+        bool added = false;
+        for (int j : near) {
+          if (std::find(used.begin(), used.end(), j) != used.end()) continue;
+          const auto& q = particles_[std::size_t(j)];
+          if ((q.pose.translation - found->translation).norm() - q.radius - R > 2 * o_.margin) continue;
+          if (phipack::signed_distance(s, at_next, shapes_[std::size_t(q.shape)], phipack::to_placement(q.pose)).value <
+              2 * o_.margin) {
+            used.push_back(j);
+            added = true;
+          }
+        }
+        if (!added) break;
+        ++stats.d_regenerated;
+        found.reset();
+      }
+      if (!found) break;
+      const Pose<double> next = *found;
       if (!(next.translation[2] < c[2] - 1e-9 * std::max(1.0, c[2]))) {
         if (!turning) break;
         turning = false;

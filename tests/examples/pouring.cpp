@@ -24,7 +24,12 @@ double filling(const pour::Pouring& p) {
 }  // namespace
 
 TEST_CASE("pouring: every pair and every wall is certified by brute force", "[examples][pour]") {
-  pour::Pouring p(small_scene());
+  // The default screening, and none at all (every neighbour joins D's NLP only on contact).
+  auto o = small_scene();
+  const double screen = GENERATE(0.25, 0.0);
+  o.screen = screen;
+  INFO("screen " << screen);
+  pour::Pouring p(o);
   p.run();
   const auto& all = p.particles();
   REQUIRE(all.size() > 20);
@@ -123,6 +128,9 @@ TEST_CASE("pouring: bad input gets a clear error", "[examples][pour]") {
   o = small_scene();
   o.solver = "magic";
   CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("unknown solver"));
+  o = small_scene();
+  o.screen = 1.5;
+  CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("screen"));
   o = small_scene();
   o.finish = "smooth";
   CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("unknown finish"));
