@@ -596,7 +596,7 @@ class Pouring {
       for (int j : near) {
         const auto& q = particles_[std::size_t(j)];
         if ((q.pose.translation - p.pose.translation).norm() - q.radius - R > screen) continue;
-        // Ξ_k: only neighbours this round can reach become constraints.
+        // Ξ_k: the neighbours within the screening reach become constraints at once.
         if (phipack::signed_distance(s, at, shapes_[std::size_t(q.shape)], phipack::to_placement(q.pose)).value >
             screen)
           continue;
