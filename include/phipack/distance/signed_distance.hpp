@@ -495,7 +495,7 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
   for (int e = 0; e < options.max_iterations * 4 && faces.size() < max_faces; ++e) {
     // Nearest live face: a plain scan of every face's distance (a removed face's is the largest
     // value). EPA's polytope has about twice as many faces as vertices, a few dozen for polytopes,
-    // and the scan took 14–17 % less of the whole signed distance than a binary heap of faces did
+    // and the scan took 8–17 % off the whole signed distance against a binary heap of faces
     // (measured on cubes, 20-vertex polyhedra and cylinders).
     int best = -1;
     S nearest = std::numeric_limits<U>::max();

@@ -176,7 +176,7 @@ inline Result NloptSolver::solve(const Problem& problem) const {
     const auto tighten_dual = [&](nlopt::opt& o) {
       if (splits_equalities) o.set_param("dual_ftol_rel", 1e-14);
     };
-    tighten_dual(opt);
+    if (!wrap_equalities) tighten_dual(opt);  // else opt is AUGLAG_EQ, and its inner solver gets it
     if (wrap_equalities) {
       nlopt::opt inner(detail::nlopt_algorithm(algorithm), n);
       inner.set_xtol_rel(std::max(relative_x_tolerance, 1e-8));
