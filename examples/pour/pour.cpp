@@ -119,6 +119,8 @@ std::string fingerprint(const Options& o) {
   j["finish"] = o.finish;
   j["lid_misses"] = o.lid_misses;
   j["screen"] = o.screen;
+  j["wall_pull"] = o.wall_pull;
+  j["starts"] = o.starts;
   return j.dump();
 }
 
@@ -263,6 +265,8 @@ nlohmann::json finish(const Run& run, const Pouring& p, double seconds) {
         {"finish", o.finish},
         {"lid_misses", o.lid_misses},
         {"screen", o.screen},
+        {"wall_pull", o.wall_pull},
+        {"starts", o.starts},
         {"turn_trials", o.turn_trials},
         {"shape_types", o.types.size()},
         {"vertices_per_type", o.types.front().prototype.vertices().size()},
@@ -330,6 +334,12 @@ int main(int argc, char** argv) {
   app.add_option("--shakes", base.shakes, "D: random turns of a settled particle, kept if it settles lower")
       ->check(CLI::Range(0, 100));
   app.add_option("--turn", base.turn, "D's change per round of each Euler angle, radians")->check(CLI::PositiveNumber);
+  app.add_option("--starts", base.starts,
+                 "D: settle from this many of S's lowest landings, side by side; the lowest result wins (1: seed 000)")
+      ->check(CLI::Range(1, 100));
+  app.add_option("--wall-pull", base.wall_pull,
+                 "D lowers z - pull x (2R - distance) to each side wall within 2R: particles there lean into the wall "
+                 "(0: seed 000's z alone)");
   app.add_option("--screen", base.screen,
                  "D: share of the turning reach screened into the NLP at once (1: all; the rest join on contact)")
       ->check(CLI::Range(0.0, 1.0));

@@ -38,6 +38,7 @@
 #include <numbers>
 #include <optional>
 #include <random>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -108,14 +109,19 @@ struct Options {
   int evaluations = 120;     ///< D: most evaluations (iterations for IPOPT) per NLP
   int shake_threads = 2;     ///< threads for the shakes (the result does not depend on it)
   int shakes = 2;            ///< D: random turns of a settled particle, kept when it then settles lower
+  int starts = 2;            ///< D starts from this many of S's lowest landings (side by side); the lowest wins
   bool turn_trials = false;  ///< S: a new random orientation for every trial (seed 000 fixes it per particle)
   double margin = 1e-7;      ///< ρ kept between particles in D, units of r (round-off head-room)
   /// D's screening: neighbours within √3·step + screen·3·turn·R become constraints at once (1: the
   /// full bound on how far a round moves any point); the others join only if a solution comes
   /// within 2ρ of them, and the round is solved again.
-  double screen = 0.25;
+  double screen = 0;
   std::string finish = "level";  ///< "level": refill the top under a lid after step 10; "cut": step 10 only
   int lid_misses = 100;          ///< levelling stops after this many particles in a row found no room
+  /// D lowers z − wall_pull · Σ max(0, 2R − d), d the centre's distance to each side wall: within
+  /// two bounding radii of a wall, settling also leans into it, so a particle there turns a face to
+  /// the wall instead of resting askew against it (not in seed 000; 0 is its pure z).
+  double wall_pull = 0.3;
 };
 
 /// `count` irregular blocky prototypes: hulls of `points` random points on ellipsoids whose two
@@ -184,7 +190,8 @@ class Pouring {
     const int shape = t * int(o_.classes.size()) + m;
     ++stats_.attempts;
     auto t0 = std::chrono::steady_clock::now();
-    Particle p = algorithm_s(shape);
+    std::vector<Particle> landings = algorithm_s(shape);
+    Particle p = landings.front();
     auto t1 = std::chrono::steady_clock::now();
     stats_.s_seconds += std::chrono::duration<double>(t1 - t0).count();
     const auto miss = [&] {
@@ -207,7 +214,7 @@ class Pouring {
       return;
     }
     if (o_.solver != "none") {
-      algorithm_d(p, stats_);
+      settle(p, landings);
       shake(p);
     }
     stats_.d_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
@@ -341,6 +348,7 @@ class Pouring {
     if (!positive(o_.container[0]) || !positive(o_.container[1]) || !positive(o_.container[2]))
       throw std::invalid_argument("the container needs three positive, finite sides");
     if (o_.trials < 1 || o_.trials > 100) throw std::invalid_argument("the trials g must be in [1, 100] (seed 000)");
+    if (o_.starts < 1 || o_.starts > o_.trials) throw std::invalid_argument("D's starts must be in [1, trials]");
     if (!(o_.screen >= 0 && o_.screen <= 1)) throw std::invalid_argument("the screen share must be in [0, 1]");
     if (!positive(o_.tolerance) || !positive(o_.layer) || !positive(o_.step) || !(o_.margin >= 0))
       throw std::invalid_argument("tolerance, layer and step must be positive; margin >= 0");
@@ -351,6 +359,8 @@ class Pouring {
     if (o_.finish != "level" && o_.finish != "cut")
       throw std::invalid_argument("unknown finish '" + o_.finish + "' (level or cut)");
     if (o_.lid_misses < 1) throw std::invalid_argument("lid misses must be at least 1");
+    if (!(o_.wall_pull >= 0 && o_.wall_pull < 1))
+      throw std::invalid_argument("the wall pull must be in [0, 1): at 1 a particle would climb as readily as fall");
     if (o_.solver != "slsqp" && o_.solver != "ipopt" && o_.solver != "none")
       throw std::invalid_argument("unknown solver '" + o_.solver + "' (slsqp, ipopt or none)");
 #if !PHIPACK_WITH_IPOPT
@@ -434,7 +444,7 @@ class Pouring {
     std::vector<Particle> out(turns.size(), p);
     std::vector<Stats> stats(turns.size());
     std::vector<char> ok(turns.size(), 0);
-    const auto work = [&](std::size_t k) {
+    in_parallel(turns.size(), [&](std::size_t k) {
       Particle q = make_particle(p.shape, {p.pose.translation + Vec3<double>(0, 0, 2 * p.radius), turns[k]});
       if (lid_ && q.top > H_)  // lifted no higher than the lid
         q = make_particle(q.shape, {q.pose.translation - Vec3<double>(0, 0, q.top - H_), q.pose.euler});
@@ -447,32 +457,62 @@ class Pouring {
       algorithm_d(q, stats[k]);
       out[k] = q;
       ok[k] = 1;
-    };
-    const std::size_t threads = std::min<std::size_t>(std::size_t(std::max(1, o_.shake_threads)), turns.size());
-    std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < threads; ++t)
-      pool.emplace_back([&, t] {
-        for (std::size_t k = t; k < turns.size(); k += threads) work(k);
-      });
-    for (std::size_t k = 0; k < turns.size(); k += threads) work(k);
-    for (auto& t : pool) t.join();
+    });
     for (std::size_t k = 0; k < turns.size(); ++k) {
-      stats_.d_solves += stats[k].d_solves;
-      stats_.d_improved += stats[k].d_improved;
-      stats_.d_rejected += stats[k].d_rejected;
-      stats_.d_regenerated += stats[k].d_regenerated;
-      stats_.used_pairs += stats[k].used_pairs;
-      stats_.evaluations += stats[k].evaluations;
-      if (ok[k] && out[k].pose.translation[2] < p.pose.translation[2]) p = out[k];
+      add_d_stats(stats[k]);
+      if (ok[k] && energy(out[k].pose.translation, out[k].radius) < energy(p.pose.translation, p.radius)) p = out[k];
     }
   }
 
+  /// D from each of S's lowest landings (Options::starts), side by side on the shake threads; the
+  /// lowest settled particle wins (ties: the lower landing). A landing that sticks out of the lid
+  /// by more than half its radius is not settled.
+  void settle(Particle& p, const std::vector<Particle>& landings) {
+    std::vector<Particle> out(landings);
+    std::vector<Stats> stats(landings.size());
+    std::vector<char> ok(landings.size(), 0);
+    in_parallel(landings.size(), [&](std::size_t k) {
+      if (k > 0 && lid_ && out[k].top > H_ + 0.5 * out[k].radius) return;
+      algorithm_d(out[k], stats[k]);
+      ok[k] = 1;
+    });
+    for (std::size_t k = 0; k < landings.size(); ++k) {
+      add_d_stats(stats[k]);
+      if (ok[k] && (k == 0 || energy(out[k].pose.translation, out[k].radius) < energy(p.pose.translation, p.radius)))
+        p = out[k];
+    }
+  }
+
+  /// work(0), …, work(n − 1) on up to Options::shake_threads threads. Each k must touch only its
+  /// own outputs, so the result does not depend on the number of threads.
+  template <class Work>
+  void in_parallel(std::size_t n, Work&& work) const {
+    const std::size_t threads = std::min<std::size_t>(std::size_t(std::max(1, o_.shake_threads)), n);
+    std::vector<std::thread> pool;
+    for (std::size_t t = 1; t < threads; ++t)
+      pool.emplace_back([&, t] {
+        for (std::size_t k = t; k < n; k += threads) work(k);
+      });
+    for (std::size_t k = 0; k < n; k += threads) work(k);
+    for (auto& t : pool) t.join();
+  }
+
+  void add_d_stats(const Stats& s) {
+    stats_.d_solves += s.d_solves;
+    stats_.d_improved += s.d_improved;
+    stats_.d_rejected += s.d_rejected;
+    stats_.d_regenerated += s.d_regenerated;
+    stats_.used_pairs += s.used_pairs;
+    stats_.evaluations += s.evaluations;
+  }
+
   // ---- Algorithm S
-  Particle algorithm_s(int shape) {
+  /// The lowest of the g landings first, then the next lowest, up to Options::starts of them. When
+  /// no landing is feasible, one particle with z = +∞.
+  std::vector<Particle> algorithm_s(int shape) {
     const auto& s = shapes_[std::size_t(shape)];
     const double R = s.bounding_radius();
-    Particle best{shape, {}, R, 0, 0};
-    best.pose.translation[2] = std::numeric_limits<double>::infinity();
+    std::vector<Pose<double>> landed;
     Vec3<double> euler = random_orientation();                    // S2: the angles are fixed for all trials...
     for (int k = 0; k < o_.trials; ++k) {                         // S3–S7
       if (k > 0 && o_.turn_trials) euler = random_orientation();  // ...unless asked to draw them per trial
@@ -487,10 +527,20 @@ class Pouring {
       const double y = y0 + (y1 - y0) * uniform();
       const Pose<double> top{{x, y, std::max(h_max_ + R, std::max(below, z_floor(R)))}, euler};  // above all
       const double z = o_.drop == "lowest" ? lowest_feasible(s, top) : fall(s, top);
-      if (z < best.pose.translation[2]) best.pose = {{x, y, z}, euler};
+      if (std::isfinite(z)) landed.push_back({{x, y, z}, euler});
     }
-    if (std::isfinite(best.pose.translation[2])) best = make_particle(shape, best.pose);
-    return best;
+    // Stable, so equal heights keep the order they were drawn in.
+    std::stable_sort(landed.begin(), landed.end(),
+                     [](const auto& a, const auto& b) { return a.translation[2] < b.translation[2]; });
+    std::vector<Particle> out;
+    for (std::size_t k = 0; k < landed.size() && int(k) < o_.starts; ++k)
+      out.push_back(make_particle(shape, landed[k]));
+    if (out.empty()) {
+      Particle none{shape, {}, R, 0, 0};
+      none.pose.translation[2] = std::numeric_limits<double>::infinity();
+      out.push_back(none);
+    }
+    return out;
   }
 
   /// S5: the lowest feasible z on the vertical line through (x, y), cavities included. Along the
@@ -626,6 +676,18 @@ class Pouring {
         packing.set_min_distance(o_.margin);
         packing.minimise_coordinate(0, 2);
         phipack::nlp::Problem problem = packing.build();
+        if (o_.wall_pull > 0) {
+          const auto var = std::size_t(packing.object_variable(0));
+          problem.set_objective([this, var, R](std::span<const double> x, std::span<double> g) {
+            Vec3<double> gradient;
+            const double e = energy(Vec3<double>(x[var], x[var + 1], x[var + 2]), R, &gradient);
+            if (!g.empty()) {
+              std::fill(g.begin(), g.end(), 0.0);
+              for (std::size_t k = 0; k < 3; ++k) g[var + k] = gradient[int(k)];
+            }
+            return e;
+          });
+        }
         if (o_.model == "distance") add_distance_constraints(problem, p.shape, used);
         const int v = packing.object_variable(0);
         for (int k = 0; k < 3; ++k) problem.set_bounds(v + k, c[k] - move, c[k] + move);
@@ -657,7 +719,8 @@ class Pouring {
       }
       if (!found) break;
       const Pose<double> next = *found;
-      if (!(next.translation[2] < c[2] - 1e-9 * std::max(1.0, c[2]))) {
+      const double before = energy(c, R);
+      if (!(energy(next.translation, R) < before - 1e-9 * std::max(1.0, c[2]))) {
         if (!turning) break;
         turning = false;
         continue;
@@ -667,7 +730,7 @@ class Pouring {
       // Ξ_k): D must never create an overlap. The backend stops within its tolerances, so a slightly
       // infeasible end point is first pushed out of what it touches.
       Particle candidate = make_particle(p.shape, next);
-      if (!repair(candidate, near) || !(candidate.pose.translation[2] < c[2])) {
+      if (!repair(candidate, near) || !(energy(candidate.pose.translation, R) < before)) {
         ++stats.d_rejected;
         break;
       }
@@ -693,8 +756,11 @@ class Pouring {
     }
     // Each pair starts GJK from its last normal: the optimiser's iterates are close together.
     auto hints = std::make_shared<std::vector<Vec3<double>>>(used.size(), Vec3<double>::Zero());
-    block.evaluate = [this, shape, used, hints](std::span<const double> x, std::span<double> values,
-                                                std::span<double> jac) {
+    // The neighbours are fixed: their rotations are computed once, not at every evaluation.
+    std::vector<phipack::Placement<double>> others;
+    for (int j : used) others.push_back(phipack::to_placement(particles_[std::size_t(j)].pose));
+    block.evaluate = [this, shape, used, hints, others = std::move(others)](
+                         std::span<const double> x, std::span<double> values, std::span<double> jac) {
       const Pose<double> pose{Vec3<double>(x[0], x[1], x[2]), Vec3<double>(x[3], x[4], x[5])};
       const auto d_at = phipack::differentiable(pose);
       const auto& s = shapes_[std::size_t(shape)];
@@ -702,8 +768,7 @@ class Pouring {
       for (std::size_t r = 0; r < used.size(); ++r) {
         const auto& q = particles_[std::size_t(used[r])];
         options.hint = (*hints)[r];
-        const auto d = phipack::signed_distance(s, d_at.placement, shapes_[std::size_t(q.shape)],
-                                                phipack::to_placement(q.pose), options);
+        const auto d = phipack::signed_distance(s, d_at.placement, shapes_[std::size_t(q.shape)], others[r], options);
         (*hints)[r] = d.normal;
         values[r] = d.value - o_.margin;
         if (jac.empty()) continue;
@@ -766,6 +831,22 @@ class Pouring {
       p = make_particle(p.shape, {p.pose.translation + shift, p.pose.euler});
     }
     return false;
+  }
+
+  /// What D lowers for a particle of bounding radius R centred at c: its height, less the pull
+  /// towards the side walls within 2R (Options::wall_pull); its gradient in c if asked.
+  [[nodiscard]] double energy(const Vec3<double>& c, double R, Vec3<double>* gradient = nullptr) const {
+    double e = c[2];
+    if (gradient) *gradient = Vec3<double>(0, 0, 1);
+    if (o_.wall_pull <= 0) return e;
+    const double band = 2 * R;
+    const double distance[4] = {c[0], L_ - c[0], c[1], W_ - c[1]};
+    for (int k = 0; k < 4; ++k) {
+      if (distance[k] >= band) continue;
+      e -= o_.wall_pull * (band - distance[k]);
+      if (gradient) (*gradient)[k / 2] += k % 2 == 0 ? o_.wall_pull : -o_.wall_pull;
+    }
+    return e;
   }
 
   /// Ω*'s height for a particle of bounding radius R: seed 000's H + 2R, or the lid h when levelling.

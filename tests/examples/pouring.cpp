@@ -24,9 +24,10 @@ double filling(const pour::Pouring& p) {
 }  // namespace
 
 TEST_CASE("pouring: every pair and every wall is certified by brute force", "[examples][pour]") {
-  // The default screening, and none at all (every neighbour joins D's NLP only on contact).
+  // The default (no screening: a neighbour outside the move's reach joins D's NLP only on
+  // contact), and a quarter of the turning reach screened in at once.
   auto o = small_scene();
-  const double screen = GENERATE(0.25, 0.0);
+  const double screen = GENERATE(0.0, 0.25);
   o.screen = screen;
   INFO("screen " << screen);
   pour::Pouring p(o);
@@ -87,6 +88,58 @@ TEST_CASE("pouring: levelling adds particles under the lid to what step 10 keeps
   CHECK_FALSE(cut.levelling());
 }
 
+namespace {
+
+/// Particles whose gap to the nearest side wall is below `gap` (normalised units).
+int touching_side_walls(const pour::Pouring& p, double gap) {
+  const double L = p.options().container[0] / p.unit(), W = p.options().container[1] / p.unit();
+  int count = 0;
+  for (const auto& a : p.particles()) {
+    const auto at = phipack::to_placement(a.pose);
+    const auto& s = p.shapes()[std::size_t(a.shape)];
+    const double slack = std::min({phipack::support_value(s, at, phipack::Vec3<double>(-1, 0, 0)) * -1,
+                                   L - phipack::support_value(s, at, phipack::Vec3<double>(1, 0, 0)),
+                                   -phipack::support_value(s, at, phipack::Vec3<double>(0, -1, 0)),
+                                   W - phipack::support_value(s, at, phipack::Vec3<double>(0, 1, 0))});
+    if (slack < gap) ++count;
+  }
+  return count;
+}
+
+}  // namespace
+
+TEST_CASE("pouring: the wall pull settles particles against the side walls", "[examples][pour]") {
+  auto o = small_scene();
+  o.container = {900, 900, 300};  // wide and low: many particles at the side walls
+  o.wall_pull = 0;
+  pour::Pouring free(o);
+  free.run();
+  o.wall_pull = 0.3;
+  pour::Pouring pulled(o);
+  pulled.run();
+  const int a = touching_side_walls(free, 1e-6), b = touching_side_walls(pulled, 1e-6);
+  INFO("touching a side wall: " << a << " of " << free.particles().size() << " without the pull, " << b << " of "
+                                << pulled.particles().size() << " with it");
+  CHECK(double(b) / double(pulled.particles().size()) > 1.2 * double(a) / double(free.particles().size()));
+}
+
+TEST_CASE("pouring: the result does not depend on the number of threads", "[examples][pour]") {
+  auto o = small_scene();
+  o.max_particles = 40;
+  o.starts = 3;
+  o.shake_threads = 1;
+  pour::Pouring one(o);
+  one.run();
+  o.shake_threads = 3;
+  pour::Pouring three(o);
+  three.run();
+  REQUIRE(one.particles().size() == three.particles().size());
+  for (std::size_t i = 0; i < one.particles().size(); ++i) {
+    CHECK(one.particles()[i].pose.translation == three.particles()[i].pose.translation);
+    CHECK(one.particles()[i].pose.euler == three.particles()[i].pose.euler);
+  }
+}
+
 TEST_CASE("pouring: a run is reproducible and resumes bit for bit", "[examples][pour]") {
   pour::Pouring whole(small_scene());
   whole.run();
@@ -137,5 +190,11 @@ TEST_CASE("pouring: bad input gets a clear error", "[examples][pour]") {
   o = small_scene();
   o.trials = 0;
   CHECK_THROWS(pour::Pouring(o));
+  o = small_scene();
+  o.starts = o.trials + 1;
+  CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("starts"));
+  o = small_scene();
+  o.wall_pull = 1;
+  CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("wall pull"));
   CHECK_THROWS(pour::table1_fraction(4));
 }
