@@ -512,7 +512,8 @@ class Pouring {
   std::vector<Particle> algorithm_s(int shape) {
     const auto& s = shapes_[std::size_t(shape)];
     const double R = s.bounding_radius();
-    std::vector<Pose<double>> landed;
+    // The draws come first, in seed 000's order; the drops are independent and run side by side.
+    std::vector<Pose<double>> drops;
     Vec3<double> euler = random_orientation();                    // S2: the angles are fixed for all trials...
     for (int k = 0; k < o_.trials; ++k) {                         // S3–S7
       if (k > 0 && o_.turn_trials) euler = random_orientation();  // ...unless asked to draw them per trial
@@ -525,10 +526,14 @@ class Pouring {
       const double below = phipack::support_value(s, at0, Vec3<double>(0, 0, -1));
       const double x = x0 + (x1 - x0) * uniform();
       const double y = y0 + (y1 - y0) * uniform();
-      const Pose<double> top{{x, y, std::max(h_max_ + R, std::max(below, z_floor(R)))}, euler};  // above all
-      const double z = o_.drop == "lowest" ? lowest_feasible(s, top) : fall(s, top);
-      if (std::isfinite(z)) landed.push_back({{x, y, z}, euler});
+      drops.push_back({{x, y, std::max(h_max_ + R, std::max(below, z_floor(R)))}, euler});  // above all
     }
+    in_parallel(drops.size(), [&](std::size_t k) {
+      drops[k].translation[2] = o_.drop == "lowest" ? lowest_feasible(s, drops[k]) : fall(s, drops[k]);
+    });
+    std::vector<Pose<double>> landed;
+    for (const auto& d : drops)
+      if (std::isfinite(d.translation[2])) landed.push_back(d);
     // Stable, so equal heights keep the order they were drawn in.
     std::stable_sort(landed.begin(), landed.end(),
                      [](const auto& a, const auto& b) { return a.translation[2] < b.translation[2]; });
