@@ -24,13 +24,16 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("exe")
     ap.add_argument("--scaling", default="1,4,16,64")
-    ap.add_argument("--scaling-args", default="--shakes 0 --evaluations 100",
+    ap.add_argument("--no-sweeps", action="store_true", help="the scaling runs only")
+    ap.add_argument("--scaling-args", default="--shakes 0 --starts 1 --evaluations 100",
                     help="settings of the scaling runs (cheaper than the defaults, to reach 10^5 particles in minutes)")
     ap.add_argument("--quick", action="store_true", help="fewer settings")
     a = ap.parse_args()
     tmp = tempfile.mkdtemp()
     sweeps = [
-        ("trials g", "--trials", ["1", "5", "20", "60"]),
+        ("search", None, ["defaults", "--thorough"]),
+        ("trials g", "--trials", ["1", "5", "20", "60", "100"]),
+        ("D starts", "--starts", ["1", "2", "4"]),
         ("D tolerance", "--tolerance", ["1e-6", "1e-9", "1e-12"]),
         ("D evaluations", "--evaluations", ["60", "120", "200"]),
         ("shakes", "--shakes", ["0", "1", "2", "4"]),
@@ -41,13 +44,16 @@ def main():
         ("D turn per round (rad)", "--turn", ["0.2", "0.4", "0.6", "1.0"]),
         ("D screening share", "--screen", ["0", "0.25", "1"]),
         ("irregular aspect", "--irregular-aspect", ["0.4", "0.7", "1.0"]),
+        ("wall pull", "--wall-pull", ["0", "0.3", "0.6"]),
     ]
     if a.quick: sweeps = sweeps[:2]
+    if a.no_sweeps: sweeps = []
     print("| setting | value | filling factor | interior | particles | wall time (s) | S time (s) | D time (s) | contacts/particle |")
     print("|---|---|---:|---:|---:|---:|---:|---:|---:|")
     for name, flag, values in sweeps:
         for v in values:
-            s = run(a.exe, ["--fraction", "1", flag, v], os.path.join(tmp, "t"))
+            extra = [flag, v] if flag else ([] if v == "defaults" else [v])
+            s = run(a.exe, ["--fraction", "1"] + extra, os.path.join(tmp, "t"))
             st = s["stats"]
             inner = s.get("interior") or {}
             inner = f"{100 * inner['filling_factor']:.2f} %" if "filling_factor" in inner else "—"

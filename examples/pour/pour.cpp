@@ -267,6 +267,8 @@ nlohmann::json finish(const Run& run, const Pouring& p, double seconds) {
         {"screen", o.screen},
         {"wall_pull", o.wall_pull},
         {"starts", o.starts},
+        {"shakes", o.shakes},
+        {"evaluations", o.evaluations},
         {"turn_trials", o.turn_trials},
         {"shape_types", o.types.size()},
         {"vertices_per_type", o.types.front().prototype.vertices().size()},
@@ -304,7 +306,7 @@ int main(int argc, char** argv) {
   double aspect = 0.7;
   double checkpoint_seconds = 20;
   long kill_after = 0;
-  bool fresh = false, quiet = false;
+  bool fresh = false, quiet = false, thorough = false;
   std::string out = "pour-out";
   app.add_option("--fraction", fractions, "Table 1 fractions to pour (1, 2, 3); default 1")->check(CLI::Range(1, 3));
   app.add_option("--classes", classes_text, "own size classes instead: feret:share,... (shares sum to 1)");
@@ -351,6 +353,9 @@ int main(int argc, char** argv) {
                  "level (step 10, then refill the top under a flat lid at h) or cut (step 10 only: seed 000)");
   app.add_option("--lid-misses", base.lid_misses, "levelling stops after this many particles in a row find no room")
       ->check(CLI::Range(1, 100000));
+  app.add_flag(
+      "--thorough", thorough,
+      "search harder, at about 2-2.5x the time: --trials 100 --starts 4 --shakes 4 --turn 1 (each unless given)");
   app.add_option("--max-particles", base.max_particles, "stop after this many particles (0: until full)");
   app.add_option("--threads", threads, "independent runs at a time")->check(CLI::Range(1, 64));
   app.add_option("--checkpoint-seconds", checkpoint_seconds, "seconds between checkpoints")->check(CLI::PositiveNumber);
@@ -360,6 +365,15 @@ int main(int argc, char** argv) {
   app.add_option("--kill-after", kill_after, "testing: exit (code 3) after this many particles, as if killed")
       ->group("");
   CLI11_PARSE(app, argc, argv);
+
+  if (thorough) {  // the preset fills in what the command line leaves open
+    Options t = base;
+    pour::thorough_search(t);
+    if (app.count("--trials") == 0) base.trials = t.trials;
+    if (app.count("--starts") == 0) base.starts = t.starts;
+    if (app.count("--shakes") == 0) base.shakes = t.shakes;
+    if (app.count("--turn") == 0) base.turn = t.turn;
+  }
 
   std::vector<Run> runs;
   try {

@@ -124,6 +124,16 @@ struct Options {
   double wall_pull = 0.3;
 };
 
+/// The thorough search: more of everything that finds a lower place (S's drops, D's starts, the
+/// shakes, the turn per round), at about 2–2.5× the time per particle. Measured on fraction 1
+/// it packs about 2 points denser than the defaults (README).
+inline void thorough_search(Options& o) {
+  o.trials = 100;
+  o.starts = 4;
+  o.shakes = 4;
+  o.turn = 1.0;
+}
+
 /// `count` irregular blocky prototypes: hulls of `points` random points on ellipsoids whose two
 /// shorter semi-axes are drawn in [aspect, 1] (HDH titanium powder is blocky and irregular; seed
 /// 000 gives no shapes).

@@ -33,6 +33,15 @@ test -s "$dir/killed/checkpoint.state"
 "$pour" "${args[@]}" --out "$dir/killed" > /dev/null
 cmp "$dir/whole/packing.json" "$dir/killed/packing.json"
 
+# --thorough fills in what the command line leaves open, and an option given wins over it.
+"$pour" --fraction 3 --container 400 400 300 --thorough --trials 7 --max-particles 3 --quiet --out "$dir/thorough" > /dev/null
+python3 - "$dir/thorough/summary.json" <<'PY'
+import json, sys
+a = json.load(open(sys.argv[1]))["algorithm"]
+got = (a["trials_g"], a["starts"], a["shakes"], a["turn"])
+assert got == (7, 4, 4, 1.0), got
+PY
+
 # Bad input: a clear message and exit code 2.
 for bad in "--classes 100:0.5,150:0.4" "--container 100" "--shapes sphere:1" "--solver magic"; do
   set +e
