@@ -25,7 +25,7 @@ def main():
     ap.add_argument("exe")
     ap.add_argument("--scaling", default="1,4,16,64")
     ap.add_argument("--no-sweeps", action="store_true", help="the scaling runs only")
-    ap.add_argument("--scaling-args", default="--shakes 0 --starts 1 --evaluations 100",
+    ap.add_argument("--scaling-args", default="--shakes 0 --starts 1 --evaluations 100 --rounds 8",
                     help="settings of the scaling runs (cheaper than the defaults, to reach 10^5 particles in minutes)")
     ap.add_argument("--quick", action="store_true", help="fewer settings")
     a = ap.parse_args()
@@ -36,6 +36,7 @@ def main():
         ("D starts", "--starts", ["1", "2", "4"]),
         ("D tolerance", "--tolerance", ["1e-6", "1e-9", "1e-12"]),
         ("D evaluations", "--evaluations", ["60", "120", "200"]),
+        ("D rounds", "--rounds", ["4", "6", "8"]),
         ("shakes", "--shakes", ["0", "1", "2", "4"]),
         ("active layer (bounding radii)", "--layer", ["2", "4", "8"]),
         ("polyhedron points", "--irregular-points", ["8", "16", "30"]),

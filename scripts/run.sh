@@ -17,3 +17,6 @@ echo "== seed 000: pouring polyhedral powder (paper's Table 2 beside ours)"
 # --fresh: the main job's figures always come from a whole run of this build (a checkpoint left by an
 # earlier build or other options would otherwise be refused); phipack-pour without it resumes.
 "$build/examples/phipack-pour" --fraction 1 2 3 --out out/pour --fresh "$@"
+echo
+echo "== seed 000 searching harder (--thorough: g 100, four starts, four shakes, turn 1 rad, 8 rounds), fractions 1 and 2"
+"$build/examples/phipack-pour" --fraction 1 2 --thorough --out out/pour-thorough --fresh "$@"

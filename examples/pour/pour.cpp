@@ -355,7 +355,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100000));
   app.add_flag(
       "--thorough", thorough,
-      "search harder, at about 2-2.5x the time: --trials 100 --starts 4 --shakes 4 --turn 1 (each unless given)");
+      "search harder, at about 2.5x the time: --trials 100 --starts 4 --shakes 4 --turn 1 --rounds 8 (each unless "
+      "given)");
   app.add_option("--max-particles", base.max_particles, "stop after this many particles (0: until full)");
   app.add_option("--threads", threads, "independent runs at a time")->check(CLI::Range(1, 64));
   app.add_option("--checkpoint-seconds", checkpoint_seconds, "seconds between checkpoints")->check(CLI::PositiveNumber);
@@ -373,6 +374,7 @@ int main(int argc, char** argv) {
     if (app.count("--starts") == 0) base.starts = t.starts;
     if (app.count("--shakes") == 0) base.shakes = t.shakes;
     if (app.count("--turn") == 0) base.turn = t.turn;
+    if (app.count("--rounds") == 0) base.rounds = t.rounds;
   }
 
   std::vector<Run> runs;

@@ -97,7 +97,7 @@ struct Options {
   /// neighbour) or "distance" (the signed distance itself as the phi-function: six variables in all).
   std::string model = "distance";
   double tolerance = 1e-12;  ///< D's relative x tolerance
-  int rounds = 8;            ///< at most this many D rounds (D5: while z decreases)
+  int rounds = 6;            ///< at most this many D rounds (D5: while z decreases; 8: +0.1–0.4 points, 1.2× time)
   double layer = 4;          ///< Δ = layer × largest bounding radius (seed 000: 4)
   double step = 0.25;        ///< δ: D's move per round in each coordinate, in units of r
   double turn = 0.6;         ///< D's change per round of each Euler angle, radians (and the shakes')
@@ -106,10 +106,10 @@ struct Options {
   /// S: "lowest" (seed 000's S5: the lowest feasible z on the line, cavities included) or "fall"
   /// (first contact falling from above the pile: physical pouring).
   std::string drop = "fall";
-  int evaluations = 120;     ///< D: most evaluations (iterations for IPOPT) per NLP
-  int shake_threads = 2;     ///< threads for the shakes (the result does not depend on it)
-  int shakes = 2;            ///< D: random turns of a settled particle, kept when it then settles lower
-  int starts = 2;            ///< D starts from this many of S's lowest landings (side by side); the lowest wins
+  int evaluations = 120;  ///< D: most evaluations (iterations for IPOPT) per NLP
+  int shake_threads = 2;  ///< threads for the shakes (the result does not depend on it)
+  int shakes = 2;         ///< D: random turns of a settled particle, kept when it then settles lower
+  int starts = 2;         ///< D starts from this many of S's lowest landings (side by side; at most g); the lowest wins
   bool turn_trials = false;  ///< S: a new random orientation for every trial (seed 000 fixes it per particle)
   double margin = 1e-7;      ///< ρ kept between particles in D, units of r (round-off head-room)
   /// D's screening: neighbours within √3·step + screen·3·turn·R become constraints at once (1: the
@@ -132,6 +132,7 @@ inline void thorough_search(Options& o) {
   o.starts = 4;
   o.shakes = 4;
   o.turn = 1.0;
+  o.rounds = 8;
 }
 
 /// `count` irregular blocky prototypes: hulls of `points` random points on ellipsoids whose two
@@ -358,7 +359,7 @@ class Pouring {
     if (!positive(o_.container[0]) || !positive(o_.container[1]) || !positive(o_.container[2]))
       throw std::invalid_argument("the container needs three positive, finite sides");
     if (o_.trials < 1 || o_.trials > 100) throw std::invalid_argument("the trials g must be in [1, 100] (seed 000)");
-    if (o_.starts < 1 || o_.starts > o_.trials) throw std::invalid_argument("D's starts must be in [1, trials]");
+    if (o_.starts < 1) throw std::invalid_argument("D's starts must be at least 1 (more than g: all g landings)");
     if (!(o_.screen >= 0 && o_.screen <= 1)) throw std::invalid_argument("the screen share must be in [0, 1]");
     if (!positive(o_.tolerance) || !positive(o_.layer) || !positive(o_.step) || !(o_.margin >= 0))
       throw std::invalid_argument("tolerance, layer and step must be positive; margin >= 0");

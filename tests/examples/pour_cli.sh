@@ -38,8 +38,8 @@ cmp "$dir/whole/packing.json" "$dir/killed/packing.json"
 python3 - "$dir/thorough/summary.json" <<'PY'
 import json, sys
 a = json.load(open(sys.argv[1]))["algorithm"]
-got = (a["trials_g"], a["starts"], a["shakes"], a["turn"])
-assert got == (7, 4, 4, 1.0), got
+got = (a["trials_g"], a["starts"], a["shakes"], a["turn"], a["rounds"])
+assert got == (7, 4, 4, 1.0, 8), got
 PY
 
 # Bad input: a clear message and exit code 2.

@@ -191,7 +191,7 @@ TEST_CASE("pouring: bad input gets a clear error", "[examples][pour]") {
   o.trials = 0;
   CHECK_THROWS(pour::Pouring(o));
   o = small_scene();
-  o.starts = o.trials + 1;
+  o.starts = 0;
   CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("starts"));
   o = small_scene();
   o.wall_pull = 1;
