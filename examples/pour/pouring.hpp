@@ -97,12 +97,13 @@ struct Options {
   /// neighbour) or "distance" (the signed distance itself as the phi-function: six variables in all).
   std::string model = "distance";
   double tolerance = 1e-12;  ///< D's relative x tolerance
-  int rounds = 6;            ///< at most this many D rounds (D5: while z decreases; 8: +0.1–0.4 points, 1.2× time)
-  double layer = 4;          ///< Δ = layer × largest bounding radius (seed 000: 4)
-  double step = 0.25;        ///< δ: D's move per round in each coordinate, in units of r
-  double turn = 0.6;         ///< D's change per round of each Euler angle, radians (and the shakes')
-  int misses = 30;           ///< stop after this many particles in a row found no room (S fails)
-  long max_particles = 0;    ///< 0: until the container is full
+  int rounds =
+      6;  ///< at most this many D rounds (D5: while D's objective decreases; 8: +0.3–0.4 points, 1.2× the time)
+  double layer = 4;        ///< Δ = layer × largest bounding radius (seed 000: 4)
+  double step = 0.25;      ///< δ: D's move per round in each coordinate, in units of r
+  double turn = 0.6;       ///< D's change per round of each Euler angle, radians (and the shakes')
+  int misses = 30;         ///< stop after this many particles in a row found no room (S fails)
+  long max_particles = 0;  ///< 0: until the container is full
   /// S: "lowest" (seed 000's S5: the lowest feasible z on the line, cavities included) or "fall"
   /// (first contact falling from above the pile: physical pouring).
   std::string drop = "fall";
@@ -125,8 +126,8 @@ struct Options {
 };
 
 /// The thorough search: more of everything that finds a lower place (S's drops, D's starts, the
-/// shakes, the turn per round), at about 2–2.5× the time per particle. Measured on fraction 1
-/// it packs about 2 points denser than the defaults (README).
+/// shakes, the turn per round, the rounds), at about 2.5× the time per particle. On fraction 1
+/// it packed 2.6 points denser than the defaults (README).
 inline void thorough_search(Options& o) {
   o.trials = 100;
   o.starts = 4;
