@@ -97,7 +97,7 @@ int touching_side_walls(const pour::Pouring& p, double gap) {
   for (const auto& a : p.particles()) {
     const auto at = phipack::to_placement(a.pose);
     const auto& s = p.shapes()[std::size_t(a.shape)];
-    const double slack = std::min({phipack::support_value(s, at, phipack::Vec3<double>(-1, 0, 0)) * -1,
+    const double slack = std::min({-phipack::support_value(s, at, phipack::Vec3<double>(-1, 0, 0)),
                                    L - phipack::support_value(s, at, phipack::Vec3<double>(1, 0, 0)),
                                    -phipack::support_value(s, at, phipack::Vec3<double>(0, -1, 0)),
                                    W - phipack::support_value(s, at, phipack::Vec3<double>(0, 1, 0))});
