@@ -121,6 +121,7 @@ std::string fingerprint(const Options& o) {
   j["screen"] = o.screen;
   j["wall_pull"] = o.wall_pull;
   j["starts"] = o.starts;
+  j["far_gap"] = o.far_gap;
   return j.dump();
 }
 
@@ -267,6 +268,7 @@ nlohmann::json finish(const Run& run, const Pouring& p, double seconds) {
         {"screen", o.screen},
         {"wall_pull", o.wall_pull},
         {"starts", o.starts},
+        {"far_gap", o.far_gap},
         {"shakes", o.shakes},
         {"evaluations", o.evaluations},
         {"turn_trials", o.turn_trials},
@@ -342,6 +344,15 @@ int main(int argc, char** argv) {
   app.add_option("--wall-pull", base.wall_pull,
                  "D lowers z - pull x (2R - distance) to each side wall within 2R: particles there lean into the wall "
                  "(0: seed 000's z alone)");
+  app.add_option("--far-gap", base.far_gap,
+                 "D: a neighbour this far (units of the mean Feret diameter) along its last normal enters the NLP by "
+                 "that gap, without GJK (inf: GJK always)")
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            double v = 0;
+            return CLI::detail::lexical_cast(text, v) && v > 0 ? std::string() : "must be positive (inf: GJK always)";
+          },
+          "POSITIVE"));
   app.add_option("--screen", base.screen,
                  "D: share of the turning reach screened into the NLP at once (1: all; the rest join on contact)")
       ->check(CLI::Range(0.0, 1.0));

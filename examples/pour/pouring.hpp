@@ -123,6 +123,10 @@ struct Options {
   /// two bounding radii of a wall, settling also leans into it, so a particle there turns a face to
   /// the wall instead of resting askew against it (not in seed 000; 0 is its pure z).
   double wall_pull = 0.3;
+  /// D: a neighbour whose gap along its last separating normal exceeds this (units of r) enters
+  /// the NLP by that gap alone, a lower bound on the distance, without GJK (∞: GJK for every row).
+  /// 1.28× faster with the same packings within the noise (README).
+  double far_gap = 0.05;
 };
 
 /// The thorough search: more of everything that finds a lower place (S's drops, D's starts, the
@@ -373,6 +377,9 @@ class Pouring {
     if (o_.lid_misses < 1) throw std::invalid_argument("lid misses must be at least 1");
     if (!(o_.wall_pull >= 0 && o_.wall_pull < 1))
       throw std::invalid_argument("the wall pull must be in [0, 1): at 1 a particle would climb as readily as fall");
+    if (!(o_.far_gap > 0))
+      throw std::invalid_argument(
+          "the far gap must be positive: at 0 every separated neighbour would be a fixed plane");
     if (o_.solver != "slsqp" && o_.solver != "ipopt" && o_.solver != "none")
       throw std::invalid_argument("unknown solver '" + o_.solver + "' (slsqp, ipopt or none)");
 #if !PHIPACK_WITH_IPOPT
@@ -784,15 +791,30 @@ class Pouring {
       phipack::SignedDistanceOptions<double> options;
       for (std::size_t r = 0; r < used.size(); ++r) {
         const auto& q = particles_[std::size_t(used[r])];
-        options.hint = (*hints)[r];
-        const auto d = phipack::signed_distance(s, d_at.placement, shapes_[std::size_t(q.shape)], others[r], options);
-        (*hints)[r] = d.normal;
-        values[r] = d.value - o_.margin;
+        const auto& sq = shapes_[std::size_t(q.shape)];
+        Vec3<double> normal = (*hints)[r], point_a;
+        // A neighbour well clear along its last normal is far from active: the gap along that
+        // normal, a proven lower bound on the distance, is value enough, and costs two support
+        // points instead of GJK (half the rows of a solve are this far).
+        const bool far = !normal.isZero() && [&] {
+          point_a = phipack::support_point(s, d_at.placement, normal);
+          values[r] = normal.dot(phipack::support_point(sq, others[r], Vec3<double>(-normal)) - point_a);
+          return values[r] > o_.far_gap;
+        }();
+        if (far) {
+          values[r] -= o_.margin;
+        } else {
+          options.hint = normal;
+          const auto d = phipack::signed_distance(s, d_at.placement, sq, others[r], options);
+          normal = (*hints)[r] = d.normal;
+          point_a = d.point_a;
+          values[r] = d.value - o_.margin;
+        }
         if (jac.empty()) continue;
-        const Vec3<double> local = d_at.placement.rotation.transpose() * (d.point_a - pose.translation);
-        for (int k = 0; k < 3; ++k) jac[6 * r + std::size_t(k)] = -d.normal[k];
+        const Vec3<double> local = d_at.placement.rotation.transpose() * (point_a - pose.translation);
+        for (int k = 0; k < 3; ++k) jac[6 * r + std::size_t(k)] = -normal[k];
         for (int k = 0; k < 3; ++k)
-          jac[6 * r + 3 + std::size_t(k)] = -d.normal.dot(d_at.d_rotation[std::size_t(k)] * local);
+          jac[6 * r + 3 + std::size_t(k)] = -normal.dot(d_at.d_rotation[std::size_t(k)] * local);
       }
     };
     problem.add_constraints(std::move(block));

@@ -43,7 +43,7 @@ assert got == (7, 4, 4, 1.0, 8), got
 PY
 
 # Bad input: a clear message and exit code 2.
-for bad in "--classes 100:0.5,150:0.4" "--container 100" "--shapes sphere:1" "--solver magic"; do
+for bad in "--classes 100:0.5,150:0.4" "--container 100" "--shapes sphere:1" "--solver magic" "--far-gap 0"; do
   set +e
   msg=$("$pour" $bad --out "$dir/bad" 2>&1 > /dev/null)
   rc=$?

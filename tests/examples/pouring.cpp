@@ -24,12 +24,15 @@ double filling(const pour::Pouring& p) {
 }  // namespace
 
 TEST_CASE("pouring: every pair and every wall is certified by brute force", "[examples][pour]") {
-  // The default (no screening: a neighbour outside the move's reach joins D's NLP only on
-  // contact), and a quarter of the turning reach screened in at once.
+  // The defaults (no screening: a neighbour outside the move's reach joins D's NLP only on
+  // contact; far neighbours by their gap along the last normal), and a quarter of the turning
+  // reach screened in at once with GJK for every row.
   auto o = small_scene();
-  const double screen = GENERATE(0.0, 0.25);
+  const auto [screen, far] =
+      GENERATE(table<double, double>({{0.0, 0.05}, {0.25, std::numeric_limits<double>::infinity()}}));
   o.screen = screen;
-  INFO("screen " << screen);
+  o.far_gap = far;
+  INFO("screen " << screen << ", far gap " << far);
   pour::Pouring p(o);
   p.run();
   const auto& all = p.particles();
@@ -196,5 +199,8 @@ TEST_CASE("pouring: bad input gets a clear error", "[examples][pour]") {
   o = small_scene();
   o.wall_pull = 1;
   CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("wall pull"));
+  o = small_scene();
+  o.far_gap = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("far gap"));
   CHECK_THROWS(pour::table1_fraction(4));
 }
