@@ -46,6 +46,7 @@ def main():
         ("D screening share", "--screen", ["0", "0.25", "1"]),
         ("irregular aspect", "--irregular-aspect", ["0.4", "0.7", "1.0"]),
         ("wall pull", "--wall-pull", ["0", "0.3", "0.6"]),
+        ("D far gap (GJK skipped beyond)", "--far-gap", ["0.01", "0.05", "0.2", "inf"]),
     ]
     if a.quick: sweeps = sweeps[:2]
     if a.no_sweeps: sweeps = []
