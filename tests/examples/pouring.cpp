@@ -15,6 +15,12 @@ pour::Options small_scene() {
   return o;
 }
 
+pour::Pouring poured(const pour::Options& o) {
+  pour::Pouring p(o);
+  p.run();
+  return p;
+}
+
 double filling(const pour::Pouring& p) {
   double v = 0;
   for (int i : p.inside(1e-9)) v += p.shapes()[std::size_t(p.particles()[std::size_t(i)].shape)].volume();
@@ -115,11 +121,9 @@ TEST_CASE("pouring: the wall pull settles particles against the side walls", "[e
   auto o = small_scene();
   o.container = {900, 900, 300};  // wide and low: many particles at the side walls
   o.wall_pull = 0;
-  pour::Pouring free(o);
-  free.run();
+  const auto free = poured(o);
   o.wall_pull = 0.3;
-  pour::Pouring pulled(o);
-  pulled.run();
+  const auto pulled = poured(o);
   const int a = touching_side_walls(free, 1e-6), b = touching_side_walls(pulled, 1e-6);
   INFO("touching a side wall: " << a << " of " << free.particles().size() << " without the pull, " << b << " of "
                                 << pulled.particles().size() << " with it");
@@ -131,11 +135,9 @@ TEST_CASE("pouring: the result does not depend on the number of threads", "[exam
   o.max_particles = 40;
   o.starts = 3;
   o.shake_threads = 1;
-  pour::Pouring one(o);
-  one.run();
+  const auto one = poured(o);
   o.shake_threads = 3;
-  pour::Pouring three(o);
-  three.run();
+  const auto three = poured(o);
   REQUIRE(one.particles().size() == three.particles().size());
   for (std::size_t i = 0; i < one.particles().size(); ++i) {
     CHECK(one.particles()[i].pose.translation == three.particles()[i].pose.translation);
