@@ -97,8 +97,9 @@ struct Options {
   /// neighbour) or "distance" (the signed distance itself as the phi-function: six variables in all).
   std::string model = "distance";
   double tolerance = 1e-12;  ///< D's relative x tolerance
-  int rounds =
-      6;  ///< at most this many D rounds (D5: while D's objective decreases; 8: +0.3–0.4 points, 1.2× the time)
+  /// At most this many D rounds (D5: while D's objective decreases); 8: +0.3–0.5 points at 1.2×
+  /// the time.
+  int rounds = 6;
   double layer = 4;        ///< Δ = layer × largest bounding radius (seed 000: 4)
   double step = 0.25;      ///< δ: D's move per round in each coordinate, in units of r
   double turn = 0.6;       ///< D's change per round of each Euler angle, radians (and the shakes')
@@ -125,7 +126,7 @@ struct Options {
   double wall_pull = 0.3;
   /// D: a neighbour whose gap along its last separating normal exceeds this (units of r) enters
   /// the NLP by that gap alone, a lower bound on the distance, without GJK (∞: GJK for every row).
-  /// 1.28× faster with the same packings within the noise (README).
+  /// 1.2–1.3× faster, with packings as dense within the noise (README).
   double far_gap = 0.05;
 };
 
@@ -796,11 +797,12 @@ class Pouring {
         // A neighbour well clear along its last normal is far from active: the gap along that
         // normal, a proven lower bound on the distance, is value enough, and costs two support
         // points instead of GJK (half the rows of a solve are this far).
-        const bool far = !normal.isZero() && [&] {
+        bool far = false;
+        if (!normal.isZero()) {
           point_a = phipack::support_point(s, d_at.placement, normal);
           values[r] = normal.dot(phipack::support_point(sq, others[r], Vec3<double>(-normal)) - point_a);
-          return values[r] > o_.far_gap;
-        }();
+          far = values[r] > o_.far_gap;
+        }
         if (far) {
           values[r] -= o_.margin;
         } else {
