@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The platform example's speed against its accuracy knobs, measured: wall time and counts as the
-lattice-parameter step and the number of component types vary (seed 001's platform and ρ).
+lattice-parameter step and the number of component types vary (Scheithauer 2023's platform and ρ).
 
     python3 benchmarks/platform_speed.py build/examples/phipack-platform
 

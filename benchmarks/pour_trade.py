@@ -5,7 +5,7 @@ and prints Markdown tables of filling factor against wall time.
 
     python3 benchmarks/pour_trade.py build/examples/phipack-pour [--scaling 1,4,16,100] [--quick]
 
-Runs one after another (timings side by side in one session); the numbers go in the README."""
+Runs one after another, so the timings are comparable; the tables go in examples/pour/README.md."""
 import argparse
 import json
 import math

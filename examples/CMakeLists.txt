@@ -10,13 +10,14 @@ if(PHIPACK_WITH_NLOPT AND CLI11_FOUND)
   target_compile_definitions(phipack-pack-box PRIVATE PHIPACK_WITH_IPOPT=$<BOOL:${PHIPACK_WITH_IPOPT}>)
 endif()
 
-find_package(nlohmann_json 3 QUIET)
-find_package(Threads REQUIRED)
-if(PHIPACK_WITH_NLOPT AND CLI11_FOUND AND nlohmann_json_FOUND)
+# The reference algorithms' programs: thin mains over phipack::pour and phipack::platform.
+if(TARGET phipack::pour AND CLI11_FOUND)
   add_executable(phipack-pour pour/pour.cpp)
-  target_link_libraries(phipack-pour PRIVATE phipack::phipack phipack_warnings fmt::fmt CLI11::CLI11
-                                             nlohmann_json::nlohmann_json Threads::Threads)
-  target_compile_definitions(phipack-pour PRIVATE PHIPACK_WITH_IPOPT=$<BOOL:${PHIPACK_WITH_IPOPT}>)
+  target_link_libraries(phipack-pour PRIVATE phipack::pour phipack_warnings fmt::fmt CLI11::CLI11)
+endif()
+if(TARGET phipack::platform AND CLI11_FOUND)
+  add_executable(phipack-platform platform/platform.cpp)
+  target_link_libraries(phipack-platform PRIVATE phipack::platform phipack_warnings fmt::fmt CLI11::CLI11)
 endif()
 
 # The example programs end to end, beside the unit tests.
@@ -25,12 +26,6 @@ if(PHIPACK_BUILD_TESTS AND TARGET phipack-pour AND Python3_FOUND)
   add_test(NAME examples.pour_cli
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/examples/pour_cli.sh $<TARGET_FILE:phipack-pour>
                    ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_packing.py)
-endif()
-
-if(CLI11_FOUND AND nlohmann_json_FOUND)
-  add_executable(phipack-platform platform/platform.cpp)
-  target_link_libraries(phipack-platform PRIVATE phipack::phipack phipack_warnings fmt::fmt CLI11::CLI11
-                                                 nlohmann_json::nlohmann_json)
 endif()
 if(PHIPACK_BUILD_TESTS AND TARGET phipack-platform AND Python3_FOUND)
   add_test(NAME examples.platform_cli

@@ -1,4 +1,4 @@
-// Seed 000's model (3)–(4) for a few polyhedra: pack N given convex polyhedra into a cuboid of
+// Duriagina 2023's model (3)–(4) for a few polyhedra: pack N given convex polyhedra into a cuboid of
 // least volume l·w·h, with quasi-phi-functions between every pair that can touch and containment
 // in [0, l] × [0, w] × [0, h]; then certify the result with the signed distance.
 //
@@ -18,7 +18,7 @@
 
 int main(int argc, char** argv) {
   using namespace phipack;
-  CLI::App app("Pack N random convex polyhedra into a box of least volume (seed 000, model (3)-(4))");
+  CLI::App app("Pack N random convex polyhedra into a box of least volume (Duriagina et al. 2023, model (3)-(4))");
   int count = 6, points = 16;
   std::uint64_t seed = 1;
 #if PHIPACK_WITH_IPOPT

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The main job: builds the example programs and runs the two reference experiments at full size,
+# The reference experiments: builds the two example programs and runs them at the papers' sizes,
 # printing our figures beside the papers':
-#   seed 001  phipack-platform: CG1–CG3 on the 102 × 64 mm platform (about a second);
-#   seed 000  phipack-pour: Table 1's three fractions in the 2000³ µm container (a few minutes).
+#   Scheithauer et al., Ceramics 6 (2023)   phipack-platform: CG1–CG3 on the 102 × 64 mm platform (about a second);
+#   Duriagina et al., Computation 11 (2023) phipack-pour: Table 1's three fractions in 2000³ µm (a few minutes).
 # Outputs (summary.json, packing.json, PLY, SVG) go to out/platform and out/pour/fraction-N.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,13 +10,13 @@ bash scripts/setup.sh   # installs the Debian packages on a fresh machine; a no-
 build=${BUILD_DIR:-build}
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release > /dev/null
 cmake --build "$build" -j "$(nproc)" --target phipack-platform phipack-pour
-echo "== seed 001: lattice sections on the build platform (paper: 450 / 400 / 221 single type, 109 mix, 9 platforms for 988 each)"
+echo "== Scheithauer 2023: lattice sections on the build platform (paper: 450 / 400 / 221 single type, 109 mix, 9 platforms for 988 each)"
 "$build/examples/phipack-platform" --out out/platform
 echo
-echo "== seed 000: pouring polyhedral powder (paper's Table 2 beside ours)"
-# --fresh: the main job's figures always come from a whole run of this build (a checkpoint left by an
+echo "== Duriagina 2023: pouring polyhedral powder (paper's Table 2 beside ours)"
+# --fresh: these figures always come from a whole run of this build (a checkpoint left by an
 # earlier build or other options would otherwise be refused); phipack-pour without it resumes.
 "$build/examples/phipack-pour" --fraction 1 2 3 --out out/pour --fresh "$@"
 echo
-echo "== seed 000 searching harder (--thorough: g 100, four starts, four shakes, turn 1 rad, 8 rounds), fractions 1 and 2"
+echo "== Duriagina 2023 searching harder (--thorough: g 100, four starts, four shakes, turn 1 rad, 8 rounds), fractions 1 and 2"
 "$build/examples/phipack-pour" --fraction 1 2 --thorough --out out/pour-thorough --fresh "$@"

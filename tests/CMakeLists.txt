@@ -10,19 +10,29 @@ add_executable(phipack-tests
   shapes/round_shapes.cpp
   shapes/shape_union.cpp
   shapes/user_shape.cpp
+  scene/cell_grid.cpp
+  scene/certificate.cpp
   scene/close_pairs.cpp
   scene/shape_set.cpp
   phi/quasi_phi.cpp
   phi/containment.cpp
   phi/phi.cpp
   phi/union.cpp
+  distance/contact_along.cpp
   distance/signed_distance.cpp
   distance/extremes.cpp)
 if(PHIPACK_WITH_NLOPT)
-  target_sources(phipack-tests PRIVATE nlp/nlopt_backend.cpp nlp/packing_problem.cpp examples/pouring.cpp
-                 examples/covered_fraction.cpp)
+  target_sources(phipack-tests PRIVATE nlp/nlopt_backend.cpp nlp/packing_problem.cpp)
 endif()
-target_sources(phipack-tests PRIVATE examples/platform.cpp)
+# The reference algorithms' tests link their targets, as a user's project would.
+if(TARGET phipack::pour)
+  target_sources(phipack-tests PRIVATE pour/pouring.cpp pour/covered_fraction.cpp)
+  target_link_libraries(phipack-tests PRIVATE phipack::pour)
+endif()
+if(TARGET phipack::platform)
+  target_sources(phipack-tests PRIVATE platform/platform.cpp)
+  target_link_libraries(phipack-tests PRIVATE phipack::platform)
+endif()
 if(PHIPACK_WITH_IPOPT)
   target_sources(phipack-tests PRIVATE nlp/ipopt_backend.cpp)
 endif()

@@ -1,4 +1,7 @@
-// phipack-pour: seed 000's pouring of polyhedral powder into a cuboid, predicting its filling factor.
+// phipack-pour: the pouring of polyhedral powder into a cuboid of Duriagina et al., "Optimized
+// Packing Titanium Alloy Powder Particles", Computation 11(2):22, 2023, predicting the filling
+// factor. The algorithm is the phipack::pour target; this program reads the command line, runs
+// pours side by side with progress and checkpoints, and writes the outputs.
 //
 //   phipack-pour --fraction 1 --out out/pour            # Table 1's fraction 1 in 2000³ µm
 //   phipack-pour --fraction 1 2 3 --threads 2 --out out  # three runs, two at a time
@@ -6,9 +9,9 @@
 // Every run writes DIR/summary.json, DIR/packing.json (the format of examples/common/packing_io.hpp),
 // DIR/packing.ply (ParaView, MeshLab), DIR/front.svg and DIR/top.svg, and checkpoints its state to
 // DIR/checkpoint.state: the same command after a kill continues where it stopped.
-#include "../common/covered_fraction.hpp"
 #include "../common/packing_io.hpp"
-#include "pouring.hpp"
+
+#include <phipack/pour.hpp>
 
 #include <fmt/core.h>
 #include <unistd.h>
@@ -24,19 +27,14 @@
 namespace {
 
 using phipack::Vec3;
-using pour::Options;
-using pour::Poly;
-using pour::Pouring;
+namespace pour = phipack::pour;
 
 struct Run {
   std::string name;
-  Options options;
+  pour::Options options;
   std::filesystem::path dir;
   int fraction = 0;  ///< Table 1's fraction, or 0 for user classes
 };
-
-/// Table 2 of seed 000 (experimental, paper's computed), %.
-const std::map<int, std::pair<double, double>> table2{{1, {62.07, 59.43}}, {2, {67.18, 62.21}}, {3, {73.56, 68.77}}};
 
 std::vector<std::pair<std::string, double>> parse_list(const std::string& text, const std::string& what) {
   std::vector<std::pair<std::string, double>> out;
@@ -68,15 +66,9 @@ std::vector<pour::ShapeType> parse_shapes(const std::string& text, std::uint64_t
     if (name == "irregular") {
       for (auto& t : pour::irregular_types(seed, variants, points, share, aspect)) out.push_back(std::move(t));
     } else if (platonic.count(name)) {
-      out.push_back(
-          {name, phipack::platonic_solid<double>(platonic.at(name)).centered().scaled_to_mean_width(1.0), share});
+      out.push_back(pour::platonic_type(platonic.at(name), name, share));
     } else if (name.rfind("hull=", 0) == 0) {  // a user's convex hull: a text file of x y z lines
-      std::ifstream in(name.substr(5));
-      if (!in) throw std::invalid_argument("cannot read hull file " + name.substr(5));
-      std::vector<phipack::Vec3<double>> pts;
-      double x, y, z;
-      while (in >> x >> y >> z) pts.emplace_back(x, y, z);
-      out.push_back({name, Poly::from_points(pts).centered().scaled_to_mean_width(1.0), share});
+      out.push_back(pour::hull_type(name.substr(5), share));
     } else {
       throw std::invalid_argument("unknown shape '" + name +
                                   "' (irregular, tetrahedron, cube, octahedron, dodecahedron, icosahedron, hull=FILE)");
@@ -85,44 +77,36 @@ std::vector<pour::ShapeType> parse_shapes(const std::string& text, std::uint64_t
   return out;
 }
 
-/// Each shape type's name, share and the volume of its prototype (mean width 1).
-nlohmann::json shape_names(const Options& o) {
-  nlohmann::json j = nlohmann::json::array();
-  for (const auto& t : o.types)
-    j.push_back({{"name", t.name}, {"share", t.share}, {"volume_at_unit_mean_width", t.prototype.volume()}});
-  return j;
+/// The command line's flag of an option: its name with '-' for '_'.
+std::string flag(std::string_view name) {
+  std::string f = "--" + std::string(name);
+  std::replace(f.begin(), f.end(), '_', '-');
+  return f;
 }
 
-/// Options that change the result (the checkpoint must match them to resume).
-std::string fingerprint(const Options& o) {
-  nlohmann::json j;
-  for (const auto& c : o.classes) j["classes"].push_back({c.feret, c.share});
-  for (const auto& t : o.types)
-    j["types"].push_back({t.name, t.share, t.prototype.vertices().size(), t.prototype.volume()});
-  j["container"] = phipack_examples::to_json(o.container);
-  j["seed"] = o.seed;
-  j["trials"] = o.trials;
-  j["solver"] = o.solver;
-  j["tolerance"] = o.tolerance;
-  j["rounds"] = o.rounds;
-  j["layer"] = o.layer;
-  j["step"] = o.step;
-  j["turn"] = o.turn;
-  j["model"] = o.model;
-  j["drop"] = o.drop;
-  j["turn_trials"] = o.turn_trials;
-  j["shakes"] = o.shakes;
-  j["evaluations"] = o.evaluations;
-  j["misses"] = o.misses;
-  j["max_particles"] = o.max_particles;
-  j["margin"] = o.margin;
-  j["finish"] = o.finish;
-  j["lid_misses"] = o.lid_misses;
-  j["screen"] = o.screen;
-  j["wall_pull"] = o.wall_pull;
-  j["starts"] = o.starts;
-  j["far_gap"] = o.far_gap;
-  return j.dump();
+/// One command-line option per field of pour::describe, with its help and range.
+void add_options(CLI::App& app, pour::Options& o) {
+  pour::describe(o, [&](const pour::Field& f, auto& value) {
+    using T = std::remove_cvref_t<decltype(value)>;
+    const std::string help(f.help);
+    if constexpr (std::is_same_v<T, bool>) {
+      app.add_flag(flag(f.name), value, help);
+    } else if constexpr (pour::NamedEnum<T>) {
+      std::map<std::string, T> names;
+      for (const auto& [v, name] : pour::EnumNames<T>::values) names.emplace(std::string(name), v);
+      app.add_option(flag(f.name), value, help)->transform(CLI::CheckedTransformer(names));
+    } else {
+      const pour::Range range = f.range;
+      app.add_option(flag(f.name), value, help + " " + range.text())
+          ->check(CLI::Validator(
+              [range](const std::string& text) {
+                double v = 0;
+                return CLI::detail::lexical_cast(text, v) && range.contains(v) ? std::string()
+                                                                               : "must be in " + range.text();
+              },
+              range.text()));
+    }
+  });
 }
 
 struct ProgressBoard {
@@ -150,71 +134,27 @@ std::string bar(double fraction, int width = 20) {
   return "[" + std::string(std::size_t(full), '#') + std::string(std::size_t(width - full), '.') + "]";
 }
 
-/// Certifies, writes every output of a finished run and returns its summary.
-nlohmann::json finish(const Run& run, const Pouring& p, double seconds) {
+/// Writes every output of a finished run and returns its summary.
+nlohmann::json finish(const Run& run, const pour::Pouring& p, double seconds) {
   using phipack_examples::to_json;
   const auto& o = p.options();
-  const double size_tol = 1e-6 * p.unit();           // 1e-6 of the mean particle size
-  const std::vector<int> keep = p.inside(size_tol);  // step 10
-  double volume = 0;
-  std::vector<long> per_class(o.classes.size(), 0), per_type(o.types.size(), 0);
-  for (int i : keep) {
-    const int s = p.particles()[std::size_t(i)].shape;
-    volume += p.shapes()[std::size_t(s)].volume() * std::pow(p.unit(), 3);
-    ++per_class[std::size_t(p.shape_class(s))];
-    ++per_type[std::size_t(p.shape_type(s))];
-  }
-  // Certificate, in container units: every close pair's signed distance, every particle's slack.
-  double max_overlap = 0, max_violation = 0;
-  long pairs = 0, contacts = 0;
-  p.for_each_close_pair(keep, [&](int i, int j) {
-    const auto& a = p.particles()[std::size_t(i)];
-    const auto& b = p.particles()[std::size_t(j)];
-    const auto d = phipack::signed_distance(p.shapes()[std::size_t(a.shape)], phipack::to_placement(a.pose),
-                                            p.shapes()[std::size_t(b.shape)], phipack::to_placement(b.pose));
-    max_overlap = std::max(max_overlap, -d.lower * p.unit());
-    ++pairs;
-    if (d.upper < 1e-5) contacts += 2;  // touching, to 1e-5 of the mean size
-  });
+  const pour::PourResult r = pour::summarise(p);
   const Vec3<double> box = o.container;
   std::vector<phipack_examples::Mesh> meshes;
   std::vector<std::array<int, 3>> colours;
   nlohmann::json shapes = nlohmann::json::array(), objects = nlohmann::json::array();
   std::map<int, int> shape_index;
-  std::map<int, Poly> scaled;
-  for (int i : keep) {
-    const int s = p.particles()[std::size_t(i)].shape;
-    auto cached = scaled.find(s);  // one scaled copy per shape, not per particle
-    if (cached == scaled.end()) cached = scaled.emplace(s, p.shape_in_container_units(s)).first;
-    const Poly& shape = cached->second;
-    const auto pose = p.pose_in_container_units(i);
-    const auto at = phipack::to_placement(pose);
-    max_violation = std::max(max_violation, -phipack::containment_phi(shape, at, box));
+  for (std::size_t k = 0; k < r.kept.size(); ++k) {
+    const int s = r.shape_of[k];
+    const auto& at = r.placements[k];
     auto [it, fresh] = shape_index.try_emplace(s, int(shapes.size()));
-    if (fresh) shapes.push_back(phipack_examples::shape_json(shape));
+    if (fresh) shapes.push_back(phipack_examples::shape_json(r.shapes[std::size_t(s)]));
     objects.push_back({{"shape", it->second},
                        {"position", to_json(at.translation)},
                        {"rotation", to_json(at.rotation)},
                        {"size_class", p.shape_class(s)}});
-    meshes.push_back(phipack_examples::world_mesh(shape, at));
+    meshes.push_back(phipack_examples::world_mesh(r.shapes[std::size_t(s)], at));
     colours.push_back(phipack_examples::palette(std::size_t(p.shape_class(s))));
-  }
-  // The interior: the box one largest particle diameter away from every wall and the lid.
-  std::vector<phipack_examples::PlacedPolyhedron> placed;
-  placed.reserve(keep.size());
-  for (int i : keep)
-    placed.push_back(
-        {&scaled.at(p.particles()[std::size_t(i)].shape), phipack::to_placement(p.pose_in_container_units(i))});
-  double largest = 0;
-  for (const auto& [k, shape] : scaled) largest = std::max(largest, shape.bounding_radius());
-  const double margin = 2 * largest;
-  nlohmann::json interior = nullptr;
-  if ((box.array() > 2 * margin).all()) {
-    constexpr int lattice = 100;
-    const Vec3<double> lo = Vec3<double>::Constant(margin), hi = box - Vec3<double>::Constant(margin);
-    interior = {{"filling_factor", phipack_examples::covered_fraction(placed, lo, hi, lattice)},
-                {"margin", margin},
-                {"lattice", lattice}};
   }
   nlohmann::json packing{{"format", "phipack-packing"},
                          {"version", 1},
@@ -225,7 +165,7 @@ nlohmann::json finish(const Run& run, const Pouring& p, double seconds) {
   phipack_examples::write_atomically((run.dir / "packing.json").string(), packing.dump());
   phipack_examples::write_ply((run.dir / "packing.ply").string(), meshes, colours);
   const std::string caption =
-      fmt::format("{}: {} particles, filling factor {:.2f} %", run.name, keep.size(), 100 * volume / box.prod());
+      fmt::format("{}: {} particles, filling factor {:.2f} %", run.name, r.kept.size(), 100 * r.filling_factor);
   phipack_examples::write_svg((run.dir / "front.svg").string(), meshes, colours, box,
                               {0, 2, 1, false, caption + " (front view, x right, z up)"});
   phipack_examples::write_svg((run.dir / "top.svg").string(), meshes, colours, box,
@@ -233,64 +173,53 @@ nlohmann::json finish(const Run& run, const Pouring& p, double seconds) {
 
   nlohmann::json classes = nlohmann::json::array();
   for (std::size_t m = 0; m < o.classes.size(); ++m)
-    classes.push_back({{"feret", o.classes[m].feret}, {"share", o.classes[m].share}, {"count", per_class[m]}});
+    classes.push_back({{"feret", o.classes[m].feret}, {"share", o.classes[m].share}, {"count", r.per_class[m]}});
+  nlohmann::json types = nlohmann::json::array();
+  for (std::size_t t = 0; t < o.types.size(); ++t)
+    types.push_back({{"name", o.types[t].name},
+                     {"share", o.types[t].share},
+                     {"count", r.per_type[t]},
+                     {"vertices", o.types[t].prototype.vertices().size()},
+                     {"volume_at_unit_mean_width", o.types[t].prototype.volume()}});
   const auto& st = p.stats();
-  nlohmann::json summary{
-      {"run", run.name},
-      {"filling_factor", volume / box.prod()},
-      {"interior", interior},
-      {"particles", keep.size()},
-      {"poured", p.particles().size()},
-      {"deleted_outside", long(p.particles().size()) - long(keep.size())},
-      {"seconds", seconds},
-      {"size_classes", classes},
-      {"max_overlap", max_overlap},
-      {"max_containment_violation", max_violation},
-      {"certified_pairs", pairs},
-      {"mean_contacts_per_particle", double(contacts) / double(std::max<std::size_t>(1, keep.size()))},
-      {"certified", max_overlap <= size_tol && max_violation <= size_tol},
-      {"tolerance_used_for_certificate", size_tol},
-      {"mean_feret", p.unit()},
-      {"container", to_json(box)},
-      {"algorithm",
-       {{"seed", o.seed},
-        {"trials_g", o.trials},
-        {"solver", o.solver},
-        {"tolerance", o.tolerance},
-        {"rounds", o.rounds},
-        {"layer", o.layer},
-        {"step", o.step},
-        {"turn", o.turn},
-        {"model", o.model},
-        {"drop", o.drop},
-        {"finish", o.finish},
-        {"lid_misses", o.lid_misses},
-        {"screen", o.screen},
-        {"wall_pull", o.wall_pull},
-        {"starts", o.starts},
-        {"far_gap", o.far_gap},
-        {"shakes", o.shakes},
-        {"evaluations", o.evaluations},
-        {"turn_trials", o.turn_trials},
-        {"shape_types", o.types.size()},
-        {"vertices_per_type", o.types.front().prototype.vertices().size()},
-        {"shape_names", shape_names(o)}}},
-      {"stats",
-       {{"attempts", st.attempts},
-        {"misses", st.misses_total},
-        {"cut_before_levelling", st.cut},
-        {"levelled", st.levelled},
-        {"d_solves", st.d_solves},
-        {"d_improved", st.d_improved},
-        {"d_pairs_per_solve", double(st.used_pairs) / double(std::max(1L, st.d_solves))},
-        {"d_evaluations_per_solve", double(st.evaluations) / double(std::max(1L, st.d_solves))},
-        {"d_rejected_by_certificate", st.d_rejected},
-        {"d_rounds_regenerated", st.d_regenerated},
-        {"seconds_s", st.s_seconds},
-        {"seconds_d", st.d_seconds}}}};
+  nlohmann::json interior = nullptr;
+  if (r.interior)
+    interior = {{"filling_factor", *r.interior}, {"margin", r.interior_margin}, {"lattice", r.interior_lattice}};
+  nlohmann::json summary{{"run", run.name},
+                         {"filling_factor", r.filling_factor},
+                         {"interior", interior},
+                         {"particles", r.kept.size()},
+                         {"poured", p.particles().size()},
+                         {"deleted_outside", long(p.particles().size()) - long(r.kept.size())},
+                         {"seconds", seconds},
+                         {"size_classes", classes},
+                         {"shape_types", types},
+                         {"max_overlap", std::max(0.0, -r.certificate.min_distance)},
+                         {"max_containment_violation", r.certificate.worst_outside},
+                         {"certified_pairs", r.certificate.pairs},
+                         {"mean_contacts_per_particle", r.mean_contacts()},
+                         {"certified", r.certified()},
+                         {"tolerance_used_for_certificate", r.tolerance},
+                         {"mean_feret", p.unit()},
+                         {"container", to_json(box)},
+                         {"options", pour::options_json(o)},
+                         {"stats",
+                          {{"attempts", st.attempts},
+                           {"misses", st.misses_total},
+                           {"cut_before_levelling", st.cut},
+                           {"levelled", st.levelled},
+                           {"d_solves", st.d_solves},
+                           {"d_improved", st.d_improved},
+                           {"d_pairs_per_solve", double(st.used_pairs) / double(std::max(1L, st.d_solves))},
+                           {"d_evaluations_per_solve", double(st.evaluations) / double(std::max(1L, st.d_solves))},
+                           {"d_rejected_by_certificate", st.d_rejected},
+                           {"d_rounds_regenerated", st.d_regenerated},
+                           {"seconds_s", st.s_seconds},
+                           {"seconds_d", st.d_seconds}}}};
   if (run.fraction != 0) {
-    summary["paper"] = {{"experimental_filling_factor", table2.at(run.fraction).first / 100},
-                        {"computed_filling_factor", table2.at(run.fraction).second / 100}};
+    const auto paper = pour::duriagina2023_filling_factor(run.fraction);
+    summary["paper"] = {{"experimental_filling_factor", paper.experimental},
+                        {"computed_filling_factor", paper.computed}};
   }
   phipack_examples::write_atomically((run.dir / "summary.json").string(), summary.dump(2) + "\n");
   return summary;
@@ -299,11 +228,13 @@ nlohmann::json finish(const Run& run, const Pouring& p, double seconds) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("Pour polyhedral powder into a cuboid and measure its filling factor (seed 000)");
+  CLI::App app(
+      "Pour polyhedral powder into a cuboid and measure its filling factor (Duriagina et al., Computation 11(2):22, "
+      "2023)");
   std::vector<int> fractions;
   std::string classes_text, shapes_text = "irregular:1";
   std::vector<double> container{2000, 2000, 2000};
-  Options base;
+  pour::Options base;
   int variants = 12, points = 16, threads = 1;
   double aspect = 0.7;
   double checkpoint_seconds = 20;
@@ -320,55 +251,11 @@ int main(int argc, char** argv) {
   app.add_option("--irregular-aspect", aspect, "irregular hulls: the two shorter semi-axes are drawn in [this, 1]")
       ->check(CLI::Range(0.05, 1.0));
   app.add_option("--irregular-points", points, "random points per irregular hull")->check(CLI::Range(4, 1000));
-  app.add_option("--seed", base.seed, "random seed");
-  app.add_option("--trials", base.trials, "g: random drops per particle (algorithm S)")->check(CLI::Range(1, 100));
-  app.add_option("--solver", base.solver, "algorithm D's backend: slsqp, ipopt or none");
-  app.add_option("--tolerance", base.tolerance, "algorithm D's relative tolerance")->check(CLI::PositiveNumber);
-  app.add_option("--rounds", base.rounds, "at most this many D rounds per particle")->check(CLI::Range(0, 100));
-  app.add_option("--layer", base.layer, "active layer thickness in largest bounding radii (seed 000: 4)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--step", base.step, "D's move per round per coordinate, in mean sizes")->check(CLI::PositiveNumber);
-  app.add_option("--drop", base.drop,
-                 "S: lowest (seed 000: lowest feasible z, cavities too) or fall (first contact from above)");
-  app.add_flag("--turn-trials", base.turn_trials,
-               "S: a new random orientation for every trial (seed 000: one per particle)");
-  app.add_option("--evaluations", base.evaluations, "D: most evaluations per NLP")->check(CLI::Range(1, 100000));
-  app.add_option("--shake-threads", base.shake_threads, "threads for the shakes (same result for any number)")
-      ->check(CLI::Range(1, 64));
-  app.add_option("--shakes", base.shakes, "D: random turns of a settled particle, kept if it settles lower")
-      ->check(CLI::Range(0, 100));
-  app.add_option("--turn", base.turn, "D's change per round of each Euler angle, radians")->check(CLI::PositiveNumber);
-  app.add_option("--starts", base.starts,
-                 "D: settle from this many of S's lowest landings, side by side; the lowest result wins (1: seed 000)")
-      ->check(CLI::Range(1, 100));
-  app.add_option("--wall-pull", base.wall_pull,
-                 "D lowers z - pull x (2R - distance) to each side wall within 2R: particles there lean into the wall "
-                 "(0: seed 000's z alone)");
-  app.add_option("--far-gap", base.far_gap,
-                 "D: a neighbour this far (units of the mean Feret diameter) along its last normal enters the NLP by "
-                 "that gap, without GJK (inf: GJK always)")
-      ->check(CLI::Validator(
-          [](const std::string& text) {
-            double v = 0;
-            return CLI::detail::lexical_cast(text, v) && v > 0 ? std::string() : "must be positive (inf: GJK always)";
-          },
-          "POSITIVE"));
-  app.add_option("--screen", base.screen,
-                 "D: share of the turning reach screened into the NLP at once (1: all; the rest join on contact)")
-      ->check(CLI::Range(0.0, 1.0));
-  app.add_option("--model", base.model,
-                 "D's phi-functions: distance (signed distance) or planes (seed 000's quasi-phi)");
-  app.add_option("--misses", base.misses, "stop after this many particles in a row find no room")
-      ->check(CLI::Range(1, 100000));
-  app.add_option("--finish", base.finish,
-                 "level (step 10, then refill the top under a flat lid at h) or cut (step 10 only: seed 000)");
-  app.add_option("--lid-misses", base.lid_misses, "levelling stops after this many particles in a row find no room")
-      ->check(CLI::Range(1, 100000));
+  add_options(app, base);
   app.add_flag(
       "--thorough", thorough,
       "search harder, at about 2.5x the time: --trials 100 --starts 4 --shakes 4 --turn 1 --rounds 8 (each unless "
       "given)");
-  app.add_option("--max-particles", base.max_particles, "stop after this many particles (0: until full)");
   app.add_option("--threads", threads, "independent runs at a time")->check(CLI::Range(1, 64));
   app.add_option("--checkpoint-seconds", checkpoint_seconds, "seconds between checkpoints")->check(CLI::PositiveNumber);
   app.add_option("--out", out, "output directory");
@@ -379,13 +266,12 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   if (thorough) {  // the preset fills in what the command line leaves open
-    Options t = base;
+    pour::Options t = base;
     pour::thorough_search(t);
-    if (app.count("--trials") == 0) base.trials = t.trials;
-    if (app.count("--starts") == 0) base.starts = t.starts;
-    if (app.count("--shakes") == 0) base.shakes = t.shakes;
-    if (app.count("--turn") == 0) base.turn = t.turn;
-    if (app.count("--rounds") == 0) base.rounds = t.rounds;
+    nlohmann::json preset = pour::options_json(t), given = pour::options_json(base);
+    for (auto& [key, value] : preset.items())
+      if (app.count(flag(key)) == 0) given[key] = value;
+    pour::read_options(given, base);
   }
 
   std::vector<Run> runs;
@@ -403,15 +289,15 @@ int main(int argc, char** argv) {
     } else {
       if (fractions.empty()) fractions = {1};
       for (int f : fractions) {
-        Options o = base;
-        o.classes = pour::table1_fraction(f);
+        pour::Options o = base;
+        o.classes = pour::duriagina2023_fraction(f);
         const std::filesystem::path dir = fractions.size() == 1
                                               ? std::filesystem::path(out)
                                               : std::filesystem::path(out) / fmt::format("fraction-{}", f);
         runs.push_back({fmt::format("fraction {}", f), o, dir, f});
       }
     }
-    for (const auto& r : runs) Pouring check(r.options);  // every error before any work
+    for (const auto& r : runs) pour::Pouring check(r.options);  // every error before any work
   } catch (const std::exception& e) {
     fmt::print(stderr, "phipack-pour: {}\n", e.what());
     return 2;
@@ -427,9 +313,9 @@ int main(int argc, char** argv) {
       const Run& run = runs[k];
       try {
         std::filesystem::create_directories(run.dir);
-        Pouring p(run.options);
+        pour::Pouring p(run.options);
         const auto state = run.dir / "checkpoint.state";
-        const std::string print = fingerprint(run.options);
+        const std::string print = pour::fingerprint(run.options);
         double before = 0;  // seconds spent by earlier, interrupted runs
         if (!fresh && std::filesystem::exists(state)) {
           std::ifstream in(state);
@@ -440,7 +326,7 @@ int main(int argc, char** argv) {
           before = std::stod(seconds_line);
           std::stringstream rest;
           rest << in.rdbuf();
-          p.load(rest.str());
+          pour::load_checkpoint(p, rest.str());
           if (!quiet) board.update(k, fmt::format("{}: resumed at {} particles", run.name, p.particles().size()), true);
         }
         const auto start = std::chrono::steady_clock::now();
@@ -449,8 +335,8 @@ int main(int argc, char** argv) {
           return before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         };
         const auto save = [&] {
-          phipack_examples::write_atomically(state.string(),
-                                             print + "\n" + fmt::format("{:.17g}", elapsed()) + "\n" + p.save());
+          phipack_examples::write_atomically(
+              state.string(), print + "\n" + fmt::format("{:.17g}", elapsed()) + "\n" + pour::save_checkpoint(p));
         };
         while (!p.done()) {
           p.step();

@@ -1,16 +1,29 @@
 // phipack: packing 3D objects with phi-functions. The umbrella header; each layer can also be
-// included on its own (shapes/, phi/, distance/).
+// included on its own (core/, shapes/, phi/, distance/, scene/); the NLP adapters in nlp/ are
+// included separately, since each needs its backend's library.
+//
+// References cited by short name in the headers:
+//   Duriagina 2023   Z. Duriagina, A. Pankratov, T. Romanova, I. Litvinchev, J. Bennell, I. Lemishka,
+//                    S. Maximov, "Optimized Packing Titanium Alloy Powder Particles", Computation
+//                    11(2):22, 2023, doi:10.3390/computation11020022.
+//   Scheithauer 2023 U. Scheithauer, T. Romanova, O. Pankratov, E. Schwarzer-Fischer,
+//                    M. Schwentenwein, F. Ertl, A. Fischer, "Potentials of Numerical Methods for
+//                    Increasing the Productivity of Additive Manufacturing Processes", Ceramics
+//                    6:630–650, 2023, doi:10.3390/ceramics6010038.
 #pragma once
 
 #include "phipack/core/placement.hpp"
 #include "phipack/core/rotation.hpp"
 #include "phipack/core/types.hpp"
+#include "phipack/distance/contact_along.hpp"
 #include "phipack/distance/signed_distance.hpp"
 #include "phipack/phi/containment.hpp"
 #include "phipack/phi/phi.hpp"
 #include "phipack/phi/quasi_phi.hpp"
 #include "phipack/phi/separating_plane.hpp"
 #include "phipack/phi/union.hpp"
+#include "phipack/scene/cell_grid.hpp"
+#include "phipack/scene/certificate.hpp"
 #include "phipack/scene/close_pairs.hpp"
 #include "phipack/scene/shape_set.hpp"
 #include "phipack/shapes/convex_polyhedron.hpp"

@@ -56,7 +56,7 @@ TEST_CASE("cylinders: side by side, end to end, crossed; oblique cylinders", "[d
   check(c, at(0), s, at(1.0, 0, 0), 0.1);
 
   const double alpha = 15 * pi / 180;
-  const auto o = ObliqueCylinder<double>::inclined(1.5, 12.5, alpha);  // seed 001's CG2
+  const auto o = ObliqueCylinder<double>::inclined(1.5, 12.5, alpha);  // Scheithauer 2023's CG2
   check(o, at(0), o, at(0, 4.0), 1.0);                                 // across the inclination: discs side by side
   check(o, at(0), o, at(4.0), (4.0 - 3.0) * std::cos(alpha), 1e-9);    // along it: the ellipse of width d·cos α
   const Cylinder<double> tilted(1.5, 12.5);

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# phipack-platform end to end: seed 001's scene reproduced and beaten, certified, outputs written,
+# phipack-platform end to end: Scheithauer 2023's scene reproduced and beaten, certified, outputs written,
 # and bad scenes refused with a clear error.
 set -euo pipefail
 exe="$1"
@@ -14,8 +14,8 @@ g = {x["name"]: x for x in s["geometries"]}
 assert s["certified"] and s["min_distance"] >= s["rho"] - 1e-9, "not certified"
 assert g["CG1"]["single_type_max"] >= 450, g["CG1"]
 assert g["CG3"]["single_type_max"] >= 221, g["CG3"]
-assert min(x["mix_count"] for x in g.values()) >= 109, "equal mix below seed 001's 109"
-assert s["platforms"] <= 9 and all(x["produced"] >= 988 for x in g.values()), "plan worse than seed 001's"
+assert min(x["mix_count"] for x in g.values()) >= 109, "equal mix below the paper's 109"
+assert s["platforms"] <= 9 and all(x["produced"] >= 988 for x in g.values()), "plan worse than the paper's"
 assert all(x["produced"] >= x["demand"] for x in g.values()), "demand not met"
 assert 300 <= g["CG1"]["baseline_single_type"] <= 450 and 40 <= g["CG1"]["baseline_mix"] <= 90, "baseline off"
 print("platform summary checks passed:", s["platforms"], "platforms")

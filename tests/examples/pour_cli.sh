@@ -37,8 +37,8 @@ cmp "$dir/whole/packing.json" "$dir/killed/packing.json"
 "$pour" --fraction 3 --container 400 400 300 --thorough --trials 7 --max-particles 3 --quiet --out "$dir/thorough" > /dev/null
 python3 - "$dir/thorough/summary.json" <<'PY'
 import json, sys
-a = json.load(open(sys.argv[1]))["algorithm"]
-got = (a["trials_g"], a["starts"], a["shakes"], a["turn"], a["rounds"])
+a = json.load(open(sys.argv[1]))["options"]
+got = (a["trials"], a["starts"], a["shakes"], a["turn"], a["rounds"])
 assert got == (7, 4, 4, 1.0, 8), got
 PY
 

@@ -17,7 +17,7 @@ TEST_CASE("random polyhedra: exact mean width, centred, reproducible from a seed
   REQUIRE(a.vertices().size() <= 30);
   REQUIRE(a.vertices() == b.vertices());
   REQUIRE(a.vertices() != c.vertices());
-  // Volume of a blocky particle of mean width 210 µm is a few 10^6 µm³ (REFERENCE §2).
+  // Volume of a blocky particle of mean width 210 µm is a few 10^6 µm³ (Duriagina 2023's powders).
   REQUIRE(a.volume() > 1e6);
   REQUIRE(a.volume() < 5e6);
 }

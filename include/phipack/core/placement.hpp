@@ -1,4 +1,4 @@
-// Placement of a shape: p_world = translation + rotation · p_local (seed 000's K(u) = v + M(θ)·K).
+// Placement of a shape: p_world = translation + rotation · p_local (Duriagina 2023's K(u) = v + M(θ)·K).
 //
 // Placement holds the evaluated rotation matrix and is what value-only phi-functions take.
 // Pose holds the six variables u = (v, θ) of an NLP; DifferentiablePlacement adds ∂M/∂θk, so that
@@ -26,7 +26,7 @@ struct Placement {
   static Placement translated(const Vec3<S>& t) { return {t, Mat3<S>::Identity()}; }
 };
 
-/// The six placement variables of seed 000: translation v and z-x-z Euler angles θ.
+/// The six placement variables of Duriagina 2023: translation v and z-x-z Euler angles θ.
 template <class S>
 struct Pose {
   Vec3<S> translation = Vec3<S>::Zero();

@@ -1,7 +1,7 @@
-// Rotations: seed 000's z-x-z Euler matrix M(θ), its partial derivatives, conversions to and
+// Rotations: Duriagina 2023's z-x-z Euler matrix M(θ), its partial derivatives, conversions to and
 // from rotation matrices and quaternions, and the two-angle unit normal of a separating plane.
 //
-// M(θ) = Rz(θ1) · Rx(θ2) · Rz(θ3), written out entry by entry exactly as printed in seed 000.
+// M(θ) = Rz(θ1) · Rx(θ2) · Rz(θ3), written out entry by entry exactly as printed in Duriagina 2023.
 //
 // WARNING (gimbal lock at θ2 = 0 and θ2 = π): there M depends only on θ1 + θ3 (resp. θ1 − θ3),
 // so ∂M/∂θ1 = ±∂M/∂θ3, the Jacobian of the parametrisation loses rank, and θ1, θ3 cannot be
@@ -18,7 +18,7 @@
 
 namespace phipack {
 
-/// M(θ) = Rz(θ1) Rx(θ2) Rz(θ3), seed 000's rotation matrix.
+/// M(θ) = Rz(θ1) Rx(θ2) Rz(θ3), Duriagina 2023's rotation matrix.
 template <class S>
 Mat3<S> euler_zxz(const S& t1, const S& t2, const S& t3) {
   using std::cos;
@@ -89,7 +89,7 @@ Mat3<S> rotation_from_quaternion(const Eigen::Quaternion<S>& q) {
   return q.normalized().toRotationMatrix();
 }
 
-/// Unit normal of seed 000's separating plane: (sin θ1 sin θ2, −cos θ1 sin θ2, cos θ2), i.e. the
+/// Unit normal of Duriagina 2023's separating plane: (sin θ1 sin θ2, −cos θ1 sin θ2, cos θ2), i.e. the
 /// third column of M(θ1, θ2, ·). Two angles give a unit vector with no normalisation constraint.
 template <class S>
 Vec3<S> plane_normal(const S& t1, const S& t2) {

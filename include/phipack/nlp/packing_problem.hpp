@@ -1,11 +1,11 @@
-// A packing problem filled from the phi-function templates (seed 000's model (3)–(4)):
+// A packing problem filled from the phi-function templates (Duriagina 2023's model (3)–(4)):
 //
 //   objects   a shape from the scene's ShapeSet and its six pose variables (v, θ), or fixed;
 //   pairs     the pairs to keep apart (from a neighbour list, not all N²), each with separating-
 //             plane variables (θ1, θ2, μ) warm-started from the signed distance at the start;
 //   container fixed, or variable l, w, h (Ω = [0, l] × [0, w] × [0, h]);
 //   ρ         a minimum distance between objects and from objects to the walls;
-//   objective minimise an object's coordinate (seed 000's lowest z), the volume l·w·h, or a
+//   objective minimise an object's coordinate (Duriagina 2023's lowest z), the volume l·w·h, or a
 //             user's own function of the variables.
 //
 // build() returns a backend-neutral nlp::Problem whose constraints are the split forms (one smooth

@@ -1,4 +1,4 @@
-// Containment of a placed convex shape in the cuboid Ω = [0, l] × [0, w] × [0, h] (seed 000,
+// Containment of a placed convex shape in the cuboid Ω = [0, l] × [0, w] × [0, h] (Duriagina 2023,
 // eq. 2), for a fixed container or with l, w, h as variables:
 //   Φ = min over the six faces of the slack of the shape's extreme point towards that face − ρ.
 // Φ ≥ 0 ⇔ the shape lies in Ω at distance ≥ ρ from every wall. For convex shapes this is an

@@ -1,4 +1,4 @@
-// Quasi-phi-function of two placed convex shapes with a separating plane (seed 000, eq. 1),
+// Quasi-phi-function of two placed convex shapes with a separating plane (Duriagina 2023, eq. 1),
 // through support functions:
 //   Φ'(u_A, u_B, u_P) = min{ μ − h_A(−n), −μ − h_B(n) } − ρ/2.
 // Φ' ≥ 0 for some plane ⇔ dist(A, B) ≥ ρ (ρ = 0: interiors do not overlap). Its maximum over the

@@ -1,7 +1,7 @@
 // The separating plane of a quasi-phi-function: ψ(p) = n·p + μ with the unit normal
-// n(θ1, θ2) = (sin θ1 sin θ2, −cos θ1 sin θ2, cos θ2) of seed 000.
+// n(θ1, θ2) = (sin θ1 sin θ2, −cos θ1 sin θ2, cos θ2) of Duriagina 2023.
 //
-// Sign convention (seed 000, eq. 1): the first shape A must lie where ψ ≥ 0, the second shape B
+// Sign convention (Duriagina 2023, eq. 1): the first shape A must lie where ψ ≥ 0, the second shape B
 // where ψ ≤ 0, so n points from B towards A.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Phi-functions of composed objects (unions of convex parts, seed 001 Appendix A.4): the minimum
+// Phi-functions of composed objects (unions of convex parts, Scheithauer 2023, Appendix A.4): the minimum
 // over all pairs of parts, Φ^{AB} = min_{i,j} Φ_{ij}; the adjusted versions the same way.
 //
 // A quasi-phi-function of unions needs one separating plane per pair of parts, indexed

@@ -8,7 +8,7 @@
 // b = 3a/2).
 //
 // Coordinates are kept as given; centered() moves the centroid to the local origin, which is
-// what placements of particles usually want (seed 000 places the centre of gravity).
+// what placements of particles usually want (Duriagina 2023 places the centre of gravity).
 #pragma once
 
 #include "phipack/shapes/pieces.hpp"

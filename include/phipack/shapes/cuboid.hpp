@@ -1,4 +1,4 @@
-// The cuboid container Ω = [0, l] × [0, w] × [0, h] of seed 000 (a fixed size here; the
+// The cuboid container Ω = [0, l] × [0, w] × [0, h] of Duriagina 2023 (a fixed size here; the
 // containment phi-function also takes l, w, h as variables).
 #pragma once
 

@@ -65,10 +65,10 @@ struct RandomPolyhedronOptions {
   S mean_width = S(1);                ///< exact mean width of the result
 };
 
-namespace detail {
-/// A uniform number in [0, 1) from the top 53 bits of one draw (the same on every platform).
+/// A uniform number in [0, 1) from the top 53 bits of one draw. Unlike
+/// std::uniform_real_distribution, whose algorithm the standard leaves open, it gives the same
+/// number on every platform and standard library, so seeded runs reproduce everywhere.
 inline double unit_uniform(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53; }
-}  // namespace detail
 
 /// Convex hull of random points on an ellipsoid (directions uniform on the sphere, then scaled by
 /// the semi-axes), centred on its centroid and scaled to exactly the requested mean width.
@@ -80,8 +80,8 @@ ConvexPolyhedron<S> random_convex_polyhedron(std::mt19937_64& rng, const RandomP
   std::vector<Vec3<S>> p;
   p.reserve(static_cast<std::size_t>(options.points));
   for (int i = 0; i < options.points; ++i) {
-    const double z = 2.0 * detail::unit_uniform(rng) - 1.0;
-    const double a = 2.0 * std::numbers::pi * detail::unit_uniform(rng);
+    const double z = 2.0 * unit_uniform(rng) - 1.0;
+    const double a = 2.0 * std::numbers::pi * unit_uniform(rng);
     const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
     p.emplace_back(S(r * std::cos(a)) * options.aspect[0], S(r * std::sin(a)) * options.aspect[1],
                    S(z) * options.aspect[2]);

@@ -2,7 +2,7 @@
 // their centres at ∓(s_x, s_y, 0)/2 ± (0, 0, H/2). The axis joins the two centres and is oblique
 // to the bases; the solid is the convex hull of the two discs (a disc swept along the axis).
 //
-// These are the inclined components of seed 001 printed with their bases parallel to the build
+// These are the inclined components of Scheithauer 2023 printed with their bases parallel to the build
 // platform. Its cross-section perpendicular to the axis is an ellipse, not a circle: it is not a
 // tilted right cylinder (use Cylinder with a rotated Placement for that).
 #pragma once

@@ -1,5 +1,5 @@
 // A composed object: the union of a few convex parts, each with its own placement in the union's
-// frame (seed 001, Appendix A.4). The parts' types are a compile-time list, so a union of
+// frame (Scheithauer 2023, Appendix A.4). The parts' types are a compile-time list, so a union of
 // cylinders pulls in no polyhedron code.
 //
 // A union is not convex, so it deliberately does not model ConvexShape: phi-functions take the

@@ -1,14 +1,16 @@
-// The pouring example's algorithm (examples/pour/pouring.hpp) on small containers: certified,
+// The pour (phipack::pour, Duriagina et al. 2023) on small containers: certified,
 // reproducible, resumable, and refusing bad input.
-#include "../../examples/pour/pouring.hpp"
+#include <phipack/pour.hpp>
 
 #include <catch2/catch.hpp>
 
 namespace {
 
+namespace pour = phipack::pour;
+
 pour::Options small_scene() {
   pour::Options o;
-  o.classes = pour::table1_fraction(3);
+  o.classes = pour::duriagina2023_fraction(3);
   o.container = {500, 500, 400};
   o.trials = 5;
   o.seed = 7;
@@ -29,7 +31,7 @@ double filling(const pour::Pouring& p) {
 
 }  // namespace
 
-TEST_CASE("pouring: every pair and every wall is certified by brute force", "[examples][pour]") {
+TEST_CASE("pouring: every pair and every wall is certified by brute force", "[pour]") {
   // The defaults (no screening: a neighbour outside the move's reach joins D's NLP only on
   // contact; far neighbours by their gap along the last normal), and a quarter of the turning
   // reach screened in at once with GJK for every row.
@@ -50,7 +52,7 @@ TEST_CASE("pouring: every pair and every wall is certified by brute force", "[ex
     const auto& a = all[i];
     const auto& sa = p.shapes()[std::size_t(a.shape)];
     const auto pa = phipack::to_placement(a.pose);
-    // Poured particles stay in seed 000's Ω* = L × W × (H + 2R).
+    // Poured particles stay in Duriagina 2023's Ω* = L × W × (H + 2R).
     CHECK(phipack::containment_phi(sa, pa, phipack::Vec3<double>(L, W, H + 2 * a.radius)) > -1e-9);
     for (std::size_t j = i + 1; j < all.size(); ++j) {  // all pairs, not the grid's
       const auto& b = all[j];
@@ -70,11 +72,11 @@ TEST_CASE("pouring: every pair and every wall is certified by brute force", "[ex
   }
 }
 
-TEST_CASE("pouring: algorithm D packs denser than the drop alone", "[examples][pour]") {
+TEST_CASE("pouring: algorithm D packs denser than the drop alone", "[pour]") {
   auto o = small_scene();
   pour::Pouring with_d(o);
   with_d.run();
-  o.solver = "none";
+  o.solver = pour::Solver::none;
   pour::Pouring drop_only(o);
   drop_only.run();
   INFO("with D " << filling(with_d) << ", drop only " << filling(drop_only));
@@ -82,11 +84,11 @@ TEST_CASE("pouring: algorithm D packs denser than the drop alone", "[examples][p
   CHECK(with_d.stats().d_improved > 0);
 }
 
-TEST_CASE("pouring: levelling adds particles under the lid to what step 10 keeps", "[examples][pour]") {
+TEST_CASE("pouring: levelling adds particles under the lid to what step 10 keeps", "[pour]") {
   auto o = small_scene();
   pour::Pouring level(o);
   level.run();
-  o.finish = "cut";
+  o.finish = pour::Finish::cut;
   pour::Pouring cut(o);
   cut.run();
   // The pour before the lid is the same random stream, so levelling can only add.
@@ -117,7 +119,7 @@ int touching_side_walls(const pour::Pouring& p, double gap) {
 
 }  // namespace
 
-TEST_CASE("pouring: the wall pull settles particles against the side walls", "[examples][pour]") {
+TEST_CASE("pouring: the wall pull settles particles against the side walls", "[pour]") {
   auto o = small_scene();
   o.container = {900, 900, 300};  // wide and low: many particles at the side walls
   o.wall_pull = 0;
@@ -130,7 +132,7 @@ TEST_CASE("pouring: the wall pull settles particles against the side walls", "[e
   CHECK(double(b) / double(pulled.particles().size()) > 1.2 * double(a) / double(free.particles().size()));
 }
 
-TEST_CASE("pouring: the result does not depend on the number of threads", "[examples][pour]") {
+TEST_CASE("pouring: the result does not depend on the number of threads", "[pour]") {
   auto o = small_scene();
   o.max_particles = 40;
   o.starts = 3;
@@ -145,7 +147,7 @@ TEST_CASE("pouring: the result does not depend on the number of threads", "[exam
   }
 }
 
-TEST_CASE("pouring: a run is reproducible and resumes bit for bit", "[examples][pour]") {
+TEST_CASE("pouring: a run is reproducible and resumes bit for bit", "[pour]") {
   pour::Pouring whole(small_scene());
   whole.run();
 
@@ -156,9 +158,9 @@ TEST_CASE("pouring: a run is reproducible and resumes bit for bit", "[examples][
     while (under_lid && !first.levelling()) first.step();
     for (int k = 0; under_lid && k < 10; ++k) first.step();
     REQUIRE_FALSE(first.done());
-    const std::string state = first.save();
+    const std::string state = pour::save_checkpoint(first);
     pour::Pouring resumed(small_scene());  // a fresh process, as after a kill
-    resumed.load(state);
+    pour::load_checkpoint(resumed, state);
     resumed.run();
 
     INFO("resumed under the lid: " << under_lid);
@@ -169,11 +171,11 @@ TEST_CASE("pouring: a run is reproducible and resumes bit for bit", "[examples][
       CHECK(resumed.particles()[i].pose.euler == whole.particles()[i].pose.euler);
     }
     CHECK(resumed.stats().levelled == whole.stats().levelled);
-    CHECK_THROWS(resumed.load("not a checkpoint"));
+    CHECK_THROWS(pour::load_checkpoint(resumed, "not a checkpoint"));
   }
 }
 
-TEST_CASE("pouring: bad input gets a clear error", "[examples][pour]") {
+TEST_CASE("pouring: bad input gets a clear error", "[pour]") {
   auto o = small_scene();
   o.classes = {{100, 0.5}, {150, 0.4}};
   CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("sum to"));
@@ -183,15 +185,15 @@ TEST_CASE("pouring: bad input gets a clear error", "[examples][pour]") {
   o = small_scene();
   o.container[2] = std::numeric_limits<double>::quiet_NaN();
   CHECK_THROWS(pour::Pouring(o));
-  o = small_scene();
-  o.solver = "magic";
-  CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("unknown solver"));
+  // Options are typed; their names are read from the command line and files by one table.
+  CHECK_THROWS_WITH(pour::enum_value<pour::Solver>("magic", "solver"), Catch::Contains("unknown solver 'magic'"));
+  CHECK(pour::enum_value<pour::Finish>("cut", "finish") == pour::Finish::cut);
   o = small_scene();
   o.screen = 1.5;
   CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("screen"));
   o = small_scene();
-  o.finish = "smooth";
-  CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("unknown finish"));
+  o.rounds = -1;
+  CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("rounds must be in [0, 100]"));
   o = small_scene();
   o.trials = 0;
   CHECK_THROWS(pour::Pouring(o));
@@ -200,9 +202,47 @@ TEST_CASE("pouring: bad input gets a clear error", "[examples][pour]") {
   CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("starts"));
   o = small_scene();
   o.wall_pull = 1;
-  CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("wall pull"));
+  CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("wall_pull must be in [0, 1)"));
   o = small_scene();
   o.far_gap = std::numeric_limits<double>::quiet_NaN();
-  CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("far gap"));
-  CHECK_THROWS(pour::table1_fraction(4));
+  CHECK_THROWS_WITH(pour::Pouring(o), Catch::Contains("far_gap"));
+  CHECK_THROWS(pour::duriagina2023_fraction(4));
+}
+
+TEST_CASE("pouring: the options' one table maps to JSON and back", "[pour]") {
+  pour::Options o = small_scene();
+  o.solver = pour::Solver::none;
+  o.drop = pour::DropRule::lowest;
+  o.wall_pull = 0.125;
+  o.max_particles = 17;
+  const auto j = pour::options_json(o);
+  CHECK(j.at("solver") == "none");
+  CHECK(j.at("drop") == "lowest");
+  CHECK(j.at("shake_threads") == o.shake_threads);
+  CHECK_FALSE(pour::options_json(o, true).contains("shake_threads"));  // it does not change the packing
+  pour::Options back;
+  pour::read_options(j, back);
+  CHECK(pour::options_json(back) == j);
+  CHECK(back.wall_pull == 0.125);
+  CHECK(back.max_particles == 17);
+  // The fingerprint a checkpoint must match changes with anything that changes the packing, and
+  // with nothing else.
+  auto other = o;
+  other.shake_threads = 1;
+  CHECK(pour::fingerprint(other) == pour::fingerprint(o));
+  other.seed = 8;
+  CHECK(pour::fingerprint(other) != pour::fingerprint(o));
+}
+
+TEST_CASE("pouring: pour() is the whole algorithm in one call, certified", "[pour]") {
+  auto o = small_scene();
+  o.container = {400, 400, 300};
+  const pour::PourResult r = pour::pour(o);
+  REQUIRE(r.kept.size() > 10);
+  CHECK(r.certified());
+  CHECK(r.certificate.pairs > 0);
+  CHECK(r.filling_factor > 0.3);
+  CHECK(r.filling_factor < 0.75);
+  CHECK(r.placements.size() == r.kept.size());
+  CHECK(r.mean_contacts() > 1);
 }

@@ -9,13 +9,14 @@
 // (surface / volume) · h / 4 of that particle's volume for lattice spacing h (tested).
 #pragma once
 
-#include <phipack/phipack.hpp>
+#include <array>
+#include <phipack/shapes/convex_polyhedron.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-namespace phipack_examples {
+namespace phipack::pour {
 
 struct PlacedPolyhedron {
   const phipack::ConvexPolyhedron<double>* shape;
@@ -89,4 +90,4 @@ inline double covered_fraction(const std::vector<PlacedPolyhedron>& objects, con
   return double(covered) / (double(n) * double(n) * double(n));
 }
 
-}  // namespace phipack_examples
+}  // namespace phipack::pour

@@ -1,13 +1,14 @@
-// The platform example's algorithm (examples/platform/platform.hpp): lattices against known
+// The platform planner (phipack::platform, Scheithauer et al. 2023): lattices against known
 // spacings, and layouts certified by brute force.
-#include "../../examples/platform/platform.hpp"
+#include <phipack/platform.hpp>
 
 #include <catch2/catch.hpp>
 
 using Approx = Catch::Detail::Approx;
+namespace platform = phipack::platform;
 
-TEST_CASE("platform: lattices have the spacings of seed 001 and REFERENCE §4", "[examples][platform]") {
-  auto scene = platform::seed001_scene();
+TEST_CASE("platform: lattices have the spacings that Scheithauer 2023 and the oblique model imply", "[platform]") {
+  auto scene = platform::scheithauer2023_scene();
   // CG1 (vertical, d = 3, ρ = 1): the hexagonal lattice, spacing 4 and rows 2√3 apart.
   const auto cg1 = platform::best_lattice(platform::orient(scene, 0, false), scene.rho, 0.05);
   CHECK(cg1.p == Approx(4).epsilon(1e-6));
@@ -16,16 +17,16 @@ TEST_CASE("platform: lattices have the spacings of seed 001 and REFERENCE §4", 
   // CG2 along its inclination: about 4.04 mm for the oblique cylinder, 4/cos 15° ≈ 4.14 mm tilted.
   const auto oblique = platform::best_lattice(platform::orient(scene, 1, false), scene.rho, 0.05);
   CHECK(oblique.p == Approx(4.035).margin(2e-3));
-  scene.geometries[1].model = "tilted";
+  scene.geometries[1].model = platform::CylinderModel::tilted;
   const auto tilted = platform::best_lattice(platform::orient(scene, 1, false), scene.rho, 0.05);
   CHECK(tilted.p == Approx(4 / std::cos(15 * std::numbers::pi / 180)).margin(2e-3));
 }
 
-TEST_CASE("platform: every layout is certified in 3D by brute force", "[examples][platform]") {
-  auto scene = platform::seed001_scene();
+TEST_CASE("platform: every layout is certified in 3D by brute force", "[platform]") {
+  auto scene = platform::scheithauer2023_scene();
   scene.x = 40;
   scene.y = 30;
-  for (const std::string model : {"oblique", "tilted"}) {
+  for (const auto model : {platform::CylinderModel::oblique, platform::CylinderModel::tilted}) {
     for (auto& g : scene.geometries) g.model = model;
     for (bool along_x : {true, false}) {
       const platform::Combiner comb(scene, along_x);
@@ -54,7 +55,7 @@ TEST_CASE("platform: every layout is certified in 3D by brute force", "[examples
           closest =
               std::min(closest, platform::distance(*parts[i].o, parts[i].position, *parts[j].o, parts[j].position));
       }
-      INFO(model << (along_x ? " rows along x" : " rows along y"));
+      INFO(platform::to_string(model) << (along_x ? " rows along x" : " rows along y"));
       CHECK(closest >= scene.rho - 1e-9);
       CHECK(outside <= 1e-9);
       const auto cert = platform::certify(scene, parts);
@@ -63,8 +64,8 @@ TEST_CASE("platform: every layout is certified in 3D by brute force", "[examples
   }
 }
 
-TEST_CASE("platform: the swap technique only hands slots to parts inside the larger", "[examples][platform]") {
-  const auto scene = platform::seed001_scene();
+TEST_CASE("platform: the swap technique only hands slots to parts inside the larger", "[platform]") {
+  const auto scene = platform::scheithauer2023_scene();
   const auto cg2 = platform::orient(scene, 1, false), cg3 = platform::orient(scene, 2, false);
   const auto cg1 = platform::orient(scene, 0, false);
   CHECK(platform::contains(cg3, cg2));
@@ -72,17 +73,18 @@ TEST_CASE("platform: the swap technique only hands slots to parts inside the lar
   CHECK_FALSE(platform::contains(cg3, cg1));  // CG1 is taller than CG3's 12.5·cos 15°
 }
 
-TEST_CASE("platform: bad scenes get a clear error", "[examples][platform]") {
-  auto s = platform::seed001_scene();
+TEST_CASE("platform: bad scenes get a clear error", "[platform]") {
+  auto s = platform::scheithauer2023_scene();
   s.rho = -1;
   CHECK_THROWS_WITH(platform::validate(s), Catch::Contains("rho"));
-  s = platform::seed001_scene();
+  s = platform::scheithauer2023_scene();
   s.geometries[0].demand = -3;
   CHECK_THROWS_WITH(platform::validate(s), Catch::Contains("demand"));
-  s = platform::seed001_scene();
-  s.geometries[2].model = "bent";
-  CHECK_THROWS(platform::validate(s));
-  s = platform::seed001_scene();
+  s = platform::scheithauer2023_scene();
+  CHECK_THROWS_WITH(platform::cylinder_model("bent"), Catch::Contains("oblique"));
+  CHECK_THROWS_WITH(platform::scene_from_json(nlohmann::json::parse(R"({"components": [{"model": "bent"}]})")),
+                    Catch::Contains("'bent'"));
+  s = platform::scheithauer2023_scene();
   s.x = std::numeric_limits<double>::infinity();
   CHECK_THROWS(platform::validate(s));
 }

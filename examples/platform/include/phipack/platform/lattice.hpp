@@ -1,0 +1,126 @@
+// Stage 1 of Scheithauer 2023's regular-sectional arrangement: lattices of identically oriented
+// components, the first basis vector parallel to a platform side. Spacings come from the 3D
+// signed distance (an adjusted phi-function: dist ≥ ρ), so inclined parts may overhang one
+// another: the least spacing p along a row, then for every row shift q (step Scene::shift_step)
+// the least row distance s keeping all near lattice neighbours ρ apart; the q with the least
+// cell p·s wins. Each distance along a line is phipack::contact_along (Newton on a convex function).
+#pragma once
+
+#include "phipack/platform/scheithauer2023.hpp"
+
+#include <phipack/distance/contact_along.hpp>
+#include <phipack/scene/shape_set.hpp>
+#include <phipack/shapes/cylinder.hpp>
+#include <phipack/shapes/oblique_cylinder.hpp>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <variant>
+
+namespace phipack::platform {
+
+/// The shapes a platform holds: a cylinder-only scene compiles no polyhedron code.
+using Shape = ShapeSet<Cylinder<double>, ObliqueCylinder<double>>;
+
+/// A component in one orientation: its shape and rotation, and its exact extents.
+struct Oriented {
+  int geometry = 0;
+  bool across = false;  ///< inclination across the rows (else along them)
+  Shape shape = Cylinder<double>(1, 1);
+  Pose<double> rotation;   ///< translation zero
+  Vec3<double> low, high;  ///< support in −e_i and +e_i: the part spans centre − low .. centre + high
+};
+
+/// The shape of a geometry, inclined towards +x (its rotation turns it afterwards).
+inline Shape make_shape(const Geometry& g) {
+  const double a = g.inclination_deg * std::numbers::pi / 180;
+  if (g.model == CylinderModel::oblique || a == 0) {
+    if (a == 0) return Cylinder<double>(g.diameter / 2, g.length);
+    return ObliqueCylinder<double>::inclined(g.diameter / 2, g.length, a);
+  }
+  return Cylinder<double>(g.diameter / 2, g.length);
+}
+
+/// Rows run along the lattice's first axis (local x of the section). `across`: the inclination
+/// points across the rows. For a tilted right cylinder the tilt is a rotation about y by the angle.
+inline Oriented orient(const Scene& scene, int geometry, bool across) {
+  const auto& g = scene.geometries[std::size_t(geometry)];
+  Oriented o;
+  o.geometry = geometry;
+  o.across = across;
+  o.shape = make_shape(g);
+  const double a = g.inclination_deg * std::numbers::pi / 180;
+  const double turn = across ? std::numbers::pi / 2 : 0;  // about z
+  // z-x-z Euler angles: a tilt about y is Rz(π/2)·Rx(a)·Rz(−π/2); the turn adds to the first angle.
+  o.rotation.euler = (g.model == CylinderModel::tilted && a != 0)
+                         ? Vec3<double>(turn + std::numbers::pi / 2, a, -std::numbers::pi / 2)
+                         : Vec3<double>(turn, 0, 0);
+  const auto at = to_placement(o.rotation);
+  for (int i = 0; i < 3; ++i) {
+    Vec3<double> e = Vec3<double>::Zero();
+    e[i] = 1;
+    o.high[i] = std::visit([&](const auto& s) { return support_value(s, at, e); }, o.shape);
+    o.low[i] = std::visit([&](const auto& s) { return support_value(s, at, Vec3<double>(-e)); }, o.shape);
+  }
+  return o;
+}
+
+inline double distance(const Oriented& a, const Vec3<double>& pa, const Oriented& b, const Vec3<double>& pb) {
+  auto A = to_placement(a.rotation), B = to_placement(b.rotation);
+  A.translation = pa;
+  B.translation = pb;
+  return signed_distance(a.shape, A, b.shape, B).value;
+}
+
+/// The smallest t ≥ 0 such that b at start − t·u is still ρ from a, start being ρ-feasible: Newton
+/// on the convex t ↦ dist from the feasible side never passes the root. +∞ if never closer than ρ.
+inline double approach(const Oriented& a, const Oriented& b, const Vec3<double>& start, const Vec3<double>& u,
+                       double rho) {
+  auto A = to_placement(a.rotation), B = to_placement(b.rotation);
+  B.translation = start;
+  ContactAlongOptions<double> o;
+  o.target = rho;
+  o.slack = 1e-12;
+  o.max_iterations = 80;
+  o.moving = MovingShape::b;
+  return contact_along(a.shape, A, b.shape, B, Vec3<double>(-u), o).travel;
+}
+
+/// A lattice {i·(p, 0) + j·(q, s)} of one oriented component (rows along local x).
+struct Lattice {
+  double p = 0, q = 0, s = 0;
+  [[nodiscard]] double cell() const { return p * s; }
+};
+
+/// Stage 1: the densest lattice with first vector along the rows: p the least spacing in a row,
+/// then for every shift q (step `step`) the least row distance s keeping all near lattice
+/// neighbours ρ apart; the q with the least cell area wins.
+inline Lattice best_lattice(const Oriented& o, double rho, double step) {
+  const double far = o.high[0] + o.low[0] + rho + 1;
+  Lattice L;
+  L.p = far - approach(o, o, {far, 0, 0}, {1, 0, 0}, rho) + 1e-8;  // head-room for round-off
+  const double fy = o.high[1] + o.low[1] + rho + 1;
+  const auto rows = [&](double q) {
+    double s = 0;
+    for (int m = -3; m <= 3; ++m) {
+      const double t = approach(o, o, {q + m * L.p, fy, 0}, {0, 1, 0}, rho);
+      if (std::isfinite(t)) s = std::max(s, fy - t);
+    }
+    return s + 1e-8;
+  };
+  L.q = 0;
+  L.s = rows(0);
+  for (double q = step; q < L.p; q += step) {
+    const double s = rows(q);
+    if (s < L.s - 1e-12) L.s = s, L.q = q;
+  }
+  // Rows two apart must be ρ apart as well (they are, unless the parts are very long).
+  for (int m = -3; m <= 3; ++m) {
+    const double t = approach(o, o, {2 * L.q + m * L.p, 2 * L.s + o.high[1] + o.low[1] + rho + 1, 0}, {0, 1, 0}, rho);
+    if (std::isfinite(t)) L.s = std::max(L.s, (2 * L.s + o.high[1] + o.low[1] + rho + 1 - t) / 2 + 1e-9);
+  }
+  return L;
+}
+
+}  // namespace phipack::platform

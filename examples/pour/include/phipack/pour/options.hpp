@@ -1,0 +1,274 @@
+// The options of the pour, described once. `describe(options, visitor)` lists every scalar
+// option with its name, help text, range and whether it changes the result; from that one table
+// come the command line (phipack-pour's flags and --help), the validation of the ranges, the JSON
+// of the summary, and the fingerprint that a checkpoint must match to be resumed.
+//
+// Units: lengths of the algorithm (step, margin, far gap) are in units of the number-weighted
+// mean Feret diameter r of the size classes ("normalised units", Duriagina 2023's step 1); the
+// container is in the caller's units (µm for Duriagina 2023's scenes).
+#pragma once
+
+#include "phipack/pour/duriagina2023.hpp"
+
+#include <phipack/shapes/convex_polyhedron.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace phipack::pour {
+
+using Poly = ConvexPolyhedron<double>;
+
+/// Algorithm D's backend.
+enum class Solver { slsqp, ipopt, none };
+/// D's phi-functions: Duriagina 2023's quasi-phi-functions (three plane variables per
+/// neighbour), or the signed distance itself as the phi-function (six variables in all).
+enum class Model { planes, distance };
+/// Algorithm S: the lowest feasible z on the line, cavities included (Duriagina 2023's S5), or
+/// the first contact falling from above the pile (physical pouring).
+enum class DropRule { lowest, fall };
+/// After step 10: refill the top under a flat lid at h ("level"), or stop ("cut").
+enum class Finish { level, cut };
+
+/// The names of an enumeration's values, as the command line and the JSON files spell them.
+template <class E>
+struct EnumNames;
+template <>
+struct EnumNames<Solver> {
+  static constexpr std::array<std::pair<Solver, std::string_view>, 3> values{
+      {{Solver::slsqp, "slsqp"}, {Solver::ipopt, "ipopt"}, {Solver::none, "none"}}};
+};
+template <>
+struct EnumNames<Model> {
+  static constexpr std::array<std::pair<Model, std::string_view>, 2> values{
+      {{Model::planes, "planes"}, {Model::distance, "distance"}}};
+};
+template <>
+struct EnumNames<DropRule> {
+  static constexpr std::array<std::pair<DropRule, std::string_view>, 2> values{
+      {{DropRule::lowest, "lowest"}, {DropRule::fall, "fall"}}};
+};
+template <>
+struct EnumNames<Finish> {
+  static constexpr std::array<std::pair<Finish, std::string_view>, 2> values{
+      {{Finish::level, "level"}, {Finish::cut, "cut"}}};
+};
+
+template <class E>
+concept NamedEnum = requires {
+  EnumNames<E>::values;
+};
+
+template <NamedEnum E>
+std::string enum_name(E e) {
+  for (const auto& [v, name] : EnumNames<E>::values)
+    if (v == e) return std::string(name);
+  throw std::invalid_argument("an enumeration value without a name");
+}
+
+/// The names of E's values joined by ", " (for messages and help texts).
+template <NamedEnum E>
+std::string choices() {
+  std::string out;
+  for (const auto& [v, name] : EnumNames<E>::values) out += (out.empty() ? "" : ", ") + std::string(name);
+  return out;
+}
+
+template <NamedEnum E>
+E enum_value(std::string_view text, std::string_view what) {
+  for (const auto& [v, name] : EnumNames<E>::values)
+    if (name == text) return v;
+  throw std::invalid_argument("unknown " + std::string(what) + " '" + std::string(text) + "' (" + choices<E>() + ")");
+}
+
+template <NamedEnum E>
+void to_json(nlohmann::json& j, E e) {
+  j = enum_name(e);
+}
+template <NamedEnum E>
+void from_json(const nlohmann::json& j, E& e) {
+  e = enum_value<E>(j.get<std::string>(), "value");
+}
+
+/// A shape type: a prototype of mean width 1, and its share of the particles.
+struct ShapeType {
+  std::string name;
+  Poly prototype;
+  double share;
+};
+
+/// The allowed values of a numeric option: lo ≤ v ≤ hi, or lo < v where lo_open.
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;
+  bool hi_open = false;
+  [[nodiscard]] bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi); }
+  [[nodiscard]] std::string text() const {
+    const auto number = [](double v) {
+      if (std::isinf(v)) return std::string(v > 0 ? "inf" : "-inf");
+      std::string s = std::to_string(v);
+      s.erase(s.find_last_not_of('0') + 1);
+      if (!s.empty() && s.back() == '.') s.pop_back();
+      return s;
+    };
+    return std::string(lo_open ? "(" : "[") + number(lo) + ", " + number(hi) + (hi_open ? ")" : "]");
+  }
+};
+inline constexpr Range positive{0, std::numeric_limits<double>::infinity(), true, false};
+inline constexpr Range non_negative{0, std::numeric_limits<double>::infinity(), false, false};
+
+/// How an option enters the table: its name (JSON key; the command line's flag is the name
+/// with '-' for '_'), help, range, and whether it changes the packing.
+struct Field {
+  std::string_view name;
+  std::string_view help;
+  Range range = {};
+  bool changes_result = true;
+};
+
+struct Options {
+  std::vector<SizeClass> classes = duriagina2023_fraction(1);
+  std::vector<ShapeType> types;  ///< empty: irregular_types() with the seed below
+  Vec3<double> container{2000, 2000, 2000};
+
+  std::uint64_t seed = 1;
+  int trials = 20;  ///< g of algorithm S
+  Solver solver = Solver::slsqp;
+  Model model = Model::distance;
+  double tolerance = 1e-12;
+  int rounds = 6;
+  double layer = 4;
+  double step = 0.25;
+  double turn = 0.6;
+  int misses = 30;
+  long max_particles = 0;
+  DropRule drop = DropRule::fall;
+  int evaluations = 120;
+  int shake_threads = 2;
+  int shakes = 2;
+  int starts = 2;
+  bool turn_trials = false;
+  double margin = 1e-7;
+  double screen = 0;
+  Finish finish = Finish::level;
+  int lid_misses = 100;
+  double wall_pull = 0.3;
+  double far_gap = 0.05;
+};
+
+/// The table of Options' scalar fields: v(field, value) for each, in a fixed order. Works on a
+/// const or a mutable Options (a visitor that writes takes `auto&`).
+template <class O, class Visitor>
+requires std::same_as<std::remove_const_t<O>, Options>
+void describe(O& o, Visitor&& v) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  v(Field{"seed", "random seed (one std::mt19937_64 stream: the run is reproducible from the options)"}, o.seed);
+  v(Field{"trials", "g: random drops per particle (algorithm S; Duriagina 2023: g in [1, 100])", {1, 100}}, o.trials);
+  v(Field{"solver", "algorithm D's backend: slsqp (NLopt), ipopt, or none (S alone)"}, o.solver);
+  v(Field{"model", "D's phi-functions: distance (the signed distance) or planes (Duriagina 2023's quasi-phi)"},
+    o.model);
+  v(Field{"tolerance", "algorithm D's relative x tolerance", positive}, o.tolerance);
+  v(Field{"rounds", "at most this many D rounds per particle (D5: repeated while z falls)", {0, 100}}, o.rounds);
+  v(Field{"layer", "active layer thickness Delta in largest bounding radii (Duriagina 2023: 4)", positive}, o.layer);
+  v(Field{"step", "delta: D's move per round in each coordinate, in mean Feret diameters", positive}, o.step);
+  v(Field{"turn", "D's change per round of each Euler angle, radians (and the shakes')", positive}, o.turn);
+  v(Field{"misses", "stop after this many particles in a row find no room", {1, 100000}}, o.misses);
+  v(Field{"max_particles", "stop after this many particles (0: until the container is full)", non_negative},
+    o.max_particles);
+  v(Field{"drop", "S: fall (first contact from above the pile) or lowest (Duriagina 2023's S5, cavities too)"}, o.drop);
+  v(Field{"evaluations", "D: most evaluations (IPOPT: iterations) per NLP", {1, 100000}}, o.evaluations);
+  v(Field{"shake_threads", "threads for D's starts and shakes (the result does not depend on it)", {1, 64}, false},
+    o.shake_threads);
+  v(Field{"shakes", "D: random turns of a settled particle, kept when it then settles lower", {0, 100}}, o.shakes);
+  v(Field{"starts",
+          "D: settle from this many of S's lowest landings side by side; the lowest wins (1: Duriagina "
+          "2023; more than g: all landings)",
+          {1, 100}},
+    o.starts);
+  v(Field{"turn_trials", "S: a new random orientation for every trial (Duriagina 2023: one per particle)"},
+    o.turn_trials);
+  v(Field{"margin", "rho kept between particles in D, mean Feret diameters (round-off head-room)", non_negative},
+    o.margin);
+  v(Field{"screen",
+          "D: share of the turning reach screened into the NLP at once (1: all; the rest join on contact)",
+          {0, 1}},
+    o.screen);
+  v(Field{"finish",
+          "level (step 10, then refill the top under a flat lid at h) or cut (step 10 only: Duriagina "
+          "2023)"},
+    o.finish);
+  v(Field{"lid_misses", "levelling stops after this many particles in a row find no room", {1, 100000}}, o.lid_misses);
+  v(Field{"wall_pull",
+          "D lowers z - pull x (2R - distance) to each side wall within 2R: particles there lean into "
+          "the wall (0: Duriagina 2023's z alone)",
+          {0, 1, false, true}},
+    o.wall_pull);
+  v(Field{"far_gap",
+          "D: a neighbour this far along its last normal (mean Feret diameters) enters the NLP by that "
+          "gap, a proven lower bound, without GJK (inf: GJK always)",
+          {0, inf, true, false}},
+    o.far_gap);
+}
+
+/// The thorough search: more of everything that finds a lower place (S's drops, D's starts, the
+/// shakes, the turn per round, the rounds), at about 2.5× the time per particle.
+inline void thorough_search(Options& o) {
+  o.trials = 100;
+  o.starts = 4;
+  o.shakes = 4;
+  o.turn = 1.0;
+  o.rounds = 8;
+}
+
+/// The scalar options as JSON (every field of the table; `result_only`: those that change the
+/// packing).
+inline nlohmann::json options_json(const Options& o, bool result_only = false) {
+  nlohmann::json j = nlohmann::json::object();
+  describe(o, [&](const Field& f, const auto& value) {
+    if (result_only && !f.changes_result) return;
+    j[std::string(f.name)] = value;
+  });
+  return j;
+}
+
+/// Reads the scalar options present in `j` into `o` (absent keys keep their values).
+inline void read_options(const nlohmann::json& j, Options& o) {
+  describe(o, [&](const Field& f, auto& value) {
+    const std::string key(f.name);
+    if (j.contains(key)) j.at(key).get_to(value);
+  });
+}
+
+/// Options whose values lie outside the table's ranges throw std::invalid_argument with the name.
+inline void check_ranges(const Options& o) {
+  describe(o, [&](const Field& f, const auto& value) {
+    using T = std::remove_cvref_t<decltype(value)>;
+    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+      if (!f.range.contains(double(value)))
+        throw std::invalid_argument(std::string(f.name) + " must be in " + f.range.text() + ", not " +
+                                    nlohmann::json(value).dump());
+    }
+  });
+}
+
+/// Everything that changes the packing, as one line: a checkpoint resumes only under the same.
+inline std::string fingerprint(const Options& o) {
+  nlohmann::json j = options_json(o, true);
+  for (const auto& c : o.classes) j["classes"].push_back({c.feret, c.share});
+  for (const auto& t : o.types)
+    j["types"].push_back({t.name, t.share, t.prototype.vertices().size(), t.prototype.volume()});
+  j["container"] = {o.container[0], o.container[1], o.container[2]};
+  return j.dump();
+}
+
+}  // namespace phipack::pour

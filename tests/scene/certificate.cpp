@@ -1,0 +1,52 @@
+// The packing certificate: a planted overlap and a planted wall violation are found, the closest
+// pair is named, and touching pairs are counted.
+#include <phipack/scene/certificate.hpp>
+#include <phipack/shapes/cylinder.hpp>
+#include <phipack/shapes/generators.hpp>
+#include <phipack/shapes/sphere.hpp>
+
+#include <catch2/catch.hpp>
+
+using phipack::Placement;
+using phipack::Vec3;
+
+TEST_CASE("certify: a row of cubes, with gaps, contacts, an overlap and a wall", "[scene][certify]") {
+  const std::vector<phipack::ConvexPolyhedron<double>> shapes{
+      phipack::platonic_solid<double>(phipack::PlatonicSolid::cube, 1.0)};
+  std::vector<Placement<double>> at;
+  for (int i = 0; i < 5; ++i) at.push_back(Placement<double>::translated({1 + 1.25 * i, 1, 1}));
+  std::vector<int> shape_of(at.size(), 0);
+  phipack::CertifyOptions<double> o;
+  o.container = Vec3<double>(7, 2, 2);
+  o.contact = 1e-9;
+  o.reach = 0.3;  // every neighbour is 0.25 away: all four neighbour pairs are certified
+  auto c = phipack::certify(shapes, shape_of, at, o);
+  CHECK(c.pairs == 4);
+  CHECK(c.min_distance == Approx(0.25).margin(1e-12));
+  CHECK(c.worst_outside == 0);
+  CHECK(c.contacts == 0);
+  CHECK(c.holds(0.25, 1e-12));
+  CHECK_FALSE(c.holds(0.3, 1e-12));
+
+  at[2].translation[0] -= 0.25;  // touching its left neighbour
+  at[3].translation[0] = 6.0;
+  at[4].translation[0] = 6.8;  // 0.2 deep into 3, and past the wall at x = 7 by 0.3
+  c = phipack::certify(shapes, shape_of, at, o);
+  CHECK(c.min_distance == Approx(-0.2).margin(1e-9));
+  CHECK(c.closest == std::pair<int, int>{3, 4});
+  CHECK(c.worst_outside == Approx(0.3).margin(1e-12));
+  CHECK(c.contacts >= 1);
+  CHECK_FALSE(c.holds(0, 1e-9));
+}
+
+TEST_CASE("certify: shape sets and bad input", "[scene][certify]") {
+  using Set = phipack::ShapeSet<phipack::Sphere<double>, phipack::Cylinder<double>>;
+  const std::vector<Set> shapes{phipack::Sphere<double>(1.0), phipack::Cylinder<double>(0.5, 2)};
+  const std::vector<Placement<double>> at{Placement<double>::translated({0, 0, 0}),
+                                          Placement<double>::translated({1.75, 0, 0})};
+  const auto c = phipack::certify(shapes, std::vector<int>{0, 1}, at);
+  CHECK(c.pairs == 1);
+  CHECK(c.min_distance == Approx(0.25).margin(1e-9));
+  CHECK_THROWS_AS(phipack::certify(shapes, std::vector<int>{0, 2}, at), phipack::invalid_input);
+  CHECK_THROWS_AS(phipack::certify(shapes, std::vector<int>{0}, at), phipack::invalid_input);
+}
