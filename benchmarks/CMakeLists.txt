@@ -24,3 +24,9 @@ if(PHIPACK_WITH_NLOPT)
   target_link_libraries(phipack-nlp-trade PRIVATE phipack::phipack phipack_warnings fmt::fmt)
   target_compile_definitions(phipack-nlp-trade PRIVATE PHIPACK_WITH_IPOPT=$<BOOL:${PHIPACK_WITH_IPOPT}>)
 endif()
+
+# The signed distance's stability at contact (not a test: millions of pairs; a reduced draw runs in
+# tests/distance/stability.cpp).
+add_executable(phipack-stability stability.cpp)
+target_include_directories(phipack-stability PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(phipack-stability PRIVATE phipack::phipack phipack_warnings)

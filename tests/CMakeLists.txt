@@ -18,7 +18,9 @@ add_executable(phipack-tests
   phi/containment.cpp
   phi/phi.cpp
   phi/union.cpp
+  distance/certificate.cpp
   distance/contact_along.cpp
+  distance/stability.cpp
   distance/signed_distance.cpp
   distance/extremes.cpp)
 if(PHIPACK_WITH_NLOPT)

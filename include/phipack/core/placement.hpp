@@ -10,6 +10,26 @@
 
 namespace phipack {
 
+namespace detail {
+/// Rotation matrices are accepted when orthonormal within max(√ε, 1e-6) (1e-6 in double, room
+/// for a rotation built in float; 3.5e-4 in float) with determinant +1. A scaled, sheared or
+/// reflecting matrix would silently measure another shape.
+template <class S>
+void require_rotation(const Mat3<S>& r, const char* what) {
+  require_finite(r, what);
+  using std::abs;
+  using std::sqrt;
+  const auto tolerance = std::max<detail::underlying_t<S>>(sqrt(epsilon<S>()), 1e-6);
+  const Mat3<S> gram = r.transpose() * r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (!(abs(gram(i, j) - S(i == j ? 1 : 0)) <= tolerance))
+        throw invalid_input(std::string("phipack: ") + what + " is not a rotation (RᵀR ≠ I)");
+  if (!(r.determinant() > S(0)))
+    throw invalid_input(std::string("phipack: ") + what + " is a reflection (determinant −1), not a rotation");
+}
+}  // namespace detail
+
 template <class S>
 struct Placement {
   Vec3<S> translation = Vec3<S>::Zero();

@@ -5,14 +5,18 @@
 //
 // Computed by GJK on the Minkowski difference D = A − B when apart, and by EPA when the
 // interiors overlap, both written once against support functions, with no heap allocation on the
-// GJK path. Every result carries bounds lower ≤ true signed distance ≤ upper that come from the
-// computation itself, not from an estimate:
+// GJK path. The bounds lower ≤ true signed distance ≤ upper are then proven a posteriori, from
+// facts that do not depend on how GJK or EPA got there, each evaluated with a bound on its
+// round-off:
 //   lower  = the gap of the best direction n seen, min_B n·p − max_A n·p (any unit n bounds the
-//            signed distance from below); `value` is this lower bound and `normal` is that n;
-//   upper  = |a − b| for the witness points when apart (a real pair of points), and −(distance
-//            of the origin to the boundary of the EPA polytope ⊂ D) when overlapping.
-// Both hold up to round-off in evaluating the support functions (a few ulps of the pair's size).
-// The status says whether upper − lower reached the tolerance.
+//            signed distance from below), recomputed with every vertex of a polytope scanned;
+//   upper  = |w| for a point w = a − b of D (a convex combination of support points) when the
+//            origin is not proven inside D, and −(the radius of a ball about the origin proven
+//            inside a closed polytope of support points ⊂ D) when it is.
+// `status` is `converged` only when upper − lower is within the tolerance; otherwise it says what
+// the proven interval shows: apart (lower > 0), overlapping (upper < 0) or uncertain (the sign
+// is not known: a kissing contact closer than the round-off, or a thin feature that this
+// precision cannot resolve). A certificate must use `lower` and `upper`, never `value`.
 //
 // Tolerances scale with the pair's size (sum of bounding radii) and the scalar type. Polytopes
 // converge to round-off in a few iterations. Round shapes converge linearly: when apart, to the
@@ -21,6 +25,9 @@
 //
 // The computation runs in a frame centred on A's translation, so shapes far from the origin
 // lose no more digits than their distance from each other requires.
+//
+// Input: placements must be finite and their rotations orthonormal within √ε with determinant +1
+// (checked: phipack::invalid_input otherwise).
 #pragma once
 
 #include "phipack/phi/separating_plane.hpp"
@@ -36,9 +43,10 @@
 namespace phipack {
 
 enum class DistanceStatus {
-  converged,        ///< upper − lower ≤ tolerance
-  iteration_limit,  ///< stopped early; the bounds still hold
-  degenerate,       ///< the iteration could not make progress in this precision; bounds hold
+  converged,           ///< proven lower ≤ true ≤ upper, and upper − lower within the tolerance
+  proven_apart,        ///< the bounds are proven but wider than the tolerance; lower > 0: apart
+  proven_overlapping,  ///< the bounds are proven but wider than the tolerance; upper < 0: overlapping
+  uncertain,           ///< proven lower ≤ 0 ≤ upper, wider than the tolerance: the sign is not known
 };
 
 /// Default tolerance on upper − lower relative to the pair's size: 64 machine epsilons, but no
@@ -63,7 +71,7 @@ struct SignedDistanceOptions {
 template <class S>
 struct SignedDistance {
   S value;          ///< the signed distance: the gap along `normal`, a value really attained
-  S lower;          ///< proven lower bound (equal to value)
+  S lower;          ///< proven lower bound (value less a bound on its round-off)
   S upper;          ///< proven upper bound
   Vec3<S> normal;   ///< unit direction from A towards B along which the gap is `value`
   Vec3<S> point_a;  ///< witness point on A (world frame)
@@ -280,6 +288,54 @@ struct HorizonEdge {
   int from, to, outside;
 };
 
+/// Shapes that list their vertices (polytopes): their support values can be proven by a scan.
+template <class Shape>
+concept VertexList = requires(const Shape& shape) {
+  shape.vertices().size();
+  shape.vertices().front().dot(shape.vertices().front());
+};
+
+/// h_K(d) in K's local frame. For a polytope every vertex is scanned: the climb that GJK and EPA
+/// use is a local search, and a certificate may not rest on it; other shapes' support functions
+/// are closed forms.
+template <class Shape, class S>
+S local_support_value(const Shape& shape, const Vec3<S>& d) {
+  if constexpr (VertexList<Shape>) {
+    S h = -std::numeric_limits<underlying_t<S>>::infinity();
+    for (const auto& v : shape.vertices()) h = std::max<S>(h, d.dot(v));
+    return h;
+  } else {
+    return d.dot(shape.support(d));
+  }
+}
+
+/// The point of triangle (a, b, c) nearest the origin, as a convex combination of its corners
+/// (Ericson, Real-Time Collision Detection, 5.1.5), so that it is a point of any convex set that
+/// holds the corners.
+template <class S>
+Vec3<S> closest_on_triangle(const Vec3<S>& a, const Vec3<S>& b, const Vec3<S>& c) {
+  const Vec3<S> ab = b - a, ac = c - a, ap = -a;
+  const S d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= S(0) && d2 <= S(0)) return a;
+  const Vec3<S> bp = -b;
+  const S d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= S(0) && d4 <= d3) return b;
+  const S vc = d1 * d4 - d3 * d2;
+  if (vc <= S(0) && d1 >= S(0) && d3 <= S(0)) return Vec3<S>(a + (d1 / (d1 - d3)) * ab);
+  const Vec3<S> cp = -c;
+  const S d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= S(0) && d5 <= d6) return c;
+  const S vb = d5 * d2 - d1 * d6;
+  if (vb <= S(0) && d2 >= S(0) && d6 <= S(0)) return Vec3<S>(a + (d2 / (d2 - d6)) * ac);
+  const S va = d3 * d6 - d5 * d4;
+  if (va <= S(0) && (d4 - d3) >= S(0) && (d5 - d6) >= S(0))
+    return Vec3<S>(b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b));
+  const S denom = S(1) / (va + vb + vc);
+  const S v = vb * denom, w = vc * denom;
+  if (!(v >= S(0) && w >= S(0) && v + w <= S(1))) return a;  // round-off: a corner is still a point of the set
+  return Vec3<S>(a + ab * v + ac * w);
+}
+
 template <class S>
 struct EpaScratch {
   std::vector<SupportPair<S>> verts;
@@ -302,8 +358,8 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
   using std::sqrt;
   detail::require_finite(pa.translation, "placement of A");
   detail::require_finite(pb.translation, "placement of B");
-  detail::require_finite(pa.rotation, "rotation of A");
-  detail::require_finite(pb.rotation, "rotation of B");
+  detail::require_rotation(pa.rotation, "rotation of A");
+  detail::require_rotation(pb.rotation, "rotation of B");
 
   const Vec3<S> origin_a = pa.translation;
   const detail::MinkowskiDifference<A, B, S> support{
@@ -316,7 +372,6 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
 
   SignedDistance<S> out{};
   out.tolerance = tol;
-  out.status = DistanceStatus::iteration_limit;
   S best_gap = -std::numeric_limits<U>::max();
   Vec3<S> best_normal = Vec3<S>::UnitX();
   detail::SupportPair<S> best_support{Vec3<S>::Zero(), Vec3<S>::Zero(), Vec3<S>::Zero()};
@@ -329,11 +384,40 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
       best_support = w;
     }
   };
-  const auto finish = [&](S upper) {
-    out.value = best_gap;
-    out.lower = best_gap;
-    out.upper = std::max<S>(upper, best_gap);
+  // ---- The certificate, a posteriori: whatever GJK and EPA concluded, the bounds returned are
+  // re-derived from facts that hold for any convex A and B and are evaluated with a bound on
+  // their round-off (err: 2× a bound on the error of one support value or one point of D in
+  // this frame).
+  //   lower: for any unit n, gap(n) = −h_A(n) − h_B(−n) + n·tb ≤ signed distance, with the
+  //          support values recomputed (every vertex of a polytope scanned).
+  //   upper: any point w of D = A − B bounds the distance from above (signed distance ≤ |w|);
+  //          a negative upper needs a ball about the origin inside D, proven from a closed
+  //          polytope of points of D (EPA's) whose every face sees the origin on its inner side.
+  // `converged` only when both are within the tolerance; otherwise the status says what the
+  // proven interval shows.
+  const S err = S(2) * noise;
+  const auto finish = [&](S upper, S width_tolerance) {
+    const Vec3<S>& n = best_normal;
+    const S recomputed = -(detail::local_support_value(a, Vec3<S>(pa.rotation.transpose() * n)) +
+                           detail::local_support_value(b, Vec3<S>(-(pb.rotation.transpose() * n))) - n.dot(support.tb));
+    // The value is the gap along the normal found. Only a real disagreement (beyond round-off)
+    // with the recomputed gap replaces it: the climb missed a vertex.
+    out.value = recomputed < best_gap - err ? recomputed : best_gap;
+    out.lower = std::min<S>(best_gap, recomputed) - err;
+    out.upper = std::max<S>(upper, out.lower);
     out.normal = best_normal;
+    // A sign left open counts as converged only within the strict tolerance: EPA's looser one
+    // (round shapes) would otherwise call a kissing pair of unknown sign converged.
+    const bool sign_known = out.lower > S(0) || out.upper < S(0);
+    if (out.upper - out.lower <= (sign_known ? width_tolerance : tol) + S(2) * err) {
+      out.status = DistanceStatus::converged;
+    } else if (out.lower > S(0)) {
+      out.status = DistanceStatus::proven_apart;
+    } else if (out.upper < S(0)) {
+      out.status = DistanceStatus::proven_overlapping;
+    } else {
+      out.status = DistanceStatus::uncertain;
+    }
     return out;
   };
 
@@ -346,7 +430,7 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
   simplex.weight[0] = S(1);
   simplex.size = 1;
   Vec3<S> v = simplex.p[0].w;
-  bool overlap = false;
+  bool overlap = false, gjk_converged = false;
   int it = 0;
   for (; it < options.max_iterations; ++it) {
     const S vnorm = v.norm();
@@ -358,43 +442,65 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
     const auto w = support(dir);
     record_gap(dir, w);
     if (vnorm - best_gap <= tol) {  // |v| − gap is the duality gap
-      out.status = DistanceStatus::converged;
+      gjk_converged = true;
       break;
     }
     bool repeated = false;
     for (int i = 0; i < simplex.size; ++i) {
       repeated = repeated || (simplex.p[static_cast<std::size_t>(i)].w - w.w).squaredNorm() <= noise * noise;
     }
-    if (repeated) {
-      out.status = DistanceStatus::degenerate;
-      break;
-    }
+    if (repeated) break;  // no new support point in this precision
     detail::Simplex<S> grown = simplex;
     grown.p[static_cast<std::size_t>(grown.size++)] = w;
     Vec3<S> closest;
-    if (!detail::reduce_to_closest(grown, closest)) {
-      out.status = DistanceStatus::degenerate;
-      break;
-    }
+    if (!detail::reduce_to_closest(grown, closest)) break;
     if (grown.size == 4) {  // the origin is inside the tetrahedron
       simplex = grown;
       overlap = true;
       break;
     }
-    if (!(closest.squaredNorm() < v.squaredNorm())) {  // no progress: round-off has won
-      out.status = DistanceStatus::degenerate;
-      break;
-    }
+    if (!(closest.squaredNorm() < v.squaredNorm())) break;  // no progress: round-off has won
     simplex = grown;
     v = closest;
   }
   out.iterations = it + 1;
 
   if (!overlap) {
-    if (out.status != DistanceStatus::converged) {  // the dual bound at the final closest point
+    if (!gjk_converged) {  // the dual bound at the final closest point
       const Vec3<S> dir = detail::towards_origin(simplex, v);
       record_gap(dir, support(dir));
-      if (v.norm() - best_gap <= tol) out.status = DistanceStatus::converged;
+      // GJK stops without a triangle when the support points repeat: at a face-to-face contact
+      // (cubes, caps) the ties on the face hand back a vertex it already has. Its direction is
+      // then −v̂, whose round-off grows as 1/|v| (1e-4 rad at |v| = 1e-12), and the gap along it
+      // is off by that much times the face's width. Support points along slightly tilted
+      // directions lie on the same face of D; any three of them give the face's normal to
+      // round-off, and the gap along it is the distance.
+      if (simplex.size < 3) {
+        std::array<Vec3<S>, 3> corner;
+        int have = 0;
+        for (int i = 0; i < simplex.size; ++i)
+          corner[static_cast<std::size_t>(have++)] = simplex.p[static_cast<std::size_t>(i)].w;
+        const Vec3<S> t1 = dir.unitOrthogonal(), t2 = dir.cross(t1);
+        const S tilt = S(1e-3);
+        const std::array<Vec3<S>, 4> tilts{t1, Vec3<S>(-t1), t2, Vec3<S>(-t2)};
+        for (std::size_t k = 0; k < tilts.size() && have < 3; ++k) {
+          const Vec3<S> w = support(Vec3<S>((dir + tilt * tilts[k]).normalized())).w;
+          bool fresh = true;
+          for (int i = 0; i < have; ++i) fresh = fresh && (w - corner[static_cast<std::size_t>(i)]).norm() > noise;
+          if (fresh && have == 2 &&
+              !((corner[1] - corner[0]).cross(w - corner[0]).norm() > noise * (corner[1] - corner[0]).norm()))
+            fresh = false;  // on the line of the first two: no normal from it
+          if (fresh) corner[static_cast<std::size_t>(have++)] = w;
+        }
+        if (have == 3) {
+          Vec3<S> n = (corner[1] - corner[0]).cross(corner[2] - corner[0]);
+          if (n.norm() > S(0)) {
+            n.normalize();
+            if (n.dot(dir) < S(0)) n = -n;  // the side the origin is on
+            record_gap(n, support(n));
+          }
+        }
+      }
     }
     Vec3<S> wa = Vec3<S>::Zero(), wb = Vec3<S>::Zero();
     for (int i = 0; i < simplex.size; ++i) {
@@ -403,7 +509,8 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
     }
     out.point_a = origin_a + wa;
     out.point_b = origin_a + wb;
-    return finish((wa - wb).norm());
+    // wa − wb and v are convex combinations of support points: points of D.
+    return finish(std::min<S>((wa - wb).norm(), v.norm()) + err, tol);
   }
 
   // ---- EPA: the origin is in D (or within round-off of its boundary).
@@ -448,18 +555,43 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
       add_if_new(Vec3<S>(-n));
     }
   }
-  const auto epa_witness = [&](S depth_lower) {
+  // The upper bound of the overlap: the depth of a ball about the origin proven inside EPA's
+  // polytope, or else the distance to the nearest face that does not prove it (faces are
+  // triangles of points of D) or to GJK's last closest point, which are points of D too.
+  const auto epa_witness = [&]() {
     out.point_a = origin_a + best_support.a;
     out.point_b = origin_a + best_support.b;
-    return finish(-depth_lower);
+    S depth = std::numeric_limits<U>::max(), outside = v.norm();
+    bool proven = !faces.empty();
+    for (const auto& f : faces) {
+      if (!f.alive) continue;
+      const Vec3<S>& w0 = verts[static_cast<std::size_t>(f.v[0])].w;
+      const Vec3<S>& w1 = verts[static_cast<std::size_t>(f.v[1])].w;
+      const Vec3<S>& w2 = verts[static_cast<std::size_t>(f.v[2])].w;
+      const Vec3<S> d1 = w1 - w0, d2 = w2 - w0;
+      const Vec3<S> c = d1.cross(d2);
+      // det[w0, w1, w2] = w0 · (d1 × d2) > 0: the origin on the inner side of the face. Its
+      // round-off is below 64 ε M³ (M the largest corner), a generous bound.
+      const S m = std::max({w0.norm(), w1.norm(), w2.norm()});
+      const S det = w0.dot(c), det_error = S(64) * S(epsilon<S>()) * m * m * m;
+      if (det - det_error > S(0)) {
+        depth = std::min<S>(depth, (det - det_error) / (c.norm() + S(16) * S(epsilon<S>()) * d1.norm() * d2.norm()));
+      } else {
+        proven = false;
+        outside = std::min<S>(outside, detail::closest_on_triangle(w0, w1, w2).norm());
+      }
+    }
+    // Every face sees the origin inside, so the closed surface winds once around it and the
+    // ball of radius `depth` lies within the polytope, hence within D (less D's round-off).
+    return finish(proven ? -depth + err : outside + err, epa_tol);
   };
   if (verts.size() < 4 ||
       !(abs((verts[1].w - verts[0].w).dot((verts[2].w - verts[0].w).cross(verts[3].w - verts[0].w))) >
         noise * noise * size)) {
     // D is flat in this precision around the origin: a contact with no measurable depth.
     for (const auto& d : axes) record_gap(d, support(d));
-    out.status = DistanceStatus::degenerate;
-    return epa_witness(-noise);
+    faces.clear();
+    return epa_witness();
   }
   if ((verts[1].w - verts[0].w).dot((verts[2].w - verts[0].w).cross(verts[3].w - verts[0].w)) < S(0)) {
     std::swap(verts[1], verts[2]);
@@ -490,7 +622,6 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
   }
 
   S depth_lower = S(0);  // distance from the origin to the polytope's boundary (polytope ⊂ D)
-  out.status = DistanceStatus::iteration_limit;
   constexpr std::size_t max_faces = 1 << 14;
   for (int e = 0; e < options.max_iterations * 4 && faces.size() < max_faces; ++e) {
     // Nearest live face: a plain scan of every face's distance (a removed face's is the largest
@@ -505,22 +636,13 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
         best = static_cast<int>(f);
       }
     }
-    if (best < 0 || !(faces[static_cast<std::size_t>(best)].distance < std::numeric_limits<U>::max())) {
-      out.status = DistanceStatus::degenerate;
-      break;
-    }
+    if (best < 0 || !(faces[static_cast<std::size_t>(best)].distance < std::numeric_limits<U>::max())) break;
     const detail::EpaFace<S> face = faces[static_cast<std::size_t>(best)];
     depth_lower = std::max<S>(S(0), face.distance);
     const auto w = support(face.normal);
     record_gap(face.normal, w);  // gap(n) = −h_D(n): minus an upper bound on the depth
-    if (-best_gap - depth_lower <= epa_tol) {
-      out.status = DistanceStatus::converged;
-      break;
-    }
-    if (face.normal.dot(w.w) - face.distance <= noise) {  // nothing beyond the face in this precision
-      out.status = DistanceStatus::degenerate;
-      break;
-    }
+    if (-best_gap - depth_lower <= epa_tol) break;
+    if (face.normal.dot(w.w) - face.distance <= noise) break;  // nothing beyond the face in this precision
     // Flood from the nearest face over the faces that see the new point, so that the removed
     // region stays connected and the surface a closed manifold even where round-off makes it
     // slightly non-convex; its boundary is the horizon, walked in order.
@@ -575,7 +697,7 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
     }
     ++out.iterations;
   }
-  return epa_witness(depth_lower);
+  return epa_witness();
 }
 
 /// The separating plane of a signed-distance result in quasi-phi convention (A on ψ ≥ 0), with

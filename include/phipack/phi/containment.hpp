@@ -21,13 +21,17 @@ scalar_of<Shape> containment_phi(const Shape& shape, const Placement<scalar_of<S
                                  const scalar_of<Shape>& rho = scalar_of<Shape>(0)) {
   using S = scalar_of<Shape>;
   S result = std::numeric_limits<detail::underlying_t<S>>::max();
+  S guard = S(0);  // std::min drops a NaN; the sum of every slack keeps it
   for (int i = 0; i < 3; ++i) {
     // h_K(±e_i) in the local frame is the support value along ± row i of the rotation.
     const Vec3<S> row = at.rotation.row(i).transpose();
     const S low = at.translation[i] - support_value(shape, Vec3<S>(-row));
     const S high = size[i] - at.translation[i] - support_value(shape, row);
     result = std::min<S>(result, std::min<S>(low, high));
+    guard += low + high;
   }
+  if (!detail::all_finite(S(guard - rho)))
+    throw invalid_input("phipack: containment_phi of a non-finite placement, container size or rho");
   return result - rho;
 }
 

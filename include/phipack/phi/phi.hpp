@@ -17,7 +17,9 @@ namespace phipack {
 
 template <class S>
 S phi(const Sphere<S>& a, const Placement<S>& pa, const Sphere<S>& b, const Placement<S>& pb, const S& rho = S(0)) {
-  return (pb.translation - pa.translation).norm() - a.radius() - b.radius() - rho;
+  const S value = (pb.translation - pa.translation).norm() - a.radius() - b.radius() - rho;
+  if (!detail::all_finite(value)) throw invalid_input("phipack: phi of spheres at a non-finite placement or rho");
+  return value;
 }
 
 template <class S>

@@ -27,6 +27,9 @@ scalar_of<A> quasi_phi(const A& a, const Placement<scalar_of<A>>& pa, const B& b
   using S = scalar_of<A>;
   const S fa = plane.offset - support_value(a, pa, Vec3<S>(-plane.normal));
   const S fb = -plane.offset - support_value(b, pb, plane.normal);
+  // std::min drops a NaN; the sum keeps it, at the cost of one addition and one test.
+  if (!detail::all_finite(S(fa + fb - rho)))
+    throw invalid_input("phipack: quasi_phi of a non-finite placement, plane or rho");
   return std::min<S>(fa, fb) - rho / S(2);
 }
 
