@@ -1,4 +1,5 @@
-// Signed distance against FCL (fcl::distance, signed, GST_LIBCCD) and libccd (ccdGJKPenetration,
+// Signed distance against FCL (fcl::distance, signed, GST_LIBCCD: on objects made per call, on
+// persistent objects, and its narrowphase solver directly) and libccd (ccdGJKPenetration,
 // ccdMPRPenetration) on the same random pairs in the same run. Each benchmark reports the time
 // per pair and, as counters, the median and largest error against the brute-force reference.
 //   ./build/benchmarks/phipack-bench --benchmark_filter=peers
@@ -97,6 +98,55 @@ void fcl_sd(benchmark::State& state) {
   report(state, set, values);
 }
 
+// FCL the way its users call it on shapes they keep: CollisionObjects made once and reused
+// (fcl::distance on persistent objects), and the narrowphase solver on the shapes directly.
+void fcl_persistent_sd(benchmark::State& state) {
+  const auto& shape = pick(int(state.range(0)));
+  const auto& set = pair_set(shape, state.range(1) != 0);
+  const std::shared_ptr<fcl::CollisionGeometryd> g = fcl_convex(shape);
+  std::vector<std::pair<fcl::CollisionObjectd, fcl::CollisionObjectd>> objects;
+  objects.reserve(set.pairs.size());
+  for (const auto& p : set.pairs)
+    objects.emplace_back(fcl::CollisionObjectd(g, fcl_pose(p.pa)), fcl::CollisionObjectd(g, fcl_pose(p.pb)));
+  fcl::DistanceRequestd request(true, true);
+  request.gjk_solver_type = fcl::GST_LIBCCD;
+  const auto call = [&](std::size_t i) {
+    fcl::DistanceResultd result;
+    fcl::distance(&objects[i].first, &objects[i].second, request, result);
+    return result.min_distance;
+  };
+  std::vector<double> values;
+  for (std::size_t i = 0; i < set.pairs.size(); ++i) values.push_back(call(i));
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(call(i));
+    if (++i == set.pairs.size()) i = 0;  // no division in the timed loop
+  }
+  report(state, set, values);
+}
+
+void fcl_narrowphase_sd(benchmark::State& state) {
+  const auto& shape = pick(int(state.range(0)));
+  const auto& set = pair_set(shape, state.range(1) != 0);
+  const auto g = fcl_convex(shape);
+  std::vector<std::pair<fcl::Transform3d, fcl::Transform3d>> poses;
+  for (const auto& p : set.pairs) poses.emplace_back(fcl_pose(p.pa), fcl_pose(p.pb));
+  const fcl::detail::GJKSolver_libccd<double> solver;
+  const auto call = [&](std::size_t i) {
+    double d = 0;
+    solver.shapeSignedDistance(*g, poses[i].first, *g, poses[i].second, &d);
+    return d;
+  };
+  std::vector<double> values;
+  for (std::size_t i = 0; i < set.pairs.size(); ++i) values.push_back(call(i));
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(call(i));
+    if (++i == set.pairs.size()) i = 0;  // no division in the timed loop
+  }
+  report(state, set, values);
+}
+
 // ---- libccd (penetration only: it has no distance for separated pairs)
 struct CcdObject {
   const ConvexPolyhedron<double>* shape;
@@ -155,6 +205,8 @@ void pair_args(benchmark::internal::Benchmark* b) {
 }
 BENCHMARK(phipack_sd)->Name("peers/phipack")->Apply(pair_args);
 BENCHMARK(fcl_sd)->Name("peers/fcl_gst_libccd")->Apply(pair_args);
+BENCHMARK(fcl_persistent_sd)->Name("peers/fcl_persistent_objects")->Apply(pair_args);
+BENCHMARK(fcl_narrowphase_sd)->Name("peers/fcl_narrowphase")->Apply(pair_args);
 BENCHMARK(ccd_sd<false>)->Name("peers/libccd_gjk_epa")->Args({0, 1})->Args({1, 1});
 BENCHMARK(ccd_sd<true>)->Name("peers/libccd_mpr")->Args({0, 1})->Args({1, 1});
 

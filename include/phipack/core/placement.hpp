@@ -20,12 +20,13 @@ void require_rotation(const Mat3<S>& r, const char* what) {
   using std::abs;
   using std::sqrt;
   const auto tolerance = std::max<detail::underlying_t<S>>(sqrt(epsilon<S>()), 1e-6);
-  const Mat3<S> gram = r.transpose() * r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      if (!(abs(gram(i, j) - S(i == j ? 1 : 0)) <= tolerance))
-        throw invalid_input(std::string("phipack: ") + what + " is not a rotation (RᵀR ≠ I)");
-  if (!(r.determinant() > S(0)))
+  // RᵀR's entries are the columns' dot products: six of them, and det = c0 · (c1 × c2).
+  const Vec3<S> c0 = r.col(0), c1 = r.col(1), c2 = r.col(2);
+  const bool orthonormal = abs(c0.squaredNorm() - S(1)) <= tolerance && abs(c1.squaredNorm() - S(1)) <= tolerance &&
+                           abs(c2.squaredNorm() - S(1)) <= tolerance && abs(c0.dot(c1)) <= tolerance &&
+                           abs(c0.dot(c2)) <= tolerance && abs(c1.dot(c2)) <= tolerance;
+  if (!orthonormal) throw invalid_input(std::string("phipack: ") + what + " is not a rotation (RᵀR ≠ I)");
+  if (!(c0.dot(c1.cross(c2)) > S(0)))
     throw invalid_input(std::string("phipack: ") + what + " is a reflection (determinant −1), not a rotation");
 }
 }  // namespace detail

@@ -561,7 +561,15 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
   const auto epa_witness = [&]() {
     out.point_a = origin_a + best_support.a;
     out.point_b = origin_a + best_support.b;
-    S depth = std::numeric_limits<U>::max(), outside = v.norm();
+    S outside = v.norm();
+    // det[w0, w1, w2] = w0 · (d1 × d2) > 0 puts the origin on a face's inner side. Its round-off
+    // is below 64 ε M³ for M the largest |w| of the polytope, a generous bound; the face's
+    // distance is then at least (det − that) / (|d1 × d2| + the cross product's round-off,
+    // below 16 ε |d1| |d2| ≤ 8 ε (|d1|² + |d2|²)).
+    S m2 = S(0);
+    for (const auto& p : verts) m2 = std::max<S>(m2, p.w.squaredNorm());
+    const S det_error = S(64) * S(epsilon<S>()) * m2 * sqrt(m2);
+    S depth = std::numeric_limits<U>::max();
     bool proven = !faces.empty();
     for (const auto& f : faces) {
       if (!f.alive) continue;
@@ -570,12 +578,10 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
       const Vec3<S>& w2 = verts[static_cast<std::size_t>(f.v[2])].w;
       const Vec3<S> d1 = w1 - w0, d2 = w2 - w0;
       const Vec3<S> c = d1.cross(d2);
-      // det[w0, w1, w2] = w0 · (d1 × d2) > 0: the origin on the inner side of the face. Its
-      // round-off is below 64 ε M³ (M the largest corner), a generous bound.
-      const S m = std::max({w0.norm(), w1.norm(), w2.norm()});
-      const S det = w0.dot(c), det_error = S(64) * S(epsilon<S>()) * m * m * m;
-      if (det - det_error > S(0)) {
-        depth = std::min<S>(depth, (det - det_error) / (c.norm() + S(16) * S(epsilon<S>()) * d1.norm() * d2.norm()));
+      const S margin = w0.dot(c) - det_error;
+      if (margin > S(0)) {
+        depth = std::min<S>(
+            depth, margin / (c.norm() + S(8) * S(epsilon<S>()) * (d1.squaredNorm() + d2.squaredNorm())));
       } else {
         proven = false;
         outside = std::min<S>(outside, detail::closest_on_triangle(w0, w1, w2).norm());
