@@ -19,6 +19,7 @@ add_executable(phipack-tests
   phi/phi.cpp
   phi/union.cpp
   distance/certificate.cpp
+  distance/detail_certificate.cpp
   distance/contact_along.cpp
   distance/stability.cpp
   distance/signed_distance.cpp

@@ -122,3 +122,20 @@ TEST_CASE("certificate: non-finite and non-rotation input is refused", "[distanc
   const Mat3<double> rounded = phipack::euler_zxz(Vec3<double>(0.3, 0.7, 0.1)).cast<float>().cast<double>();
   CHECK_NOTHROW(phipack::signed_distance(cube, Placement<double>{{0, 0, 0}, rounded}, cube, at));
 }
+
+TEST_CASE("certificate: polyhedra from 1e-100 to 1e80 across, built and measured", "[distance][certificate]") {
+  // Their cross products and squared norms would underflow or overflow in the hull's checks: the
+  // construction works on coordinates scaled by a power of two and scales the results back.
+  for (const double edge : {1e-100, 1e-30, 1e30, 1e80}) {
+    INFO("edge " << edge);
+    const auto cube = phipack::platonic_solid<double>(phipack::PlatonicSolid::cube, edge);
+    CHECK(cube.volume() / (edge * edge * edge) == Approx(1).epsilon(1e-12));
+    CHECK(cube.mean_width() / edge == Approx(1.5).epsilon(1e-12));
+    const auto d =
+        phipack::signed_distance(cube, Placement<double>{}, cube, Placement<double>::translated({1.5 * edge, 0, 0}));
+    CHECK(d.lower / edge <= 0.5 + 1e-15);
+    CHECK(d.upper / edge >= 0.5 - 1e-15);
+    CHECK(d.value / edge == Approx(0.5).epsilon(1e-12));
+    CHECK(d.status == DistanceStatus::converged);
+  }
+}

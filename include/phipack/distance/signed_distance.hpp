@@ -30,6 +30,7 @@
 // (checked: phipack::invalid_input otherwise).
 #pragma once
 
+#include "phipack/distance/detail/certificate.hpp"
 #include "phipack/phi/separating_plane.hpp"
 #include "phipack/shapes/convex_shape.hpp"
 
@@ -288,54 +289,6 @@ struct HorizonEdge {
   int from, to, outside;
 };
 
-/// Shapes that list their vertices (polytopes): their support values can be proven by a scan.
-template <class Shape>
-concept VertexList = requires(const Shape& shape) {
-  shape.vertices().size();
-  shape.vertices().front().dot(shape.vertices().front());
-};
-
-/// h_K(d) in K's local frame. For a polytope every vertex is scanned: the climb that GJK and EPA
-/// use is a local search, and a certificate may not rest on it; other shapes' support functions
-/// are closed forms.
-template <class Shape, class S>
-S local_support_value(const Shape& shape, const Vec3<S>& d) {
-  if constexpr (VertexList<Shape>) {
-    S h = -std::numeric_limits<underlying_t<S>>::infinity();
-    for (const auto& v : shape.vertices()) h = std::max<S>(h, d.dot(v));
-    return h;
-  } else {
-    return d.dot(shape.support(d));
-  }
-}
-
-/// The point of triangle (a, b, c) nearest the origin, as a convex combination of its corners
-/// (Ericson, Real-Time Collision Detection, 5.1.5), so that it is a point of any convex set that
-/// holds the corners.
-template <class S>
-Vec3<S> closest_on_triangle(const Vec3<S>& a, const Vec3<S>& b, const Vec3<S>& c) {
-  const Vec3<S> ab = b - a, ac = c - a, ap = -a;
-  const S d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= S(0) && d2 <= S(0)) return a;
-  const Vec3<S> bp = -b;
-  const S d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= S(0) && d4 <= d3) return b;
-  const S vc = d1 * d4 - d3 * d2;
-  if (vc <= S(0) && d1 >= S(0) && d3 <= S(0)) return Vec3<S>(a + (d1 / (d1 - d3)) * ab);
-  const Vec3<S> cp = -c;
-  const S d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= S(0) && d5 <= d6) return c;
-  const S vb = d5 * d2 - d1 * d6;
-  if (vb <= S(0) && d2 >= S(0) && d6 <= S(0)) return Vec3<S>(a + (d2 / (d2 - d6)) * ac);
-  const S va = d3 * d6 - d5 * d4;
-  if (va <= S(0) && (d4 - d3) >= S(0) && (d5 - d6) >= S(0))
-    return Vec3<S>(b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b));
-  const S denom = S(1) / (va + vb + vc);
-  const S v = vb * denom, w = vc * denom;
-  if (!(v >= S(0) && w >= S(0) && v + w <= S(1))) return a;  // round-off: a corner is still a point of the set
-  return Vec3<S>(a + ab * v + ac * w);
-}
-
 template <class S>
 struct EpaScratch {
   std::vector<SupportPair<S>> verts;
@@ -561,32 +514,9 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
   const auto epa_witness = [&]() {
     out.point_a = origin_a + best_support.a;
     out.point_b = origin_a + best_support.b;
-    S outside = v.norm();
-    // det[w0, w1, w2] = w0 · (d1 × d2) > 0 puts the origin on a face's inner side. Its round-off
-    // is below 64 ε M³ for M the largest |w| of the polytope, a generous bound; the face's
-    // distance is then at least (det − that) / (|d1 × d2| + the cross product's round-off,
-    // below 16 ε |d1| |d2| ≤ 8 ε (|d1|² + |d2|²)).
-    S m2 = S(0);
-    for (const auto& p : verts) m2 = std::max<S>(m2, p.w.squaredNorm());
-    const S det_error = S(64) * S(epsilon<S>()) * m2 * sqrt(m2);
-    S depth = std::numeric_limits<U>::max();
-    bool proven = !faces.empty();
-    for (const auto& f : faces) {
-      if (!f.alive) continue;
-      const Vec3<S>& w0 = verts[static_cast<std::size_t>(f.v[0])].w;
-      const Vec3<S>& w1 = verts[static_cast<std::size_t>(f.v[1])].w;
-      const Vec3<S>& w2 = verts[static_cast<std::size_t>(f.v[2])].w;
-      const Vec3<S> d1 = w1 - w0, d2 = w2 - w0;
-      const Vec3<S> c = d1.cross(d2);
-      const S margin = w0.dot(c) - det_error;
-      if (margin > S(0)) {
-        depth = std::min<S>(
-            depth, margin / (c.norm() + S(8) * S(epsilon<S>()) * (d1.squaredNorm() + d2.squaredNorm())));
-      } else {
-        proven = false;
-        outside = std::min<S>(outside, detail::closest_on_triangle(w0, w1, w2).norm());
-      }
-    }
+    const auto proof = detail::prove_overlap(verts, faces);
+    const bool proven = proof.proven;
+    const S depth = proof.depth, outside = std::min<S>(v.norm(), proof.outside);
     // Every face sees the origin inside, so the closed surface winds once around it and the
     // ball of radius `depth` lies within the polytope, hence within D (less D's round-off).
     return finish(proven ? -depth + err : outside + err, epa_tol);

@@ -180,7 +180,8 @@ class ConvexPolyhedron {
 
  private:
   ConvexPolyhedron() = default;
-  void finish();  // normals, edges, volume, centroid, mean width; validates
+  void finish();           // normals, edges, volume, centroid, mean width; validates
+  void finish_in_range();  // finish() for coordinates whose extent is within 2^±60
   [[nodiscard]] ConvexPolyhedron transformed(S factor, const Vec3<S>& shift) const {
     ConvexPolyhedron out = *this;
     for (auto& v : out.vertices_) {
@@ -221,6 +222,15 @@ S extent(const std::vector<Vec3<S>>& points) {
 
 /// Rejects point sets that span no volume: fewer than four points, or all of them (to a relative
 /// tolerance) on one line or in one plane.
+/// 0 when a size is within 2^±60, else the exponent of a power of two that brings it to about 1.
+template <class S>
+int scale_exponent(const S& size) {
+  using std::frexp;
+  int e = 0;
+  frexp(size, &e);
+  return (e > 60 || e < -60) ? e : 0;
+}
+
 template <class S>
 void require_solid(const std::vector<Vec3<S>>& points) {
   using std::abs;
@@ -233,6 +243,14 @@ void require_solid(const std::vector<Vec3<S>>& points) {
   const S size = extent(points);
   if (!(size > S(0))) {
     throw invalid_input("phipack: all polyhedron points coincide");
+  }
+  if (const int k = scale_exponent(size); k != 0) {  // exactly, by a power of two: see finish()
+    using std::ldexp;
+    std::vector<Vec3<S>> scaled = points;
+    for (auto& p : scaled)
+      for (int c = 0; c < 3; ++c) p[c] = ldexp(p[c], -k);
+    require_solid(scaled);
+    return;
   }
   // Farthest pair along the largest axis, farthest point from that line, farthest from the plane.
   const Vec3<S>& a = points.front();
@@ -267,10 +285,13 @@ ConvexPolyhedron<S> ConvexPolyhedron<S>::from_points(const std::vector<Vec3<S>>&
   Vec3<S> mid = Vec3<S>::Zero();
   for (const auto& p : points) mid += p;
   mid /= S(points.size());
+  // ... and scale them by a power of two near unit size, where Qhull's precision checks work.
+  const int exponent = detail::scale_exponent(detail::extent(points));
   std::vector<coordT> coords;
   coords.reserve(points.size() * 3);
   for (const auto& p : points) {
-    for (int k = 0; k < 3; ++k) coords.push_back(static_cast<coordT>(p[k] - mid[k]));
+    using std::ldexp;
+    for (int k = 0; k < 3; ++k) coords.push_back(static_cast<coordT>(ldexp(p[k] - mid[k], -exponent)));
   }
   char* message = nullptr;
   std::size_t message_size = 0;
@@ -354,6 +375,29 @@ ConvexPolyhedron<S> ConvexPolyhedron<S>::from_vertices_faces(std::vector<Vec3<S>
 
 template <class S>
 void ConvexPolyhedron<S>::finish() {
+  // Far from unit size (below 2^-60 or above 2^60) the cross products and squared norms of the
+  // checks would underflow or overflow: the work is done on the coordinates scaled by a power of
+  // two, which is exact, and the results are scaled back.
+  const int k = detail::scale_exponent(detail::extent(vertices_));
+  if (k == 0) {
+    finish_in_range();
+    return;
+  }
+  using std::ldexp;
+  const std::vector<Vec3<S>> given = vertices_;
+  for (auto& v : vertices_)
+    for (int c = 0; c < 3; ++c) v[c] = ldexp(v[c], -k);
+  finish_in_range();
+  vertices_ = given;
+  for (std::size_t i = 0; i < soa_.size(); ++i) soa_[i] = ldexp(soa_[i], k);
+  volume_ = ldexp(volume_, 3 * k);  // +∞ where l³ itself overflows: honest, not wrong
+  for (int c = 0; c < 3; ++c) centroid_[c] = ldexp(centroid_[c], k);
+  mean_width_ = ldexp(mean_width_, k);
+  bounding_radius_ = ldexp(bounding_radius_, k);
+}
+
+template <class S>
+void ConvexPolyhedron<S>::finish_in_range() {
   using std::abs;
   using std::atan2;
   const S size = detail::extent(vertices_);

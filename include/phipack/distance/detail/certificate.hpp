@@ -1,0 +1,121 @@
+// The a-posteriori certificate of the signed distance (distance/signed_distance.hpp): what can be
+// proven about A and B from points and directions that GJK and EPA found, whatever their own
+// conclusions were. Every bound here carries a bound on its round-off.
+//
+//   local_support_value   h_K(d), with every vertex of a polytope scanned (the proof of a lower
+//                         bound may not rest on a local climb);
+//   closest_on_triangle   a point of a triangle of points of D = A − B: a point of D;
+//   prove_overlap         the radius of a ball about the origin inside a closed, consistently
+//                         oriented polytope of points of D (EPA's), or the distance to its faces
+//                         that do not prove it.
+#pragma once
+
+#include "phipack/core/types.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <vector>
+
+namespace phipack::detail {
+
+/// Shapes that list their vertices (polytopes): their support values can be proven by a scan.
+template <class Shape>
+concept VertexList = requires(const Shape& shape) {
+  shape.vertices().size();
+  shape.vertices().front().dot(shape.vertices().front());
+};
+
+/// h_K(d) in K's local frame. For a polytope every vertex is scanned: the climb that GJK and EPA
+/// use is a local search, and a certificate may not rest on it; other shapes' support functions
+/// are closed forms.
+template <class Shape, class S>
+S local_support_value(const Shape& shape, const Vec3<S>& d) {
+  if constexpr (requires {
+                  Shape::scan_limit;
+                  shape.support_value(d);
+                }) {
+    // phipack's polyhedra scan every vertex themselves below scan_limit (four lanes at a time).
+    if (shape.vertices().size() <= Shape::scan_limit) return shape.support_value(d);
+  }
+  if constexpr (VertexList<Shape>) {
+    S h = -std::numeric_limits<underlying_t<S>>::infinity();
+    for (const auto& v : shape.vertices()) h = std::max<S>(h, d.dot(v));
+    return h;
+  } else {
+    return d.dot(shape.support(d));
+  }
+}
+
+/// The point of triangle (a, b, c) nearest the origin, as a convex combination of its corners
+/// (Ericson, Real-Time Collision Detection, 5.1.5), so that it is a point of any convex set that
+/// holds the corners.
+template <class S>
+Vec3<S> closest_on_triangle(const Vec3<S>& a, const Vec3<S>& b, const Vec3<S>& c) {
+  const Vec3<S> ab = b - a, ac = c - a, ap = -a;
+  const S d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= S(0) && d2 <= S(0)) return a;
+  const Vec3<S> bp = -b;
+  const S d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= S(0) && d4 <= d3) return b;
+  const S vc = d1 * d4 - d3 * d2;
+  if (vc <= S(0) && d1 >= S(0) && d3 <= S(0)) return Vec3<S>(a + (d1 / (d1 - d3)) * ab);
+  const Vec3<S> cp = -c;
+  const S d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= S(0) && d5 <= d6) return c;
+  const S vb = d5 * d2 - d1 * d6;
+  if (vb <= S(0) && d2 >= S(0) && d6 <= S(0)) return Vec3<S>(a + (d2 / (d2 - d6)) * ac);
+  const S va = d3 * d6 - d5 * d4;
+  if (va <= S(0) && (d4 - d3) >= S(0) && (d5 - d6) >= S(0))
+    return Vec3<S>(b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b));
+  const S denom = S(1) / (va + vb + vc);
+  const S v = vb * denom, w = vc * denom;
+  if (!(v >= S(0) && w >= S(0) && v + w <= S(1))) return a;  // round-off: a corner is still a point of the set
+  return Vec3<S>(a + ab * v + ac * w);
+}
+
+/// What a closed polytope of points of D proves about the origin.
+template <class S>
+struct OverlapProof {
+  bool proven = false;  ///< every face sees the origin on its inner side, beyond round-off
+  S depth = S(0);       ///< then: a ball of this radius about the origin lies inside the polytope
+  S outside = std::numeric_limits<underlying_t<S>>::max();  ///< else: distance to the nearest face that fails
+};
+
+/// The proof for EPA's polytope: `verts[i].w` its points, `faces` its triangles (alive ones count),
+/// counter-clockwise seen from outside and closed. If every face sees the origin inside, the closed
+/// surface winds once around it (every triangle's solid angle is positive), and no face comes
+/// nearer than `depth`, so the ball lies within the polytope, hence within D.
+template <class Vert, class Face>
+auto prove_overlap(const std::vector<Vert>& verts, const std::vector<Face>& faces) {
+  using S = std::remove_cvref_t<decltype(verts.front().w[0])>;
+  using std::sqrt;
+  OverlapProof<S> out;
+  out.depth = std::numeric_limits<underlying_t<S>>::max();
+  out.proven = !faces.empty();
+  for (const auto& f : faces) {
+    if (!f.alive) continue;
+    const auto& w0 = verts[static_cast<std::size_t>(f.v[0])].w;
+    const auto& w1 = verts[static_cast<std::size_t>(f.v[1])].w;
+    const auto& w2 = verts[static_cast<std::size_t>(f.v[2])].w;
+    // det[w0, w1, w2] = w0 · (d1 × d2) > 0 puts the origin on the face's inner side. Its
+    // round-off is below 64 ε M³ for M the face's largest |w| (the face's own M: the faces that
+    // matter lie near the origin, with small corners); the face's distance is then at least
+    // (det − that) / (|d1 × d2| + the cross product's round-off, below 16 ε |d1| |d2| ≤
+    // 8 ε (|d1|² + |d2|²)).
+    const S m2 = std::max({w0.squaredNorm(), w1.squaredNorm(), w2.squaredNorm()});
+    const S det_error = S(64) * S(epsilon<S>()) * m2 * sqrt(m2);
+    const auto d1 = (w1 - w0).eval(), d2 = (w2 - w0).eval();
+    const auto c = d1.cross(d2).eval();
+    const S margin = w0.dot(c) - det_error;
+    if (margin > S(0)) {
+      out.depth =
+          std::min<S>(out.depth, margin / (c.norm() + S(8) * S(epsilon<S>()) * (d1.squaredNorm() + d2.squaredNorm())));
+    } else {
+      out.proven = false;
+      out.outside = std::min<S>(out.outside, closest_on_triangle(w0, w1, w2).norm());
+    }
+  }
+  return out;
+}
+
+}  // namespace phipack::detail

@@ -1,0 +1,85 @@
+// The certificate's stages on their own (distance/detail/certificate.hpp): a ball proven inside a
+// closed polytope, refused when the origin is outside or on a face, and support values that scan
+// every vertex.
+#include <phipack/distance/signed_distance.hpp>
+#include <phipack/shapes/generators.hpp>
+
+#include <catch2/catch.hpp>
+
+using phipack::Vec3;
+
+namespace {
+
+struct Point {
+  Vec3<double> w;
+};
+struct Face {
+  std::array<int, 3> v;
+  bool alive;
+};
+
+/// The octahedron with corners at ±r on the axes, shifted by `by`, faces counter-clockwise seen
+/// from outside.
+std::pair<std::vector<Point>, std::vector<Face>> octahedron(double r, const Vec3<double>& by) {
+  std::vector<Point> p;
+  for (int a = 0; a < 3; ++a)
+    for (double s : {1.0, -1.0}) {
+      Vec3<double> w = by;
+      w[a] += s * r;
+      p.push_back({w});
+    }
+  // corners: 0 +x, 1 −x, 2 +y, 3 −y, 4 +z, 5 −z
+  std::vector<Face> f;
+  for (int x : {0, 1})
+    for (int y : {2, 3})
+      for (int z : {4, 5}) {
+        // (x, y, z) is counter-clockwise from outside when the octant's orientation is positive.
+        const bool positive = ((x == 0) == (y == 2)) == (z == 4);
+        f.push_back({positive ? std::array<int, 3>{x, y, z} : std::array<int, 3>{x, z, y}, true});
+      }
+  return {p, f};
+}
+
+}  // namespace
+
+TEST_CASE("certificate stage: a ball inside an octahedron, and none when the origin is out",
+          "[distance][certificate]") {
+  // Centred: the faces are 1/√3 of r from the origin.
+  auto [p, f] = octahedron(1.0, Vec3<double>::Zero());
+  auto proof = phipack::detail::prove_overlap(p, f);
+  REQUIRE(proof.proven);
+  CHECK(proof.depth <= 1 / std::sqrt(3.0));
+  CHECK(proof.depth == Approx(1 / std::sqrt(3.0)).epsilon(1e-12));
+  // Shifted so that the origin is 1e-9 outside a face: no proof, and the distance to that face.
+  const double out = 1 / std::sqrt(3.0) + 1e-9;
+  std::tie(p, f) = octahedron(1.0, Vec3<double>(-out, -out, -out) / std::sqrt(3.0));
+  proof = phipack::detail::prove_overlap(p, f);
+  CHECK_FALSE(proof.proven);
+  CHECK(proof.outside == Approx(1e-9).margin(1e-15));
+  // Exactly on a face, within round-off: no proof either.
+  std::tie(p, f) = octahedron(1.0, Vec3<double>(-1, -1, -1) / 3.0);
+  CHECK_FALSE(phipack::detail::prove_overlap(p, f).proven);
+  // Removed faces do not count; a polytope with no face proves nothing.
+  CHECK_FALSE(phipack::detail::prove_overlap(p, std::vector<Face>{}).proven);
+}
+
+TEST_CASE("certificate stage: support values scan every vertex, closest points stay in the triangle",
+          "[distance][certificate]") {
+  std::mt19937_64 rng(3);
+  phipack::RandomPolyhedronOptions<double> o;
+  o.points = 60;  // above the scan limit: the polyhedron itself climbs
+  const auto hull = phipack::random_convex_polyhedron<double>(rng, o);
+  for (int k = 0; k < 200; ++k) {
+    const Vec3<double> d = Vec3<double>(phipack::unit_uniform(rng) - 0.5, phipack::unit_uniform(rng) - 0.5,
+                                        phipack::unit_uniform(rng) - 0.5);
+    double brute = -1e300;
+    for (const auto& v : hull.vertices()) brute = std::max(brute, d.dot(v));
+    CHECK(phipack::detail::local_support_value(hull, d) == brute);
+  }
+  const Vec3<double> a(1, 0, 0), b(0, 1, 0), c(0, 0, 1);
+  const Vec3<double> q = phipack::detail::closest_on_triangle(a, b, c);
+  CHECK((q - Vec3<double>::Constant(1.0 / 3)).norm() < 1e-15);
+  const Vec3<double> edge =
+      phipack::detail::closest_on_triangle(Vec3<double>(1, -1, 0), Vec3<double>(1, 1, 0), Vec3<double>(3, 0, 0));
+  CHECK((edge - Vec3<double>(1, 0, 0)).norm() < 1e-15);
+}
