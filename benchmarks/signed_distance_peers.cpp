@@ -98,6 +98,19 @@ void fcl_sd(benchmark::State& state) {
   report(state, set, values);
 }
 
+/// Times call(i) over the pair set in turn, after one untimed pass for the errors.
+template <class Call>
+void time_pairs(benchmark::State& state, const PairSet& set, Call&& call) {
+  std::vector<double> values;
+  for (std::size_t i = 0; i < set.pairs.size(); ++i) values.push_back(call(i));
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(call(i));
+    if (++i == set.pairs.size()) i = 0;  // no division in the timed loop
+  }
+  report(state, set, values);
+}
+
 // FCL the way its users call it on shapes they keep: CollisionObjects made once and reused
 // (fcl::distance on persistent objects), and the narrowphase solver on the shapes directly.
 void fcl_persistent_sd(benchmark::State& state) {
@@ -115,14 +128,7 @@ void fcl_persistent_sd(benchmark::State& state) {
     fcl::distance(&objects[i].first, &objects[i].second, request, result);
     return result.min_distance;
   };
-  std::vector<double> values;
-  for (std::size_t i = 0; i < set.pairs.size(); ++i) values.push_back(call(i));
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(call(i));
-    if (++i == set.pairs.size()) i = 0;  // no division in the timed loop
-  }
-  report(state, set, values);
+  time_pairs(state, set, call);
 }
 
 void fcl_narrowphase_sd(benchmark::State& state) {
@@ -137,14 +143,7 @@ void fcl_narrowphase_sd(benchmark::State& state) {
     solver.shapeSignedDistance(*g, poses[i].first, *g, poses[i].second, &d);
     return d;
   };
-  std::vector<double> values;
-  for (std::size_t i = 0; i < set.pairs.size(); ++i) values.push_back(call(i));
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(call(i));
-    if (++i == set.pairs.size()) i = 0;  // no division in the timed loop
-  }
-  report(state, set, values);
+  time_pairs(state, set, call);
 }
 
 // ---- libccd (penetration only: it has no distance for separated pairs)
