@@ -56,11 +56,23 @@ TEST_CASE("certificate stage: a ball inside an octahedron, and none when the ori
   proof = phipack::detail::prove_overlap(p, f);
   CHECK_FALSE(proof.proven);
   CHECK(proof.outside == Approx(1e-9).margin(1e-15));
-  // Exactly on a face, within round-off: no proof either.
-  std::tie(p, f) = octahedron(1.0, Vec3<double>(-1, -1, -1) / 3.0);
+  // Exactly on a face (corners exact in binary, plane x + y + z = 0): no proof either.
+  std::tie(p, f) = octahedron(1.0, Vec3<double>(-0.5, -0.25, -0.25));
   CHECK_FALSE(phipack::detail::prove_overlap(p, f).proven);
   // Removed faces do not count; a polytope with no face proves nothing.
   CHECK_FALSE(phipack::detail::prove_overlap(p, std::vector<Face>{}).proven);
+  // A thin face that double cannot prove and the wider type can: a sliver 1e-7 wide, 1 long,
+  // 1e-9 beyond the origin, closed by a far corner.
+  const std::vector<Point> sliver{{Vec3<double>(-0.5, 1e-9, -1e-7)},
+                                  {Vec3<double>(0.5, 1e-9, -1e-7)},
+                                  {Vec3<double>(0, 1e-9, 1e-7)},
+                                  {Vec3<double>(0, -1, 0)}};
+  const std::vector<Face> closed{{{0, 2, 1}, true}, {{0, 1, 3}, true}, {{1, 2, 3}, true}, {{2, 0, 3}, true}};
+  const auto thin = phipack::detail::prove_overlap(sliver, closed);
+  CHECK(thin.proven);
+  CHECK(thin.depth <= 1e-9);
+  CHECK(thin.depth == Approx(1e-9).epsilon(1e-2));  // less its round-off bound, about 0.4 %
+  CHECK(phipack::detail::face_distance_proven<double>(sliver[0].w, sliver[1].w, sliver[2].w) <= 0);
 }
 
 TEST_CASE("certificate stage: support values scan every vertex, closest points stay in the triangle",

@@ -13,7 +13,9 @@
 #include "phipack/core/types.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace phipack::detail {
@@ -85,34 +87,66 @@ struct OverlapProof {
 /// counter-clockwise seen from outside and closed. If every face sees the origin inside, the closed
 /// surface winds once around it (every triangle's solid angle is positive), and no face comes
 /// nearer than `depth`, so the ball lies within the polytope, hence within D.
+/// The type a face's determinant is evaluated in: a wider one where there is (long double for
+/// double, double for float), since the faces that decide the proof are thin (a round shape's
+/// or a needle's), and their determinant is small beside the round-off of its corners.
+template <class S>
+using wide_t =
+    std::conditional_t<std::is_same_v<S, float>, double, std::conditional_t<std::is_same_v<S, double>, long double, S>>;
+
+/// The proof for EPA's polytope: `verts[i].w` its points, `faces` its triangles (alive ones count),
+/// counter-clockwise seen from outside and closed. If every face sees the origin inside, the closed
+/// surface winds once around it (every triangle's solid angle is positive), and no face comes
+/// nearer than `depth`, so the ball lies within the polytope, hence within D.
+/// One face's part of the proof, evaluated in T: det[w0, w1, w2] = w0 · (d1 × d2) > 0 puts the
+/// origin on the face's inner side. From the corners as given, its round-off in T is below
+/// 64 ε_T M³ for M the face's largest |w|; the face's distance is then at least
+/// (det − that) / (|d1 × d2| + the cross product's round-off, below 16 ε_T |d1| |d2| ≤
+/// 8 ε_T (|d1|² + |d2|²)). Returns that distance, or a value ≤ 0 when nothing is proven.
+template <class T, class V>
+T face_distance_proven(const V& s0, const V& s1, const V& s2) {
+  using std::sqrt;
+  const Vec3<T> w0 = s0.template cast<T>(), w1 = s1.template cast<T>(), w2 = s2.template cast<T>();
+  const T m2 = std::max({w0.squaredNorm(), w1.squaredNorm(), w2.squaredNorm()});
+  const T det_error = T(64) * T(epsilon<T>()) * m2 * sqrt(m2);
+  const Vec3<T> d1 = w1 - w0, d2 = w2 - w0;
+  const Vec3<T> c = d1.cross(d2);
+  const T margin = w0.dot(c) - det_error;
+  if (!(margin > T(0))) return T(0);
+  return margin / (c.norm() + T(8) * T(epsilon<T>()) * (d1.squaredNorm() + d2.squaredNorm()));
+}
+
+/// The proof for EPA's polytope: `verts[i].w` its points, `faces` its triangles (alive ones count),
+/// counter-clockwise seen from outside and closed. If every face sees the origin inside, the closed
+/// surface winds once around it (every triangle's solid angle is positive), and no face comes
+/// nearer than `depth`, so the ball lies within the polytope, hence within D. A face that the
+/// scalar cannot prove is tried again in a wider type (wide_t): such faces are thin (a round
+/// shape's, a needle's), with a determinant small beside the round-off of their corners.
 template <class Vert, class Face>
 auto prove_overlap(const std::vector<Vert>& verts, const std::vector<Face>& faces) {
   using S = std::remove_cvref_t<decltype(verts.front().w[0])>;
-  using std::sqrt;
+  using W = wide_t<S>;
   OverlapProof<S> out;
   out.depth = std::numeric_limits<underlying_t<S>>::max();
   out.proven = !faces.empty();
   for (const auto& f : faces) {
     if (!f.alive) continue;
-    const auto& w0 = verts[static_cast<std::size_t>(f.v[0])].w;
-    const auto& w1 = verts[static_cast<std::size_t>(f.v[1])].w;
-    const auto& w2 = verts[static_cast<std::size_t>(f.v[2])].w;
-    // det[w0, w1, w2] = w0 · (d1 × d2) > 0 puts the origin on the face's inner side. Its
-    // round-off is below 64 ε M³ for M the face's largest |w| (the face's own M: the faces that
-    // matter lie near the origin, with small corners); the face's distance is then at least
-    // (det − that) / (|d1 × d2| + the cross product's round-off, below 16 ε |d1| |d2| ≤
-    // 8 ε (|d1|² + |d2|²)).
-    const S m2 = std::max({w0.squaredNorm(), w1.squaredNorm(), w2.squaredNorm()});
-    const S det_error = S(64) * S(epsilon<S>()) * m2 * sqrt(m2);
-    const auto d1 = (w1 - w0).eval(), d2 = (w2 - w0).eval();
-    const auto c = d1.cross(d2).eval();
-    const S margin = w0.dot(c) - det_error;
-    if (margin > S(0)) {
-      out.depth =
-          std::min<S>(out.depth, margin / (c.norm() + S(8) * S(epsilon<S>()) * (d1.squaredNorm() + d2.squaredNorm())));
+    const auto& s0 = verts[static_cast<std::size_t>(f.v[0])].w;
+    const auto& s1 = verts[static_cast<std::size_t>(f.v[1])].w;
+    const auto& s2 = verts[static_cast<std::size_t>(f.v[2])].w;
+    S d = face_distance_proven<S>(s0, s1, s2);
+    if constexpr (!std::is_same_v<W, S>) {
+      if (!(d > S(0))) {
+        const W wide = face_distance_proven<W>(s0, s1, s2);
+        d = S(wide);  // rounded down, so that it stays a lower bound
+        if (W(d) > wide) d = std::nextafter(d, S(0));
+      }
+    }
+    if (d > S(0)) {
+      out.depth = std::min<S>(out.depth, d);
     } else {
       out.proven = false;
-      out.outside = std::min<S>(out.outside, closest_on_triangle(w0, w1, w2).norm());
+      out.outside = std::min<S>(out.outside, closest_on_triangle(s0, s1, s2).norm());
     }
   }
   return out;
