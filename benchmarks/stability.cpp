@@ -16,17 +16,17 @@ int main(int argc, char** argv) {
               static_cast<unsigned long long>(seed));
   std::printf(
       "| family | pairs | wrong signs | of them not `uncertain` | proven bounds violated | uncertain | "
-      "converged | largest error / size | slowest call (µs) |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+      "converged | uncertain only below (/ size) | largest error / size | slowest call (µs) |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   int failures = 0;
   for (const auto& family : stability::families()) {
     std::mt19937_64 rng(seed);
     stability::Tally t;
     for (long k = 0; k < n; ++k) family.draw_one(rng, t);
-    std::printf("| %s | %ld | %ld | %ld | %ld | %.3f %% | %.2f %% | %.1e | %.0f |\n", family.name.c_str(), t.pairs,
-                t.wrong_sign, t.wrong_sign_not_uncertain, t.bounds_violated,
+    std::printf("| %s | %ld | %ld | %ld | %ld | %.3f %% | %.2f %% | %.1e | %.1e | %.0f |\n", family.name.c_str(),
+                t.pairs, t.wrong_sign, t.wrong_sign_not_uncertain, t.bounds_violated,
                 100.0 * double(t.uncertain) / double(t.pairs), 100.0 * double(t.converged) / double(t.pairs),
-                t.largest_error, t.slowest_us);
+                t.widest_uncertain, t.largest_error, t.slowest_us);
     std::fflush(stdout);
     failures += t.bounds_violated > 0 || t.wrong_sign_not_uncertain > 0;
   }

@@ -20,6 +20,8 @@ add_executable(phipack-tests
   phi/union.cpp
   distance/certificate.cpp
   distance/detail_certificate.cpp
+  distance/detail_gjk.cpp
+  distance/detail_epa.cpp
   distance/contact_along.cpp
   distance/stability.cpp
   distance/signed_distance.cpp

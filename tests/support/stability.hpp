@@ -30,8 +30,9 @@ struct Tally {
   long bounds_violated = 0;           ///< truth outside [lower, upper] (beyond the truth's own round-off)
   long uncertain = 0;
   long converged = 0;
-  double largest_error = 0;  ///< |value − truth| / size
-  double slowest_us = 0;     ///< the slowest single call, µs
+  double largest_error = 0;     ///< |value − truth| / size
+  double widest_uncertain = 0;  ///< the largest |truth| / size whose status was `uncertain`
+  double slowest_us = 0;        ///< the slowest single call, µs
 };
 
 inline double uniform(std::mt19937_64& rng, double lo, double hi) {
@@ -57,6 +58,7 @@ void record(Tally& t, Call&& call, double truth, double size, double slack) {
   t.slowest_us = std::max(t.slowest_us, us);
   const bool uncertain = d.status == phipack::DistanceStatus::uncertain;
   t.uncertain += uncertain;
+  if (uncertain) t.widest_uncertain = std::max(t.widest_uncertain, std::abs(truth) / size);
   t.converged += d.status == phipack::DistanceStatus::converged;
   if (truth != 0 && (d.value > 0) != (truth > 0)) {
     ++t.wrong_sign;

@@ -13,6 +13,11 @@
 // Optionally a shape may say how it is the convex hull of a few smooth "pieces" (points, discs,
 // balls; see pieces.hpp). The split forms of the phi-functions use that to write one smooth
 // inequality per piece, which is what NLP backends need.
+//
+// Optionally a shape may say that it is a core inflated by a ball, shape = core() ⊕ ball(inflation())
+// (a sphere is a point so inflated; a capsule a segment; a rounded box a box). The signed distance
+// then works on the cores and subtracts the radii exactly, instead of approximating a round
+// surface by the facets of its support points.
 #pragma once
 
 #include "phipack/core/placement.hpp"
@@ -32,6 +37,13 @@ concept ConvexShape = requires(const T& shape, const Vec3<typename T::scalar_typ
 
 template <ConvexShape Shape>
 using scalar_of = typename Shape::scalar_type;
+
+/// A shape that is its core() inflated by a ball of radius inflation() ≥ 0.
+template <class Shape>
+concept InflatedShape = ConvexShape<Shape> && requires(const Shape& shape) {
+  { shape.inflation() } -> std::convertible_to<typename Shape::scalar_type>;
+  { shape.core() } -> ConvexShape;
+};
 
 /// h_K(n) = max_{p ∈ K} n·p in the shape's local frame. Uses the shape's own support_value()
 /// when it has a cheaper one.

@@ -7,6 +7,19 @@
 
 namespace phipack {
 
+namespace detail {
+/// A point at the local origin: a sphere's core.
+template <class S>
+struct PointCore {
+  using scalar_type = S;
+  [[nodiscard]] Vec3<S> support(const Vec3<S>&) const { return Vec3<S>::Zero(); }
+  [[nodiscard]] S support_value(const Vec3<S>&) const { return S(0); }
+  [[nodiscard]] S volume() const { return S(0); }
+  [[nodiscard]] S mean_width() const { return S(0); }
+  [[nodiscard]] S bounding_radius() const { return S(0); }
+};
+}  // namespace detail
+
 template <class S = double>
 class Sphere {
  public:
@@ -29,6 +42,10 @@ class Sphere {
     f(BallPiece<S>{Vec3<S>::Zero(), radius_});
   }
   [[nodiscard]] static constexpr std::size_t piece_count() { return 1; }
+
+  /// The sphere as its centre inflated by its radius (see InflatedShape).
+  [[nodiscard]] S inflation() const { return radius_; }
+  [[nodiscard]] detail::PointCore<S> core() const { return {}; }
 
  private:
   S radius_;

@@ -1,0 +1,106 @@
+// The Minkowski difference D = A − B that GJK and EPA walk, as a support function in A's centred
+// frame, and the record of the best separating direction seen, which the certificate starts from.
+// A shape that is a core inflated by a ball (a sphere is a point so inflated) is walked as its
+// core: the ball's radius is subtracted at the end, exactly, instead of being approximated by the
+// facets that a round surface costs GJK and EPA.
+#pragma once
+
+#include "phipack/shapes/convex_shape.hpp"
+
+#include <concepts>
+#include <cstddef>
+#include <limits>
+
+namespace phipack::detail {
+
+/// One support point of D with the points of A and B it came from.
+template <class S>
+struct SupportPair {
+  Vec3<S> w;  ///< a − b
+  Vec3<S> a;  ///< on A, A-centred frame
+  Vec3<S> b;  ///< on B, A-centred frame
+};
+
+template <class Shape, class S>
+concept ClimbableSupport = requires(const Shape& shape, const Vec3<S>& n, std::size_t i) {
+  { shape.support_index(n, i) } -> std::convertible_to<std::size_t>;
+  { shape.start_index(n) } -> std::convertible_to<std::size_t>;
+  { shape.vertex(i) } -> std::convertible_to<Vec3<S>>;
+};
+
+/// Local support point of one shape; shapes that can climb their vertex graph start from the
+/// previous answer (successive GJK/EPA directions are close).
+template <class Shape, class S>
+struct LocalSupport {
+  const Shape& shape;
+  mutable std::size_t hint = 0;
+  mutable Vec3<S> last = Vec3<S>::Zero();
+  Vec3<S> operator()(const Vec3<S>& d) const {
+    if constexpr (ClimbableSupport<Shape, S>) {
+      // Climb from the last answer when the direction moved little, else from the shape's own
+      // start for that direction: successive queries of GJK and EPA make climbs short.
+      const S along = d.dot(last);  // cos(angle) > 0.9, without square roots
+      const bool near = along > S(0) && along * along > S(0.81) * d.squaredNorm() * last.squaredNorm();
+      last = d;
+      hint = shape.support_index(d, near ? hint : shape.start_index(d));
+      return shape.vertex(hint);
+    } else {
+      return shape.support(d);
+    }
+  }
+};
+
+/// Minkowski difference of A and B in A's centred frame.
+template <class SA, class SB, class S>
+struct MinkowskiDifference {
+  LocalSupport<SA, S> a;
+  const Mat3<S>& ra;
+  LocalSupport<SB, S> b;
+  const Mat3<S>& rb;
+  Vec3<S> tb;  ///< B's translation relative to A's
+
+  SupportPair<S> operator()(const Vec3<S>& d) const {
+    const Vec3<S> pa = ra * a(Vec3<S>(ra.transpose() * d));
+    const Vec3<S> pb = tb + rb * b(Vec3<S>(-(rb.transpose() * d)));
+    return {Vec3<S>(pa - pb), pa, pb};
+  }
+};
+
+/// The best direction seen: any unit n gives gap(n) = −h_D(n) ≤ the signed distance, so the
+/// largest gap is the best lower bound, whichever stage found it.
+template <class S>
+struct BestGap {
+  S gap = -std::numeric_limits<underlying_t<S>>::max();
+  Vec3<S> normal = Vec3<S>::UnitX();
+  SupportPair<S> support{Vec3<S>::Zero(), Vec3<S>::Zero(), Vec3<S>::Zero()};
+
+  /// `w` is D's support point in the unit direction `n`.
+  void record(const Vec3<S>& n, const SupportPair<S>& w) {
+    const S g = -n.dot(w.w);
+    if (g > gap) {
+      gap = g;
+      normal = n;
+      support = w;
+    }
+  }
+};
+
+template <class Shape>
+decltype(auto) core_of(const Shape& shape) {
+  if constexpr (InflatedShape<Shape>) {
+    return shape.core();
+  } else {
+    return (shape);
+  }
+}
+
+template <class Shape>
+scalar_of<Shape> inflation_of(const Shape& shape) {
+  if constexpr (InflatedShape<Shape>) {
+    return shape.inflation();
+  } else {
+    return scalar_of<Shape>(0);
+  }
+}
+
+}  // namespace phipack::detail
