@@ -35,43 +35,45 @@ inline std::vector<std::array<V, 3>> world_triangles(const phipack::ConvexPolyhe
   return out;
 }
 
-/// Closest point on triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
-inline V closest_on_triangle(const V& p, const V& a, const V& b, const V& c) {
-  const V ab = b - a, ac = c - a, ap = p - a;
-  const L d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return a;
-  const V bp = p - b;
-  const L d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return b;
-  const L vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
-  const V cp = p - c;
-  const L d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return c;
-  const L vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
-  const L va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
-  const L denom = 1 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
+/// Distance from p to the segment ab (a projection clamped to the segment: well conditioned).
+inline L point_segment_distance(const V& p, const V& a, const V& b) {
+  const V d = b - a;
+  const L dd = d.squaredNorm();
+  const L t = dd > 0 ? std::clamp((p - a).dot(d) / dd, L(0), L(1)) : L(0);
+  return (p - (a + t * d)).norm();
 }
 
-/// Distance between segments p1q1 and p2q2 (Ericson 5.1.9).
-inline L segment_distance(const V& p1, const V& q1, const V& p2, const V& q2) {
-  const V d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
-  const L a = d1.dot(d1), e = d2.dot(d2), f = d2.dot(r);
-  L s = 0, t = 0;
-  const L c = d1.dot(r), b = d1.dot(d2), denom = a * e - b * b;
-  s = denom > 0 ? std::clamp((b * f - c * e) / denom, L(0), L(1)) : 0;
-  t = (b * s + f) / e;
-  if (t < 0) {
-    t = 0;
-    s = std::clamp(-c / a, L(0), L(1));
-  } else if (t > 1) {
-    t = 1;
-    s = std::clamp((b - c) / a, L(0), L(1));
+/// Distance from p to triangle abc: the distance to its plane when p projects inside it (sides
+/// tested against the normal, which stays accurate for slivers), else to its nearest edge. The
+/// closed-form barycentrics of Ericson's method lose the position of the foot along a sliver
+/// 1e-6 wide.
+inline L point_triangle_distance(const V& p, const V& a, const V& b, const V& c) {
+  const V n = (b - a).cross(c - a);
+  if (n.norm() > 0) {
+    const V u = n.normalized();
+    const V foot = p - u * u.dot(p - a);
+    if (u.dot((b - a).cross(foot - a)) >= 0 && u.dot((c - b).cross(foot - b)) >= 0 &&
+        u.dot((a - c).cross(foot - c)) >= 0)
+      return std::abs(u.dot(p - a));
   }
-  return ((p1 + d1 * s) - (p2 + d2 * t)).norm();
+  return std::min({point_segment_distance(p, a, b), point_segment_distance(p, b, c), point_segment_distance(p, c, a)});
+}
+
+/// Distance between segments p1q1 and p2q2: the least of the four end-to-segment distances and,
+/// when the segments are not parallel, the distance between the interior points of the normal
+/// equations (Ericson 5.1.9) if both fall inside. Every candidate is the distance of two points
+/// of the segments, so round-off in the interior solution can only cost its second order.
+inline L segment_distance(const V& p1, const V& q1, const V& p2, const V& q2) {
+  L best = std::min({point_segment_distance(p1, p2, q2), point_segment_distance(q1, p2, q2),
+                     point_segment_distance(p2, p1, q1), point_segment_distance(q2, p1, q1)});
+  const V d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+  const L a = d1.dot(d1), e = d2.dot(d2), b = d1.dot(d2), c = d1.dot(r), f = d2.dot(r);
+  const L denom = a * e - b * b;
+  if (denom > 0) {
+    const L s = (b * f - c * e) / denom, t = (a * f - b * c) / denom;
+    if (s > 0 && s < 1 && t > 0 && t < 1) best = std::min(best, ((p1 + d1 * s) - (p2 + d2 * t)).norm());
+  }
+  return best;
 }
 
 /// Distance between two disjoint convex polyhedra: the minimum over triangle pairs of their
@@ -83,8 +85,8 @@ inline L polyhedron_distance(const phipack::ConvexPolyhedron<double>& a, const p
   for (const auto& x : ta) {
     for (const auto& y : tb) {
       for (int i = 0; i < 3; ++i) {
-        best = std::min(best, (x[i] - closest_on_triangle(x[i], y[0], y[1], y[2])).norm());
-        best = std::min(best, (y[i] - closest_on_triangle(y[i], x[0], x[1], x[2])).norm());
+        best = std::min(best, point_triangle_distance(x[i], y[0], y[1], y[2]));
+        best = std::min(best, point_triangle_distance(y[i], x[0], x[1], x[2]));
         for (int j = 0; j < 3; ++j) best = std::min(best, segment_distance(x[i], x[(i + 1) % 3], y[j], y[(j + 1) % 3]));
       }
     }

@@ -16,10 +16,11 @@
 //   upper  = |w| for a point w = a − b of D (a convex combination of support points) when the
 //            origin is not proven inside D, and −(the radius of a ball about the origin proven
 //            inside a closed polytope of support points ⊂ D) when it is.
-// `status` is `converged` only when upper − lower is within the tolerance; otherwise it says what
-// the proven interval shows: apart (lower > 0), overlapping (upper < 0) or uncertain (the sign
-// is not known: a kissing contact closer than the round-off, or a thin feature that this
-// precision cannot resolve). A certificate must use `lower` and `upper`, never `value`.
+// `status` is `converged` only when the sign is proven and upper − lower is within the tolerance;
+// otherwise it says what the proven interval shows: apart (lower > 0), overlapping (upper < 0)
+// or uncertain (0 is inside [lower, upper]: touching, a kissing contact closer than the
+// round-off, or a thin feature that this precision cannot resolve). A certificate must use `lower` and `upper`, never
+// `value`.
 //
 // Tolerances scale with the pair's size (sum of bounding radii) and the scalar type. Polytopes
 // converge to round-off in a few iterations. Round shapes converge linearly: when apart, to the
@@ -49,10 +50,10 @@
 namespace phipack {
 
 enum class DistanceStatus {
-  converged,           ///< proven lower ≤ true ≤ upper, and upper − lower within the tolerance
-  proven_apart,        ///< the bounds are proven but wider than the tolerance; lower > 0: apart
-  proven_overlapping,  ///< the bounds are proven but wider than the tolerance; upper < 0: overlapping
-  uncertain,           ///< proven lower ≤ 0 ≤ upper, wider than the tolerance: the sign is not known
+  converged,           ///< the sign is proven (lower > 0 or upper < 0) and upper − lower is within the tolerance
+  proven_apart,        ///< lower > 0, but upper − lower is wider than the tolerance
+  proven_overlapping,  ///< upper < 0, but upper − lower is wider than the tolerance
+  uncertain,           ///< lower ≤ 0 ≤ upper: the sign is not known (touching, or closer than the round-off)
 };
 
 /// Default tolerance on upper − lower relative to the pair's size: 64 machine epsilons, but no
@@ -139,15 +140,13 @@ SignedDistance<S> signed_distance_of_cores(const A& a, const Placement<S>& pa, c
     out.normal = n;
     out.point_a += inflation_a * n;
     out.point_b -= inflation_b * n;
-    // A sign left open counts as converged only within the strict tolerance: EPA's looser one
-    // (round shapes) would otherwise call a kissing pair of unknown sign converged.
-    const bool sign_known = out.lower > S(0) || out.upper < S(0);
-    if (out.upper - out.lower <= (sign_known ? width_tolerance : tol) + S(2) * err) {
-      out.status = DistanceStatus::converged;
-    } else if (out.lower > S(0)) {
-      out.status = DistanceStatus::proven_apart;
+    // `converged` needs the sign proven as well: a pair whose interval holds 0 is uncertain, however
+    // narrow the interval (a contact closer than the round-off, or touching).
+    const bool within = out.upper - out.lower <= width_tolerance + S(2) * err;
+    if (out.lower > S(0)) {
+      out.status = within ? DistanceStatus::converged : DistanceStatus::proven_apart;
     } else if (out.upper < S(0)) {
-      out.status = DistanceStatus::proven_overlapping;
+      out.status = within ? DistanceStatus::converged : DistanceStatus::proven_overlapping;
     } else {
       out.status = DistanceStatus::uncertain;
     }
