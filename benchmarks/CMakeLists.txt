@@ -13,6 +13,7 @@ endif()
 add_executable(phipack-bench
   close_pairs.cpp
   phi_functions.cpp
+  separation.cpp
   signed_distance_peers.cpp
   trade_offs.cpp)
 target_include_directories(phipack-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)

@@ -16,6 +16,7 @@
 #include "phipack/core/rotation.hpp"
 #include "phipack/core/types.hpp"
 #include "phipack/distance/contact_along.hpp"
+#include "phipack/distance/separation.hpp"
 #include "phipack/distance/signed_distance.hpp"
 #include "phipack/phi/containment.hpp"
 #include "phipack/phi/phi.hpp"

@@ -123,13 +123,16 @@ TEST_CASE("certificate: non-finite and non-rotation input is refused", "[distanc
   CHECK_NOTHROW(phipack::signed_distance(cube, Placement<double>{{0, 0, 0}, rounded}, cube, at));
 }
 
-TEST_CASE("certificate: polyhedra from 1e-100 to 1e80 across, built and measured", "[distance][certificate]") {
+TEST_CASE("certificate: shapes from 1e-150 to 1e150 across, built, measured and certified", "[distance][certificate]") {
   // Their cross products and squared norms would underflow or overflow in the hull's checks: the
-  // construction works on coordinates scaled by a power of two and scales the results back.
-  for (const double edge : {1e-100, 1e-30, 1e30, 1e80}) {
+  // construction works on coordinates scaled by a power of two and scales the results back. The
+  // signed distance's products are of two lengths at most. A volume is checked where the cube of
+  // the edge is itself a normal double.
+  for (const double edge : {1e-150, 1e-100, 1e-30, 1e30, 1e80, 1e150}) {
     INFO("edge " << edge);
     const auto cube = phipack::platonic_solid<double>(phipack::PlatonicSolid::cube, edge);
-    CHECK(cube.volume() / (edge * edge * edge) == Approx(1).epsilon(1e-12));
+    const double cubed = edge * edge * edge;
+    if (std::isnormal(cubed)) CHECK(cube.volume() / cubed == Approx(1).epsilon(1e-12));
     CHECK(cube.mean_width() / edge == Approx(1.5).epsilon(1e-12));
     const auto d =
         phipack::signed_distance(cube, Placement<double>{}, cube, Placement<double>::translated({1.5 * edge, 0, 0}));
@@ -137,5 +140,17 @@ TEST_CASE("certificate: polyhedra from 1e-100 to 1e80 across, built and measured
     CHECK(d.upper / edge >= 0.5 - 1e-15);
     CHECK(d.value / edge == Approx(0.5).epsilon(1e-12));
     CHECK(d.status == DistanceStatus::converged);
+    const phipack::Cylinder<double> cylinder(edge, 2 * edge);
+    const phipack::Sphere<double> sphere(edge);
+    const Placement<double> turned{Vec3<double>(0.3 * edge, 2.9 * edge, 0.1 * edge),
+                                   phipack::euler_zxz(Vec3<double>(0.3, 0.7, 0.1))};
+    const auto round = phipack::signed_distance(cylinder, Placement<double>{}, sphere, turned);
+    const double truth = std::hypot(0.3, 2.9) - 2;  // the centre's distance to the axis, less the radii
+    CHECK(round.lower / edge <= truth + 1e-14);
+    CHECK(round.upper / edge >= truth - 1e-14);
+    CHECK(round.status == DistanceStatus::converged);
+    const auto two = phipack::signed_distance(cylinder, Placement<double>{}, cylinder, turned);
+    CHECK(two.lower / edge <= two.upper / edge);
+    CHECK(two.lower > 0);
   }
 }

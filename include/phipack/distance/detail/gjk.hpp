@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace phipack::detail {
 
@@ -173,8 +174,12 @@ struct GjkResult {
 
 /// GJK from D's support point along `start`. Every direction tried is recorded in `gaps`.
 /// `noise` is the round-off floor of one support evaluation; `tol` the tolerance on the duality gap.
+/// A yes/no question stops early: once a gap exceeds `stop_above` (apart by that much), or once
+/// |v| falls below `stop_below` (no farther apart than that).
 template <class Support, class S>
-GjkResult<S> gjk(const Support& support, const Vec3<S>& start, S noise, S tol, int max_iterations, BestGap<S>& gaps) {
+GjkResult<S> gjk(const Support& support, const Vec3<S>& start, S noise, S tol, int max_iterations, BestGap<S>& gaps,
+                 S stop_above = std::numeric_limits<underlying_t<S>>::max(),
+                 S stop_below = -std::numeric_limits<underlying_t<S>>::max()) {
   GjkResult<S> out;
   auto& simplex = out.simplex;
   simplex.p[0] = support(start.squaredNorm() > S(0) ? start : Vec3<S>(Vec3<S>::UnitX()));
@@ -189,9 +194,11 @@ GjkResult<S> gjk(const Support& support, const Vec3<S>& start, S noise, S tol, i
       out.enclosed = true;
       break;
     }
+    if (vnorm < stop_below) break;
     const Vec3<S> dir = towards_origin(simplex, v);  // as a normal from A to B: −v̂
     const auto w = support(dir);
     gaps.record(dir, w);
+    if (gaps.gap > stop_above) break;
     if (vnorm - gaps.gap <= tol) {  // |v| − gap is the duality gap
       out.converged = true;
       break;

@@ -1,0 +1,72 @@
+// Whether two placed convex shapes are proven apart by more than a margin: the yes/no question
+// of hard-particle Monte Carlo, answered far more cheaply than by the signed distance.
+//
+// A direction n proves it when its gap −h_A(n) − h_B(−n) + n·(t_B − t_A), evaluated with every
+// vertex of a polytope scanned and less a bound on its round-off, exceeds the margin (the same
+// proof as the signed distance's lower bound). The test tries the pair's cached direction first:
+// after a small move the last separating direction usually still separates, and one support
+// evaluation per shape answers. Otherwise GJK runs until a gap exceeds the margin (apart), or its
+// closest point comes within the margin or the origin is enclosed (not apart), and the cache is
+// updated with the direction that proved it.
+//
+// `false` means "not proven apart by the margin": overlapping, closer than the margin, or closer
+// than the round-off can decide. A Monte Carlo move it rejects is one it cannot certify.
+#pragma once
+
+#include "phipack/distance/detail/certificate.hpp"
+#include "phipack/distance/detail/gjk.hpp"
+#include "phipack/distance/signed_distance.hpp"
+
+namespace phipack {
+
+namespace detail {
+
+template <class A, class B, class S>
+bool proven_apart_of_cores(const A& a, const Placement<S>& pa, const B& b, const Placement<S>& pb, S margin, S size,
+                           S inflation, Vec3<S>& axis, int max_iterations) {
+  const Vec3<S> tb = pb.translation - pa.translation;
+  const S noise = S(16) * S(epsilon<S>()) * (size + tb.norm());
+  const S err = S(2) * noise + S(2) * S(epsilon<S>()) * inflation;
+  const S needed = margin + inflation + err;  // a gap of the cores beyond this proves it
+  const auto proven_gap = [&](const Vec3<S>& n) {
+    return -(local_support_value(a, Vec3<S>(pa.rotation.transpose() * n)) +
+             local_support_value(b, Vec3<S>(-(pb.rotation.transpose() * n))) - n.dot(tb));
+  };
+  if (axis.squaredNorm() > S(0)) {
+    const Vec3<S> n = axis.normalized();
+    if (proven_gap(n) > needed) return true;
+  }
+  const MinkowskiDifference<A, B, S> support{{a}, pa.rotation, {b}, pb.rotation, tb};
+  BestGap<S> gaps;
+  const S tol = default_relative_tolerance<S>() * size;
+  const auto g =
+      gjk(support, axis.squaredNorm() > S(0) ? axis : tb, noise, tol, max_iterations, gaps, needed, margin + inflation);
+  if (g.enclosed || !(gaps.gap > needed)) return false;
+  // The climb found the direction; the proof scans every vertex.
+  if (!(proven_gap(gaps.normal) > needed)) return false;
+  axis = gaps.normal;
+  return true;
+}
+
+}  // namespace detail
+
+/// Whether A at `pa` and B at `pb` are proven apart by more than `margin` ≥ 0 (an allowed overlap
+/// is a question for signed_distance: GJK stops where the overlap begins). `axis` is the pair's cache: a direction from
+/// A towards B that proved it last time (zero at first), tried first and updated when another one proves it. Throws
+/// invalid_input for non-finite placements or rotations that are not proper (as signed_distance does).
+template <ConvexShape A, ConvexShape B>
+bool proven_apart(const A& a, const Placement<scalar_of<A>>& pa, const B& b, const Placement<scalar_of<A>>& pb,
+                  scalar_of<A> margin, Vec3<scalar_of<A>>& axis, int max_iterations = 64) {
+  using S = scalar_of<A>;
+  detail::require_finite(pa.translation, "placement of A");
+  detail::require_finite(pb.translation, "placement of B");
+  detail::require_rotation(pa.rotation, "rotation of A");
+  detail::require_rotation(pb.rotation, "rotation of B");
+  if (!(margin >= S(0)) || !std::isfinite(double(margin)))
+    throw invalid_input("phipack: proven_apart needs a finite margin >= 0");
+  const S size = S(a.bounding_radius()) + S(b.bounding_radius());
+  return detail::proven_apart_of_cores(detail::core_of(a), pa, detail::core_of(b), pb, margin, size,
+                                       S(detail::inflation_of(a) + detail::inflation_of(b)), axis, max_iterations);
+}
+
+}  // namespace phipack
