@@ -95,3 +95,41 @@ TEST_CASE("certificate stage: support values scan every vertex, closest points s
       phipack::detail::closest_on_triangle(Vec3<double>(1, -1, 0), Vec3<double>(1, 1, 0), Vec3<double>(3, 0, 0));
   CHECK((edge - Vec3<double>(1, 0, 0)).norm() < 1e-15);
 }
+
+TEST_CASE("certificate stage: a face with collinear corners is bounded by its solid angle, not refused",
+          "[distance][certificate]") {
+  // The octahedron with its face (+x, +y, +z) split at the midpoint M of the edge (+x, +y): the
+  // surface closes with the face (M, +x, +y), whose corners are collinear. EPA leaves such faces
+  // on round shapes (three support points on one straight line of a cylinder's side).
+  auto [p, f] = octahedron(1.0, Vec3<double>::Zero());
+  const auto split = [&](const Vec3<double>& by) {
+    auto [q, g] = octahedron(1.0, by);
+    const int m = static_cast<int>(q.size());
+    q.push_back({Vec3<double>((q[0].w + q[2].w) / 2)});
+    for (auto& face : g) {
+      if (face.v == std::array<int, 3>{0, 2, 4}) face.alive = false;
+    }
+    g.push_back({{0, m, 4}, true});
+    g.push_back({{m, 2, 4}, true});
+    g.push_back({{m, 0, 2}, true});  // edges m→0, 0→2, 2→m close the cut
+    return std::pair{q, g};
+  };
+  std::tie(p, f) = split(Vec3<double>::Zero());
+  const auto proof = phipack::detail::prove_overlap(p, f);
+  CHECK(proof.proven);
+  CHECK(proof.depth <= 1 / std::sqrt(3.0));
+  CHECK(proof.depth > 0.5);
+  // The collinear face 1e-3 from the origin is bounded too; the nearest faces are then the split
+  // face's halves, 2d/√3 away.
+  const double d = 1e-3 / std::sqrt(2.0);
+  std::tie(p, f) = split(Vec3<double>(-0.5 + d, -0.5 + d, 0));
+  const auto near = phipack::detail::prove_overlap(p, f);
+  CHECK(near.proven);
+  CHECK(near.depth <= 2 * d / std::sqrt(3.0));
+  CHECK(near.depth == Approx(2 * d / std::sqrt(3.0)).epsilon(1e-9));
+  // 1e-3 beyond it, the origin is outside: no proof, and the nearest point of a face is 1e-3 away.
+  std::tie(p, f) = split(Vec3<double>(-0.5 - d, -0.5 - d, 0));
+  const auto beyond = phipack::detail::prove_overlap(p, f);
+  CHECK_FALSE(beyond.proven);
+  CHECK(beyond.outside == Approx(1e-3).epsilon(1e-9));
+}

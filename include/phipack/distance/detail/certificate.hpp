@@ -13,9 +13,11 @@
 #include "phipack/core/types.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace phipack::detail {
@@ -83,10 +85,6 @@ struct OverlapProof {
   S outside = std::numeric_limits<underlying_t<S>>::max();  ///< else: distance to the nearest face that fails
 };
 
-/// The proof for EPA's polytope: `verts[i].w` its points, `faces` its triangles (alive ones count),
-/// counter-clockwise seen from outside and closed. If every face sees the origin inside, the closed
-/// surface winds once around it (every triangle's solid angle is positive), and no face comes
-/// nearer than `depth`, so the ball lies within the polytope, hence within D.
 /// The type a face's determinant is evaluated in: a wider one where there is (long double for
 /// double, double for float), since the faces that decide the proof are thin (a round shape's
 /// or a needle's), and their determinant is small beside the round-off of its corners.
@@ -94,10 +92,6 @@ template <class S>
 using wide_t =
     std::conditional_t<std::is_same_v<S, float>, double, std::conditional_t<std::is_same_v<S, double>, long double, S>>;
 
-/// The proof for EPA's polytope: `verts[i].w` its points, `faces` its triangles (alive ones count),
-/// counter-clockwise seen from outside and closed. If every face sees the origin inside, the closed
-/// surface winds once around it (every triangle's solid angle is positive), and no face comes
-/// nearer than `depth`, so the ball lies within the polytope, hence within D.
 /// One face's part of the proof, evaluated in T: det[w0, w1, w2] = w0 · (d1 × d2) > 0 puts the
 /// origin on the face's inner side. From the corners as given, its round-off in T is below
 /// 64 ε_T M³ for M the face's largest |w|; the face's distance is then at least
@@ -116,12 +110,54 @@ T face_distance_proven(const V& s0, const V& s1, const V& s2) {
   return margin / (c.norm() + T(8) * T(epsilon<T>()) * (d1.squaredNorm() + d2.squaredNorm()));
 }
 
+/// A face that no type can orient, because its corners are (nearly) collinear: |det| within its
+/// round-off. It cannot turn the winding number by more than its solid angle, at most its area
+/// over the square of its distance; returns that bound and the distance (a lower bound), or a
+/// distance ≤ 0 when the face comes too near the origin to bound.
+template <class T, class V>
+std::pair<T, T> degenerate_face_bound(const V& s0, const V& s1, const V& s2) {
+  using std::sqrt;
+  const std::array<Vec3<T>, 3> w{s0.template cast<T>(), s1.template cast<T>(), s2.template cast<T>()};
+  const T m = sqrt(std::max({w[0].squaredNorm(), w[1].squaredNorm(), w[2].squaredNorm()}));
+  // Every point of the triangle lies within its width (twice its area over its longest edge) of
+  // an edge, so the nearest edge, less that width, bounds its distance from below.
+  const T twice_area = ((w[1] - w[0]).cross(w[2] - w[0])).norm() + T(32) * T(epsilon<T>()) * m * m;
+  T nearest_edge = std::numeric_limits<underlying_t<T>>::max(), longest = T(0);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Vec3<T>& a = w[k];
+    const Vec3<T> e = w[(k + 1) % 3] - a;
+    const T ee = e.squaredNorm();
+    longest = std::max(longest, sqrt(ee));
+    const T t = ee > T(0) ? std::clamp(T(-a.dot(e) / ee), T(0), T(1)) : T(0);
+    nearest_edge = std::min(nearest_edge, (a + t * e).norm());
+  }
+  if (!(longest > T(0))) return {T(0), T(0)};
+  const T distance = nearest_edge - twice_area / longest - T(16) * T(epsilon<T>()) * m;
+  if (!(distance > T(0))) return {T(0), T(0)};
+  return {twice_area / T(2) / (distance * distance), distance};
+}
+
+/// The solid angle a face subtends at the origin (Van Oosterom and Strackee 1983), for a face
+/// that sees the origin on its inner side.
+template <class T, class V>
+T solid_angle(const V& s0, const V& s1, const V& s2) {
+  using std::atan2;
+  const Vec3<T> a = s0.template cast<T>(), b = s1.template cast<T>(), c = s2.template cast<T>();
+  const T la = a.norm(), lb = b.norm(), lc = c.norm();
+  const T det = a.dot(b.cross(c));
+  return T(2) * atan2(det, la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la);
+}
+
 /// The proof for EPA's polytope: `verts[i].w` its points, `faces` its triangles (alive ones count),
-/// counter-clockwise seen from outside and closed. If every face sees the origin inside, the closed
-/// surface winds once around it (every triangle's solid angle is positive), and no face comes
-/// nearer than `depth`, so the ball lies within the polytope, hence within D. A face that the
-/// scalar cannot prove is tried again in a wider type (wide_t): such faces are thin (a round
-/// shape's, a needle's), with a determinant small beside the round-off of their corners.
+/// counter-clockwise seen from outside and closed. Every point of the polytope's region is a
+/// point of conv(verts) ⊂ D: a point outside the hull has winding number 0, since a ray away
+/// from the hull meets no face. The origin's winding number is positive when every face sees it
+/// on its inner side (each triangle's solid angle is positive); a face that no type can orient
+/// (collinear corners) is allowed when it is far enough that its solid angle cannot cancel the
+/// others'. No face comes nearer than `depth`, so the ball of that radius keeps the origin's
+/// winding number and lies within the polytope, hence within D. A face that the scalar cannot
+/// prove is tried again in a wider type (wide_t): such faces are thin (a round shape's, a
+/// needle's), with a determinant small beside the round-off of their corners.
 template <class Vert, class Face>
 auto prove_overlap(const std::vector<Vert>& verts, const std::vector<Face>& faces) {
   using S = std::remove_cvref_t<decltype(verts.front().w[0])>;
@@ -129,24 +165,55 @@ auto prove_overlap(const std::vector<Vert>& verts, const std::vector<Face>& face
   OverlapProof<S> out;
   out.depth = std::numeric_limits<underlying_t<S>>::max();
   out.proven = !faces.empty();
+  W unoriented = W(0);  // a bound on the solid angle of the faces that no type can orient
+  const auto corners = [&](const Face& f) {
+    return std::array<const Vec3<S>*, 3>{&verts[static_cast<std::size_t>(f.v[0])].w,
+                                         &verts[static_cast<std::size_t>(f.v[1])].w,
+                                         &verts[static_cast<std::size_t>(f.v[2])].w};
+  };
+  const auto round_down = [](W wide) {
+    S d = S(wide);  // rounded down, so that it stays a lower bound
+    if (W(d) > wide) d = std::nextafter(d, S(0));
+    return d;
+  };
   for (const auto& f : faces) {
     if (!f.alive) continue;
-    const auto& s0 = verts[static_cast<std::size_t>(f.v[0])].w;
-    const auto& s1 = verts[static_cast<std::size_t>(f.v[1])].w;
-    const auto& s2 = verts[static_cast<std::size_t>(f.v[2])].w;
-    S d = face_distance_proven<S>(s0, s1, s2);
+    const auto [s0, s1, s2] = corners(f);
+    S d = face_distance_proven<S>(*s0, *s1, *s2);
     if constexpr (!std::is_same_v<W, S>) {
-      if (!(d > S(0))) {
-        const W wide = face_distance_proven<W>(s0, s1, s2);
-        d = S(wide);  // rounded down, so that it stays a lower bound
-        if (W(d) > wide) d = std::nextafter(d, S(0));
+      if (!(d > S(0))) d = round_down(face_distance_proven<W>(*s0, *s1, *s2));
+    }
+    if (!(d > S(0))) {
+      // Not oriented inwards. Collinear corners (no orientation in any type) may be bounded.
+      const W flipped = face_distance_proven<W>(*s0, *s2, *s1);
+      const auto [angle, distance] = degenerate_face_bound<W>(*s0, *s1, *s2);
+      if (!(flipped > W(0)) && distance > W(0)) {
+        unoriented += angle;
+        d = round_down(distance);
       }
     }
     if (d > S(0)) {
       out.depth = std::min<S>(out.depth, d);
     } else {
       out.proven = false;
-      out.outside = std::min<S>(out.outside, closest_on_triangle(s0, s1, s2).norm());
+      out.outside = std::min<S>(out.outside, closest_on_triangle(*s0, *s1, *s2).norm());
+    }
+  }
+  if (out.proven && unoriented > W(0)) {
+    // The oriented faces' solid angles sum to about 4π; they must outweigh the unoriented ones.
+    W oriented = W(0);
+    for (const auto& f : faces) {
+      if (!f.alive) continue;
+      const auto [s0, s1, s2] = corners(f);
+      if (face_distance_proven<W>(*s0, *s1, *s2) > W(0)) oriented += solid_angle<W>(*s0, *s1, *s2);
+    }
+    if (!(unoriented < W(1) && oriented > W(2) + unoriented)) {
+      out.proven = false;  // then the nearest point of a face is all that is known (a point of D)
+      for (const auto& f : faces) {
+        if (!f.alive) continue;
+        const auto [s0, s1, s2] = corners(f);
+        out.outside = std::min<S>(out.outside, closest_on_triangle(*s0, *s1, *s2).norm());
+      }
     }
   }
   return out;
