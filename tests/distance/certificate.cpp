@@ -154,3 +154,13 @@ TEST_CASE("certificate: shapes from 1e-150 to 1e150 across, built, measured and 
     CHECK(two.lower > 0);
   }
 }
+
+TEST_CASE("check_placement: the caller's check for phi-function input", "[distance][certificate]") {
+  CHECK_NOTHROW(
+      phipack::check_placement(Placement<double>{{1, 2, 3}, phipack::euler_zxz(Vec3<double>(0.3, 0.7, 0.1))}));
+  CHECK_THROWS_AS(phipack::check_placement(Placement<double>::translated({NAN, 0, 0})), phipack::invalid_input);
+  CHECK_THROWS_AS(phipack::check_placement(Placement<double>{{0, 0, 0}, Mat3<double>(2 * Mat3<double>::Identity())}),
+                  phipack::invalid_input);
+  CHECK_THROWS_AS(phipack::check_placement(Placement<double>{{0, 0, 0}, Mat3<double>(-Mat3<double>::Identity())}),
+                  phipack::invalid_input);
+}

@@ -47,6 +47,16 @@ struct Placement {
   static Placement translated(const Vec3<S>& t) { return {t, Mat3<S>::Identity()}; }
 };
 
+/// Throws invalid_input unless the placement is finite and its rotation proper (orthonormal
+/// within max(√ε, 1e-6), determinant +1). The signed distance, proven_apart and the scene
+/// certificate check their placements so; the phi-functions, which sit in an optimiser's inner
+/// loop, take them as given and leave this call to the caller whose input is not trusted.
+template <class S>
+void check_placement(const Placement<S>& p, const char* what = "placement") {
+  detail::require_finite(p.translation, what);
+  detail::require_rotation(p.rotation, what);
+}
+
 /// The six placement variables of Duriagina 2023: translation v and z-x-z Euler angles θ.
 template <class S>
 struct Pose {

@@ -6,6 +6,9 @@
 //
 // Forms as in quasi_phi.hpp: value; value and gradient (pose and container size); split form (one
 // inequality per piece and face, 6 per vertex for polyhedra, which is eq. 2 term by term).
+//
+// Input: non-finite values throw invalid_input. Rotations are taken as given (they must be proper:
+// check_placement() checks one).
 #pragma once
 
 #include "phipack/shapes/cuboid.hpp"

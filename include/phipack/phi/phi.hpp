@@ -7,6 +7,9 @@
 //                   Euclidean distance, or minus the penetration depth);
 //   unions          the minimum over pairs of parts.
 // Containment in the cuboid (containment.hpp) is already exact for every convex shape.
+//
+// Input: non-finite values throw invalid_input. Rotations are taken as given (they must be proper:
+// check_placement() checks one).
 #pragma once
 
 #include "phipack/distance/signed_distance.hpp"

@@ -12,6 +12,9 @@
 //                             non-smooth minimum above written as the constraints an NLP needs.
 // The gradient is that of the active branch; at ties (where Φ' is not differentiable) it is one
 // of the one-sided gradients.
+//
+// Input: non-finite values throw invalid_input. Rotations are taken as given (they must be proper:
+// check_placement() checks one), and a plane's normal must be unit.
 #pragma once
 
 #include "phipack/phi/detail/half_space_term.hpp"

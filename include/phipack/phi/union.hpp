@@ -5,6 +5,9 @@
 // i · (parts of B) + j (a convex shape counts as a union of one part). Containment of a union is
 // the minimum over its parts. Gradients are those of the active pair, with respect to the two
 // objects' poses and that pair's plane.
+//
+// Input: non-finite values throw invalid_input. Rotations are taken as given (they must be proper:
+// check_placement() checks one), and a plane's normal must be unit.
 #pragma once
 
 #include "phipack/phi/containment.hpp"
