@@ -28,10 +28,7 @@ bool proven_apart_of_cores(const A& a, const Placement<S>& pa, const B& b, const
   const S noise = S(16) * S(epsilon<S>()) * (size + tb.norm());
   const S err = S(2) * noise + S(2) * S(epsilon<S>()) * inflation;
   const S needed = margin + inflation + err;  // a gap of the cores beyond this proves it
-  const auto proven_gap = [&](const Vec3<S>& n) {
-    return -(local_support_value(a, Vec3<S>(pa.rotation.transpose() * n)) +
-             local_support_value(b, Vec3<S>(-(pb.rotation.transpose() * n))) - n.dot(tb));
-  };
+  const auto proven_gap = [&](const Vec3<S>& n) { return scanned_gap(a, pa.rotation, b, pb.rotation, tb, n); };
   if (axis.squaredNorm() > S(0)) {
     const Vec3<S> n = axis.normalized();
     if (proven_gap(n) > needed) return true;

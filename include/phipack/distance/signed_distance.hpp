@@ -130,8 +130,7 @@ SignedDistance<S> signed_distance_of_cores(const A& a, const Placement<S>& pa, c
   // the tolerance; otherwise the status says what the proven interval shows.
   const auto conclude = [&](S upper, S width_tolerance) {
     const Vec3<S>& n = gaps.normal;
-    const S recomputed = -(local_support_value(a, Vec3<S>(pa.rotation.transpose() * n)) +
-                           local_support_value(b, Vec3<S>(-(pb.rotation.transpose() * n))) - n.dot(support.tb));
+    const S recomputed = scanned_gap(a, pa.rotation, b, pb.rotation, support.tb, n);
     // The value is the gap along the normal found. Only a real disagreement (beyond round-off)
     // with the recomputed gap replaces it: the climb missed a vertex.
     out.value = (recomputed < gaps.gap - err ? recomputed : gaps.gap) - inflation;

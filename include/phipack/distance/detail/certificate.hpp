@@ -3,7 +3,8 @@
 // conclusions were. Every bound here carries a bound on its round-off.
 //
 //   local_support_value   h_K(d), with every vertex of a polytope scanned (the proof of a lower
-//                         bound may not rest on a local climb);
+//                         bound may not rest on a local climb), and scanned_gap, the gap of a
+//                         pair along a direction from those values;
 //   closest_on_triangle   a point of a triangle of points of D = A − B: a point of D;
 //   prove_overlap         the radius of a ball about the origin inside a closed, consistently
 //                         oriented polytope of points of D (EPA's), or the distance to its faces
@@ -48,6 +49,15 @@ S local_support_value(const Shape& shape, const Vec3<S>& d) {
   } else {
     return d.dot(shape.support(d));
   }
+}
+
+/// The gap along a unit direction n from A towards B, −h_A(Raᵀn) − h_B(−Rbᵀn) + n·tb (tb: B's
+/// translation relative to A's), with every vertex of a polytope scanned: a lower bound on the
+/// signed distance once its round-off is subtracted.
+template <class A, class B, class S>
+S scanned_gap(const A& a, const Mat3<S>& ra, const B& b, const Mat3<S>& rb, const Vec3<S>& tb, const Vec3<S>& n) {
+  return -(local_support_value(a, Vec3<S>(ra.transpose() * n)) +
+           local_support_value(b, Vec3<S>(-(rb.transpose() * n))) - n.dot(tb));
 }
 
 /// The point of triangle (a, b, c) nearest the origin, as a convex combination of its corners
