@@ -49,3 +49,37 @@ TEST_CASE("cell_grid: far-out and non-finite coordinates are clamped, bad shapes
   CHECK_THROWS_AS(CellGrid<double>(Vec3<double>::Zero(), 0.0, {1, 1, 1}), phipack::invalid_input);
   CHECK_THROWS_AS(CellGrid<double>(Vec3<double>::Zero(), 1.0, {1, 0, 1}), phipack::invalid_input);
 }
+
+TEST_CASE("cell_grid: moved and removed objects are found where they are, and only there", "[scene][cell_grid]") {
+  CellGrid<double> grid(Vec3<double>(0, 0, 0), 1.0, {4, 4, 4});
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(0, 4);
+  std::vector<Vec3<double>> at;
+  for (int i = 0; i < 200; ++i) {
+    at.emplace_back(u(rng), u(rng), u(rng));
+    grid.insert(i, at.back());
+  }
+  for (int step = 0; step < 2000; ++step) {  // random moves, some within a cell, some across
+    const int i = int(rng() % at.size());
+    Vec3<double> to = at[std::size_t(i)] + Vec3<double>(u(rng) - 2, u(rng) - 2, u(rng) - 2) * 0.3;
+    to = to.cwiseMax(Vec3<double>::Zero()).cwiseMin(Vec3<double>::Constant(3.999));
+    grid.move(i, at[std::size_t(i)], to);
+    at[std::size_t(i)] = to;
+  }
+  grid.erase(7, at[7]);
+  for (int i = 0; i < int(at.size()); ++i) {  // each object once, in its own cell only
+    const Vec3<double>& p = at[std::size_t(i)];
+    int seen = 0, anywhere = 0;
+    grid.for_each_in_box(p, p, [&](int id) { seen += id == i; });
+    grid.for_each_in_box(Vec3<double>::Zero(), Vec3<double>::Constant(4), [&](int id) { anywhere += id == i; });
+    CHECK(seen == (i == 7 ? 0 : 1));
+    CHECK(anywhere == (i == 7 ? 0 : 1));
+  }
+  CHECK_THROWS_AS(grid.erase(7, at[7]), phipack::invalid_input);
+  // A wrong `from` (two cells away along x) is refused, and the object stays where it is.
+  const Vec3<double> elsewhere = at[3] + Vec3<double>(at[3].x() < 2 ? 2 : -2, 0, 0);
+  CHECK_THROWS_AS(grid.move(3, elsewhere, at[3]), phipack::invalid_input);
+  int still = 0;
+  grid.for_each_in_box(at[3], at[3], [&](int id) { still += id == 3; });
+  CHECK(still == 1);
+}

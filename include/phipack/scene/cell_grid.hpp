@@ -1,7 +1,7 @@
 // An incremental uniform grid of cells over a box: objects are added one at a time by their
-// centre, and a query visits the objects whose centres fall in the cells that a box of interest
-// overlaps. It is the broad phase of scenes that grow (a pour adds a particle, then asks who is
-// near the next one); `close_pairs` is the one-shot broad phase of a finished scene.
+// centre (and may be moved or removed), and a query visits the objects whose centres fall in the
+// cells that a box of interest overlaps. It is the broad phase of scenes that grow (a pour adds a particle, then asks
+// who is near the next one); `close_pairs` is the one-shot broad phase of a finished scene.
 //
 // Contract: cells are cubes of side `cell` starting at `origin`, `counts` of them along x, y, z.
 // A centre outside the grid's box falls into the nearest boundary cell, so nothing added is ever
@@ -46,6 +46,30 @@ class CellGrid {
 
   /// Adds object `id` with its centre at `centre`.
   void insert(int id, const Vec3<S>& centre) { cells_[flat(coordinate(centre))].push_back(id); }
+
+  /// Moves object `id` from centre `from` (where it was inserted or last moved to) to `to`: a
+  /// Monte Carlo move or a settling step. Within one cell nothing changes, so the order of a
+  /// query stays as it was; across cells the object goes last in its new cell. Throws
+  /// invalid_input if `id` is not in the cell of `from`.
+  void move(int id, const Vec3<S>& from, const Vec3<S>& to) {
+    const std::size_t a = flat(coordinate(from)), b = flat(coordinate(to));
+    if (a == b) {
+      if (std::find(cells_[a].begin(), cells_[a].end(), id) == cells_[a].end())
+        throw invalid_input("phipack: cell grid move of an object that is not where it was said to be");
+      return;
+    }
+    erase(id, from);
+    cells_[b].push_back(id);
+  }
+
+  /// Removes object `id`, whose centre is `centre`. Throws invalid_input if it is not there.
+  void erase(int id, const Vec3<S>& centre) {
+    auto& cell = cells_[flat(coordinate(centre))];
+    const auto it = std::find(cell.begin(), cell.end(), id);
+    if (it == cell.end())
+      throw invalid_input("phipack: cell grid erase of an object that is not where it was said to be");
+    cell.erase(it);  // keeps the others in the order they were added
+  }
 
   /// Calls f(id) for every object whose cell overlaps the box lo..hi (a superset of the objects
   /// whose centres lie in the box: callers filter by exact distance).
