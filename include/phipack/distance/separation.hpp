@@ -25,8 +25,7 @@ template <class A, class B, class S>
 bool proven_apart_of_cores(const A& a, const Placement<S>& pa, const B& b, const Placement<S>& pb, S margin, S size,
                            S inflation, Vec3<S>& axis, int max_iterations) {
   const Vec3<S> tb = pb.translation - pa.translation;
-  const S noise = S(16) * S(epsilon<S>()) * (size + tb.norm());
-  const S err = S(2) * noise + S(2) * S(epsilon<S>()) * inflation;
+  const auto [noise, err] = round_off(size, S(tb.norm()), inflation);
   const S needed = margin + inflation + err;  // a gap of the cores beyond this proves it
   const auto proven_gap = [&](const Vec3<S>& n) { return scanned_gap(a, pa.rotation, b, pb.rotation, tb, n); };
   if (axis.squaredNorm() > S(0)) {
@@ -55,10 +54,8 @@ template <ConvexShape A, ConvexShape B>
 bool proven_apart(const A& a, const Placement<scalar_of<A>>& pa, const B& b, const Placement<scalar_of<A>>& pb,
                   scalar_of<A> margin, Vec3<scalar_of<A>>& axis, int max_iterations = 64) {
   using S = scalar_of<A>;
-  detail::require_finite(pa.translation, "placement of A");
-  detail::require_finite(pb.translation, "placement of B");
-  detail::require_rotation(pa.rotation, "rotation of A");
-  detail::require_rotation(pb.rotation, "rotation of B");
+  check_placement(pa, "placement of A");
+  check_placement(pb, "placement of B");
   if (!(margin >= S(0)) || !std::isfinite(double(margin)))
     throw invalid_input("phipack: proven_apart needs a finite margin >= 0");
   const S size = S(a.bounding_radius()) + S(b.bounding_radius());

@@ -109,11 +109,7 @@ SignedDistance<S> signed_distance_of_cores(const A& a, const Placement<S>& pa, c
   const S inflation = inflation_a + inflation_b;
   const S rel = options.relative_tolerance > S(0) ? options.relative_tolerance : default_relative_tolerance<S>();
   const S tol = rel * size;
-  // Round-off floor of one support evaluation in this frame: below it no test is meaningful.
-  const S noise = S(16) * S(epsilon<S>()) * (size + support.tb.norm());
-  // 2× a bound on the error of one support value or one point of D in this frame, and of
-  // subtracting the inflation.
-  const S err = S(2) * noise + S(2) * S(epsilon<S>()) * inflation;
+  const auto [noise, err] = round_off(size, S(support.tb.norm()), inflation);
 
   SignedDistance<S> out{};
   out.tolerance = tol;
@@ -209,10 +205,8 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
                                              const Placement<scalar_of<A>>& pb,
                                              const SignedDistanceOptions<scalar_of<A>>& options = {}) {
   using S = scalar_of<A>;
-  detail::require_finite(pa.translation, "placement of A");
-  detail::require_finite(pb.translation, "placement of B");
-  detail::require_rotation(pa.rotation, "rotation of A");
-  detail::require_rotation(pb.rotation, "rotation of B");
+  check_placement(pa, "placement of A");
+  check_placement(pb, "placement of B");
   const S size = S(a.bounding_radius()) + S(b.bounding_radius());
   return detail::signed_distance_of_cores(detail::core_of(a), pa, detail::core_of(b), pb, options, size,
                                           detail::inflation_of(a), detail::inflation_of(b));

@@ -51,6 +51,23 @@ S local_support_value(const Shape& shape, const Vec3<S>& d) {
   }
 }
 
+/// The round-off model of a pair in A's centred frame: `noise` bounds the error of one support
+/// evaluation (below it no test is meaningful), `err` twice that plus the rounding of subtracting
+/// the inflation radii; every proven bound is shifted by `err`.
+template <class S>
+struct RoundOff {
+  S noise;
+  S err;
+};
+
+/// `size`: the pair's size (sum of bounding radii); `offset`: |t_B − t_A|; `inflation`: the sum
+/// of the inflation radii.
+template <class S>
+RoundOff<S> round_off(S size, S offset, S inflation) {
+  const S noise = S(16) * S(epsilon<S>()) * (size + offset);
+  return {noise, S(2) * noise + S(2) * S(epsilon<S>()) * inflation};
+}
+
 /// The gap along a unit direction n from A towards B, −h_A(Raᵀn) − h_B(−Rbᵀn) + n·tb (tb: B's
 /// translation relative to A's), with every vertex of a polytope scanned: a lower bound on the
 /// signed distance once its round-off is subtracted.
