@@ -15,6 +15,7 @@ pkgs=(
   libbenchmark-dev         # benchmarks
   nlohmann-json3-dev libcli11-dev   # example programs: scene files, command lines
   libfcl-dev libccd-dev    # peers the benchmarks compare against
+  coinor-libclp-dev        # sparse LPs: the collective compaction's steps
   python3                  # the example tests' independent packing checker, benchmark table scripts
 )
 optional=(coinor-libipopt-dev)

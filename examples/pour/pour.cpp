@@ -215,7 +215,16 @@ nlohmann::json finish(const Run& run, const pour::Pouring& p, double seconds) {
                            {"d_rejected_by_certificate", st.d_rejected},
                            {"d_rounds_regenerated", st.d_regenerated},
                            {"seconds_s", st.s_seconds},
-                           {"seconds_d", st.d_seconds}}}};
+                           {"seconds_d", st.d_seconds},
+                           {"compaction_rounds", st.compact_rounds},
+                           {"compaction_steps", st.compact_steps},
+                           {"compaction_drop", st.compact_drop * p.unit()},
+                           {"seconds_compaction", st.compact_seconds}}}};
+  nlohmann::json stages = nlohmann::json::array();
+  for (const auto& g : p.stages())
+    stages.push_back(
+        {{"stage", g.what}, {"particles", g.particles}, {"filling_factor", g.filling_factor}, {"seconds", g.seconds}});
+  summary["stages"] = stages;
   if (run.fraction != 0) {
     const auto paper = pour::duriagina2023_filling_factor(run.fraction);
     summary["paper"] = {{"experimental_filling_factor", paper.experimental},
@@ -337,6 +346,13 @@ int main(int argc, char** argv) {
         const auto save = [&] {
           phipack_examples::write_atomically(
               state.string(), print + "\n" + fmt::format("{:.17g}", elapsed()) + "\n" + pour::save_checkpoint(p));
+        };
+        p.on_compaction_step = [&](const pour::CompactionStepInfo& c) {
+          if (!quiet)
+            board.update(k, fmt::format("{} compaction round {}, LP step {}: {} pairs, {} rows, drop {:.2e}, {} backed "
+                                        "off, {:.0f} s",
+                                        run.name, c.round, c.step.step, c.step.pairs, c.step.rows,
+                                        c.step.drop * p.unit(), c.step.backed_off, elapsed()));
         };
         while (!p.done()) {
           p.step();

@@ -17,12 +17,16 @@ inline std::string save_checkpoint(const Pouring& p) {
   std::ostringstream s;
   s.precision(17);
   const auto& st = p.stats_;
-  s << "phipack-pour-state 2\n" << p.rng_ << '\n';
+  s << "phipack-pour-state 3\n" << p.rng_ << '\n';
   s << p.layer_.h_max << ' ' << p.layer_.delta << ' ' << p.misses_in_row_ << ' ' << p.done_ << ' ' << p.room_.lid << ' '
     << st.cut << ' ' << st.levelled << ' ' << st.d_regenerated << '\n';
   s << st.placed << ' ' << st.attempts << ' ' << st.misses_total << ' ' << st.d_solves << ' ' << st.d_improved << ' '
     << st.d_rejected << ' ' << st.s_seconds << ' ' << st.d_seconds << ' ' << st.used_pairs << ' ' << st.evaluations
     << '\n';
+  s << st.compact_rounds << ' ' << st.compact_steps << ' ' << st.compact_seconds << ' ' << st.compact_drop << ' '
+    << p.stages_.size() << '\n';
+  for (const auto& g : p.stages_)
+    s << g.what << ' ' << g.particles << ' ' << g.filling_factor << ' ' << g.seconds << '\n';
   s << p.particles().size() << '\n';
   for (const auto& q : p.particles()) {
     s << q.shape;
@@ -39,7 +43,7 @@ inline void load_checkpoint(Pouring& p, const std::string& text) {
   std::string magic;
   int version = 0;
   s >> magic >> version;
-  if (magic != "phipack-pour-state" || (version != 1 && version != 2))
+  if (magic != "phipack-pour-state" || version < 1 || version > 3)
     throw std::runtime_error("not a phipack-pour checkpoint");
   auto& st = p.stats_;
   s >> p.rng_;
@@ -48,6 +52,13 @@ inline void load_checkpoint(Pouring& p, const std::string& text) {
   if (version >= 2) s >> p.room_.lid >> st.cut >> st.levelled >> st.d_regenerated;
   s >> st.placed >> st.attempts >> st.misses_total >> st.d_solves >> st.d_improved >> st.d_rejected >> st.s_seconds >>
       st.d_seconds >> st.used_pairs >> st.evaluations;
+  p.stages_.clear();
+  if (version >= 3) {
+    std::size_t stages = 0;
+    s >> st.compact_rounds >> st.compact_steps >> st.compact_seconds >> st.compact_drop >> stages;
+    p.stages_.resize(stages);
+    for (auto& g : p.stages_) s >> g.what >> g.particles >> g.filling_factor >> g.seconds;
+  }
   std::size_t n = 0;
   s >> n;
   p.pile_.clear();

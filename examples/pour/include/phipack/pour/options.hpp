@@ -38,6 +38,9 @@ enum class Model { planes, distance };
 enum class DropRule { lowest, fall };
 /// After step 10: refill the top under a flat lid at h ("level"), or stop ("cut").
 enum class Finish { level, cut };
+/// Once the container is full under the lid: collective compaction rounds, each followed by
+/// more levelling (lp: phipack::compact, sequential linear programming with Clp).
+enum class Compaction { none, lp };
 
 /// The names of an enumeration's values, as the command line and the JSON files spell them.
 template <class E>
@@ -51,6 +54,11 @@ template <>
 struct EnumNames<Model> {
   static constexpr std::array<std::pair<Model, std::string_view>, 2> values{
       {{Model::planes, "planes"}, {Model::distance, "distance"}}};
+};
+template <>
+struct EnumNames<Compaction> {
+  static constexpr std::array<std::pair<Compaction, std::string_view>, 2> values{
+      {{Compaction::none, "none"}, {Compaction::lp, "lp"}}};
 };
 template <>
 struct EnumNames<DropRule> {
@@ -164,6 +172,11 @@ struct Options {
   int lid_misses = 100;
   double wall_pull = 0.3;
   double far_gap = 0.05;
+  Compaction compact = Compaction::none;
+  int compact_rounds = 3;
+  int compact_steps = 30;
+  double compact_step = 0.01;
+  double compact_turn = 0.02;
 };
 
 /// The table of Options' scalar fields: v(field, value) for each, in a fixed order. Works on a
@@ -218,6 +231,16 @@ void describe(O& o, Visitor&& v) {
           "gap, a proven lower bound, without GJK (inf: GJK always)",
           {0, inf, true, false}},
     o.far_gap);
+  v(Field{"compact",
+          "once full under the lid: none, or lp (collective compaction by sequential LP, then more "
+          "levelling; needs Clp)"},
+    o.compact);
+  v(Field{"compact_rounds", "compaction rounds, each followed by levelling", {1, 1000}}, o.compact_rounds);
+  v(Field{"compact_steps", "most LP steps per compaction round", {1, 100000}}, o.compact_steps);
+  v(Field{"compact_step", "the LP's trust region per coordinate of a move, mean Feret diameters", positive},
+    o.compact_step);
+  v(Field{"compact_turn", "the LP's trust region per coordinate of a turn, radians", {0, 0.5, false, true}},
+    o.compact_turn);
 }
 
 /// The thorough search: more of everything that finds a lower place (S's drops, D's starts, the

@@ -13,6 +13,10 @@
 //            would, the pour then goes on under a flat lid at h: step 10 is applied first, and from
 //            then on only particles that end wholly inside l × w × h are kept, until
 //            Options::lid_misses in a row find no such room.
+//   Compaction (Options::compact; not in Duriagina 2023): once the container is full under the
+//            lid, every particle moves at once by phipack::compact (sequential linear programming,
+//            certified), and the levelling goes on in the room that opened; Options::compact_rounds
+//            times.
 //
 // Everything is reproducible from the options (one std::mt19937_64 stream), and the whole state
 // can be saved between two particles and resumed bit for bit (checkpoint.hpp).
@@ -26,8 +30,12 @@
 #include "phipack/pour/shape_types.hpp"
 #include "phipack/pour/stats.hpp"
 
+#include <phipack/compact/compaction.hpp>
 #include <phipack/phi/containment.hpp>
 #include <phipack/shapes/generators.hpp>
+#if PHIPACK_WITH_CLP
+#include <phipack/lp/clp_backend.hpp>
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -45,6 +53,19 @@
 namespace phipack::pour {
 
 class Pouring;
+/// An LP step of a compaction round, for progress output.
+struct CompactionStepInfo {
+  int round;
+  CompactionStep step;
+};
+/// A point of the density–time curve: the filling factor (particles wholly inside l × w × h)
+/// when a pour phase or a compaction round ended, and the seconds the algorithms had taken.
+struct Stage {
+  std::string what;  ///< "pour" (up to the first lid), "level" (refilled after a round), "lp" (a round)
+  long particles = 0;
+  double filling_factor = 0;
+  double seconds = 0;
+};
 std::string save_checkpoint(const Pouring& p);
 void load_checkpoint(Pouring& p, const std::string& text);
 
@@ -66,6 +87,15 @@ class Pouring {
   [[nodiscard]] const std::vector<Particle>& particles() const { return pile_.particles(); }
   [[nodiscard]] const std::vector<Poly>& shapes() const { return pile_.shapes(); }  ///< normalised
   [[nodiscard]] const Room& room() const { return room_; }                          ///< normalised
+  [[nodiscard]] const std::vector<Stage>& stages() const { return stages_; }
+  /// The volume of the particles wholly inside l × w × h over l·w·h.
+  [[nodiscard]] double filling_factor() const {
+    double v = 0;
+    for (int i : inside(0.0)) v += pile_.shape(pile_[i].shape).volume();
+    return v / (room_.L * room_.W * room_.H);
+  }
+  /// Called after every LP step of a compaction round (progress of a long round).
+  std::function<void(const CompactionStepInfo&)> on_compaction_step;
   [[nodiscard]] int shape_class(int shape) const { return shape % int(o_.classes.size()); }
   [[nodiscard]] int shape_type(int shape) const { return shape / int(o_.classes.size()); }
 
@@ -90,8 +120,13 @@ class Pouring {
       if (++misses_in_row_ < (room_.lid ? o_.lid_misses : o_.misses)) return;
       if (!room_.lid && o_.finish == Finish::level) {
         put_on_lid();
+      } else if (room_.lid && o_.compact != Compaction::none && stats_.compact_rounds < o_.compact_rounds) {
+        log_stage(stats_.compact_rounds == 0 ? "pour" : "level");
+        compaction_round();
+        log_stage("lp");
       } else {
         done_ = true;
+        if (o_.compact != Compaction::none) log_stage("level");
       }
     };
     if (!(p.pose.translation[2] <= room_.H + p.radius)) {  // Duriagina 2023: no room in L × W × (H + 2R)
@@ -179,6 +214,11 @@ class Pouring {
 #if !PHIPACK_WITH_IPOPT
     if (o_.solver == Solver::ipopt) throw std::invalid_argument("this build has no IPOPT backend");
 #endif
+#if !PHIPACK_WITH_CLP
+    if (o_.compact == Compaction::lp) throw std::invalid_argument("this build has no Clp: --compact lp needs it");
+#endif
+    if (o_.compact != Compaction::none && o_.finish != Finish::level)
+      throw std::invalid_argument("compaction needs the levelling finish (it refills the room it opens)");
     r_ = 0;
     for (const auto& c : o_.classes) r_ += c.feret * c.share;
     room_ = {o_.container[0] / r_, o_.container[1] / r_, o_.container[2] / r_, false};
@@ -345,6 +385,55 @@ class Pouring {
     for (auto& t : pool) t.join();
   }
 
+  // ---- Compaction
+  void log_stage(const char* what) {
+    stages_.push_back({what, long(inside(0.0).size()), filling_factor(),
+                       stats_.s_seconds + stats_.d_seconds + stats_.compact_seconds});
+  }
+  /// One round: every particle moves at once, down, inside the lidded box, certified pair by
+  /// pair (phipack::compact); the pile is then rebuilt from the new poses and the levelling goes on.
+  void compaction_round() {
+#if PHIPACK_WITH_CLP
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<Placement<double>> at;
+    std::vector<int> shape_of;
+    for (const auto& q : particles()) {
+      at.push_back(to_placement(q.pose));
+      shape_of.push_back(q.shape);
+    }
+    CompactionOptions c;
+    c.container = {room_.L, room_.W, room_.H};
+    c.lid = true;
+    c.step = o_.compact_step;
+    c.turn = o_.compact_turn;
+    c.max_steps = o_.compact_steps;
+    c.threads = o_.shake_threads;
+    const CompactionReport report =
+        compact(pile_.shapes(), shape_of, at, c, lp::ClpSolver{}, [&](const CompactionStep& step) {
+          if (on_compaction_step) on_compaction_step({int(stats_.compact_rounds) + 1, step});
+        });
+    std::vector<Particle> moved;
+    for (std::size_t i = 0; i < at.size(); ++i)
+      moved.push_back(pile_.make_particle(shape_of[i], {at[i].translation, euler_zxz_from_matrix(at[i].rotation)}));
+    rebuild(moved);
+    ++stats_.compact_rounds;
+    stats_.compact_steps += long(report.steps.size());
+    stats_.compact_drop += report.potential_before - report.potential_after;
+    stats_.compact_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+#endif
+    misses_in_row_ = 0;
+  }
+
+  /// The pile made again of `kept` (after step 10 or a compaction round).
+  void rebuild(const std::vector<Particle>& kept) {
+    pile_.clear();
+    layer_.h_max = 0;
+    for (const auto& q : kept) {
+      pile_.add(q);
+      layer_.h_max = std::max(layer_.h_max, q.top);
+    }
+  }
+
   // ---- Levelling
   /// Levelling begins: step 10 now, then the lid. The pile is rebuilt from the kept particles.
   void put_on_lid() {
@@ -352,12 +441,7 @@ class Pouring {
     std::vector<Particle> kept;
     for (int i : keep) kept.push_back(pile_[i]);
     stats_.cut += long(particles().size() - kept.size());
-    pile_.clear();
-    layer_.h_max = 0;
-    for (const auto& q : kept) {
-      pile_.add(q);
-      layer_.h_max = std::max(layer_.h_max, q.top);
-    }
+    rebuild(kept);
     room_.lid = true;
     misses_in_row_ = 0;
   }
@@ -371,6 +455,7 @@ class Pouring {
   int misses_in_row_ = 0;
   bool done_ = false;
   Stats stats_;
+  std::vector<Stage> stages_;
 };
 
 }  // namespace phipack::pour

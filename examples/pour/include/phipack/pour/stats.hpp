@@ -11,6 +11,10 @@ struct Stats {
   long cut = 0;            ///< particles deleted by step 10 before levelling
   long levelled = 0;       ///< particles placed under the lid
   double s_seconds = 0, d_seconds = 0;
+  long compact_rounds = 0;  ///< compaction rounds done
+  long compact_steps = 0;   ///< LP steps in them
+  double compact_seconds = 0;
+  double compact_drop = 0;  ///< the volume-weighted mean drop of the centres they gave, normalised units
 
   /// Adds the counters of one D run (D runs side by side, each into its own Stats).
   void add_d(const Stats& s) {
