@@ -26,7 +26,8 @@ add_executable(phipack-tests
   distance/separation.cpp
   distance/stability.cpp
   distance/signed_distance.cpp
-  distance/extremes.cpp)
+  distance/extremes.cpp
+  compact/monte_carlo.cpp)
 if(PHIPACK_WITH_NLOPT)
   target_sources(phipack-tests PRIVATE nlp/nlopt_backend.cpp nlp/packing_problem.cpp)
 endif()

@@ -218,6 +218,7 @@ nlohmann::json finish(const Run& run, const pour::Pouring& p, double seconds) {
                            {"seconds_d", st.d_seconds},
                            {"compaction_rounds", st.compact_rounds},
                            {"compaction_steps", st.compact_steps},
+                           {"compaction_sweeps", st.compact_sweeps},
                            {"compaction_drop", st.compact_drop * p.unit()},
                            {"seconds_compaction", st.compact_seconds}}}};
   nlohmann::json stages = nlohmann::json::array();
@@ -349,10 +350,9 @@ int main(int argc, char** argv) {
         };
         p.on_compaction_step = [&](const pour::CompactionStepInfo& c) {
           if (!quiet)
-            board.update(k, fmt::format("{} compaction round {}, LP step {}: {} pairs, {} rows, drop {:.2e}, {} backed "
-                                        "off, {:.0f} s",
-                                        run.name, c.round, c.step.step, c.step.pairs, c.step.rows,
-                                        c.step.drop * p.unit(), c.step.backed_off, elapsed()));
+            board.update(k, fmt::format("{} compaction round {}, {} {} {}: mean centre height {:.2f}, {:.0f} s",
+                                        run.name, c.round, c.method, c.method[0] == 'l' ? "step" : "sweep", c.step,
+                                        c.potential * p.unit(), elapsed()));
         };
         while (!p.done()) {
           p.step();

@@ -246,3 +246,49 @@ TEST_CASE("pouring: pour() is the whole algorithm in one call, certified", "[pou
   CHECK(r.placements.size() == r.kept.size());
   CHECK(r.mean_contacts() > 1);
 }
+
+#if PHIPACK_WITH_CLP
+TEST_CASE("pouring: compaction rounds lower the pile, refill it, stay certified and resume bit for bit", "[pour]") {
+  auto o = small_scene();
+  o.compact = pour::Compaction::lp;
+  o.compact_rounds = 2;
+  o.compact_steps = 6;
+  pour::Pouring whole(o);
+  whole.run();
+  CHECK(whole.stats().compact_rounds == 2);
+  CHECK(whole.stats().compact_drop > 0);
+  // The stages: the pour to the first lid, then each round and the levelling after it.
+  const auto& g = whole.stages();
+  REQUIRE(g.size() == 5);
+  CHECK(g[0].what == "pour");
+  CHECK(g[1].what == "lp");
+  CHECK(g[2].what == "level");
+  CHECK(g[4].what == "level");
+  for (std::size_t k = 1; k < g.size(); ++k) {
+    CHECK(g[k].filling_factor >= g[k - 1].filling_factor);  // a round moves, levelling only adds
+    CHECK(g[k].seconds >= g[k - 1].seconds);
+  }
+  CHECK(g[1].particles == g[0].particles);
+  CHECK(g.back().filling_factor == Approx(filling(whole)).epsilon(1e-12));
+  const auto r = pour::summarise(whole, false);
+  CHECK(r.certified());
+
+  // Killed between the first round and the end: the resumed run is the same packing.
+  pour::Pouring first(o);
+  while (first.stats().compact_rounds < 1) first.step();
+  for (int k = 0; k < 3; ++k) first.step();
+  REQUIRE_FALSE(first.done());
+  pour::Pouring resumed(o);
+  pour::load_checkpoint(resumed, pour::save_checkpoint(first));
+  resumed.run();
+  REQUIRE(resumed.particles().size() == whole.particles().size());
+  for (std::size_t i = 0; i < whole.particles().size(); ++i) {
+    CHECK(resumed.particles()[i].pose.translation == whole.particles()[i].pose.translation);
+    CHECK(resumed.particles()[i].pose.euler == whole.particles()[i].pose.euler);
+  }
+  CHECK(resumed.stages().size() == whole.stages().size());
+
+  o.finish = pour::Finish::cut;  // compaction refills what it opens: it needs the levelling
+  CHECK_THROWS_AS(pour::Pouring(o), std::invalid_argument);
+}
+#endif

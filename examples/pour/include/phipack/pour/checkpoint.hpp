@@ -23,8 +23,8 @@ inline std::string save_checkpoint(const Pouring& p) {
   s << st.placed << ' ' << st.attempts << ' ' << st.misses_total << ' ' << st.d_solves << ' ' << st.d_improved << ' '
     << st.d_rejected << ' ' << st.s_seconds << ' ' << st.d_seconds << ' ' << st.used_pairs << ' ' << st.evaluations
     << '\n';
-  s << st.compact_rounds << ' ' << st.compact_steps << ' ' << st.compact_seconds << ' ' << st.compact_drop << ' '
-    << p.stages_.size() << '\n';
+  s << st.compact_rounds << ' ' << st.compact_steps << ' ' << st.compact_sweeps << ' ' << st.compact_seconds << ' '
+    << st.compact_drop << ' ' << p.stages_.size() << '\n';
   for (const auto& g : p.stages_)
     s << g.what << ' ' << g.particles << ' ' << g.filling_factor << ' ' << g.seconds << '\n';
   s << p.particles().size() << '\n';
@@ -55,7 +55,7 @@ inline void load_checkpoint(Pouring& p, const std::string& text) {
   p.stages_.clear();
   if (version >= 3) {
     std::size_t stages = 0;
-    s >> st.compact_rounds >> st.compact_steps >> st.compact_seconds >> st.compact_drop >> stages;
+    s >> st.compact_rounds >> st.compact_steps >> st.compact_sweeps >> st.compact_seconds >> st.compact_drop >> stages;
     p.stages_.resize(stages);
     for (auto& g : p.stages_) s >> g.what >> g.particles >> g.filling_factor >> g.seconds;
   }

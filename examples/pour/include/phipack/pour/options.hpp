@@ -38,9 +38,10 @@ enum class Model { planes, distance };
 enum class DropRule { lowest, fall };
 /// After step 10: refill the top under a flat lid at h ("level"), or stop ("cut").
 enum class Finish { level, cut };
-/// Once the container is full under the lid: collective compaction rounds, each followed by
-/// more levelling (lp: phipack::compact, sequential linear programming with Clp).
-enum class Compaction { none, lp };
+/// Once the container is full under the lid: compaction rounds, each followed by more
+/// levelling. lp: phipack::compact, every particle at once by sequential linear programming
+/// (Clp); mc: phipack::monte_carlo_compact, annealed hard-particle Monte Carlo; both: mc, then lp.
+enum class Compaction { none, lp, mc, both };
 
 /// The names of an enumeration's values, as the command line and the JSON files spell them.
 template <class E>
@@ -57,8 +58,8 @@ struct EnumNames<Model> {
 };
 template <>
 struct EnumNames<Compaction> {
-  static constexpr std::array<std::pair<Compaction, std::string_view>, 2> values{
-      {{Compaction::none, "none"}, {Compaction::lp, "lp"}}};
+  static constexpr std::array<std::pair<Compaction, std::string_view>, 4> values{
+      {{Compaction::none, "none"}, {Compaction::lp, "lp"}, {Compaction::mc, "mc"}, {Compaction::both, "both"}}};
 };
 template <>
 struct EnumNames<DropRule> {
@@ -177,6 +178,9 @@ struct Options {
   int compact_steps = 30;
   double compact_step = 0.01;
   double compact_turn = 0.02;
+  long compact_sweeps = 2000;
+  double compact_temperature = 0.02;
+  double compact_cooling = 0.998;
 };
 
 /// The table of Options' scalar fields: v(field, value) for each, in a fixed order. Works on a
@@ -232,8 +236,8 @@ void describe(O& o, Visitor&& v) {
           {0, inf, true, false}},
     o.far_gap);
   v(Field{"compact",
-          "once full under the lid: none, or lp (collective compaction by sequential LP, then more "
-          "levelling; needs Clp)"},
+          "once full under the lid, rounds of: lp (every particle at once, sequential LP; needs Clp), mc "
+          "(annealed hard-particle Monte Carlo), both (mc then lp), each followed by more levelling; or none"},
     o.compact);
   v(Field{"compact_rounds", "compaction rounds, each followed by levelling", {1, 1000}}, o.compact_rounds);
   v(Field{"compact_steps", "most LP steps per compaction round", {1, 100000}}, o.compact_steps);
@@ -241,6 +245,15 @@ void describe(O& o, Visitor&& v) {
     o.compact_step);
   v(Field{"compact_turn", "the LP's trust region per coordinate of a turn, radians", {0, 0.5, false, true}},
     o.compact_turn);
+  v(Field{"compact_sweeps", "Monte Carlo sweeps per round (a sweep: one trial move per particle)", {1, 1e9}},
+    o.compact_sweeps);
+  v(Field{"compact_temperature",
+          "Monte Carlo start temperature: a lift of h is kept with probability exp(-h / (T R)), R the mean "
+          "bounding radius, for a particle of mean volume",
+          non_negative},
+    o.compact_temperature);
+  v(Field{"compact_cooling", "the temperature is multiplied by this after every sweep", {0, 1, true, false}},
+    o.compact_cooling);
 }
 
 /// The thorough search: more of everything that finds a lower place (S's drops, D's starts, the

@@ -31,6 +31,7 @@
 #include "phipack/pour/stats.hpp"
 
 #include <phipack/compact/compaction.hpp>
+#include <phipack/compact/monte_carlo.hpp>
 #include <phipack/phi/containment.hpp>
 #include <phipack/shapes/generators.hpp>
 #if PHIPACK_WITH_CLP
@@ -56,7 +57,9 @@ class Pouring;
 /// An LP step of a compaction round, for progress output.
 struct CompactionStepInfo {
   int round;
-  CompactionStep step;
+  const char* method;  ///< "lp" (an LP step) or "mc" (every 50th sweep)
+  long step;
+  double potential;  ///< volume-weighted mean height of the centres, normalised units
 };
 /// A point of the density–time curve: the filling factor (particles wholly inside l × w × h)
 /// when a pour phase or a compaction round ended, and the seconds the algorithms had taken.
@@ -123,7 +126,7 @@ class Pouring {
       } else if (room_.lid && o_.compact != Compaction::none && stats_.compact_rounds < o_.compact_rounds) {
         log_stage(stats_.compact_rounds == 0 ? "pour" : "level");
         compaction_round();
-        log_stage("lp");
+        log_stage(enum_name(o_.compact));
       } else {
         done_ = true;
         if (o_.compact != Compaction::none) log_stage("level");
@@ -215,7 +218,8 @@ class Pouring {
     if (o_.solver == Solver::ipopt) throw std::invalid_argument("this build has no IPOPT backend");
 #endif
 #if !PHIPACK_WITH_CLP
-    if (o_.compact == Compaction::lp) throw std::invalid_argument("this build has no Clp: --compact lp needs it");
+    if (o_.compact == Compaction::lp || o_.compact == Compaction::both)
+      throw std::invalid_argument("this build has no Clp: --compact lp and both need it");
 #endif
     if (o_.compact != Compaction::none && o_.finish != Finish::level)
       throw std::invalid_argument("compaction needs the levelling finish (it refills the room it opens)");
@@ -386,14 +390,13 @@ class Pouring {
   }
 
   // ---- Compaction
-  void log_stage(const char* what) {
+  void log_stage(const std::string& what) {
     stages_.push_back({what, long(inside(0.0).size()), filling_factor(),
                        stats_.s_seconds + stats_.d_seconds + stats_.compact_seconds});
   }
   /// One round: every particle moves at once, down, inside the lidded box, certified pair by
   /// pair (phipack::compact); the pile is then rebuilt from the new poses and the levelling goes on.
   void compaction_round() {
-#if PHIPACK_WITH_CLP
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<Placement<double>> at;
     std::vector<int> shape_of;
@@ -401,27 +404,75 @@ class Pouring {
       at.push_back(to_placement(q.pose));
       shape_of.push_back(q.shape);
     }
-    CompactionOptions c;
-    c.container = {room_.L, room_.W, room_.H};
-    c.lid = true;
-    c.step = o_.compact_step;
-    c.turn = o_.compact_turn;
-    c.max_steps = o_.compact_steps;
-    c.threads = o_.shake_threads;
-    const CompactionReport report =
-        compact(pile_.shapes(), shape_of, at, c, lp::ClpSolver{}, [&](const CompactionStep& step) {
-          if (on_compaction_step) on_compaction_step({int(stats_.compact_rounds) + 1, step});
-        });
+    const Vec3<double> box(room_.L, room_.W, room_.H);
+    const int round = int(stats_.compact_rounds) + 1;
+    double before = 0, after = 0;
+    if (o_.compact == Compaction::mc || o_.compact == Compaction::both) {
+      MonteCarloOptions m;
+      m.container = box;
+      m.sweeps = o_.compact_sweeps;
+      m.temperature = o_.compact_temperature;
+      m.cooling = o_.compact_cooling;
+      m.threads = o_.shake_threads;
+      m.seed = o_.seed + std::uint64_t(round);  // its own stream: the pour's is untouched
+      const MonteCarloReport report =
+          monte_carlo_compact(pile_.shapes(), shape_of, at, m, [&](const MonteCarloSweep& w) {
+            if (on_compaction_step && w.sweep % 50 == 0) on_compaction_step({round, "mc", long(w.sweep), w.potential});
+          });
+      before = report.potential_before;
+      after = report.potential_after;
+      stats_.compact_sweeps += long(report.sweeps.size());
+    }
+#if PHIPACK_WITH_CLP
+    if (o_.compact == Compaction::lp || o_.compact == Compaction::both) {
+      CompactionOptions c;
+      c.container = box;
+      c.lid = true;
+      c.step = o_.compact_step;
+      c.turn = o_.compact_turn;
+      c.max_steps = o_.compact_steps;
+      c.threads = o_.shake_threads;
+      const CompactionReport report =
+          compact(pile_.shapes(), shape_of, at, c, lp::ClpSolver{}, [&](const CompactionStep& step) {
+            if (on_compaction_step) on_compaction_step({round, "lp", long(step.step), step.potential});
+          });
+      if (o_.compact == Compaction::lp) before = report.potential_before;
+      after = report.potential_after;
+      stats_.compact_steps += long(report.steps.size());
+    }
+#endif
     std::vector<Particle> moved;
-    for (std::size_t i = 0; i < at.size(); ++i)
-      moved.push_back(pile_.make_particle(shape_of[i], {at[i].translation, euler_zxz_from_matrix(at[i].rotation)}));
+    for (std::size_t i = 0; i < at.size(); ++i) {
+      const auto& q = particles()[i];
+      const auto was = to_placement(q.pose);
+      moved.push_back(was.translation == at[i].translation && was.rotation == at[i].rotation
+                          ? q
+                          : particle_inside(shape_of[i], at[i]));
+    }
     rebuild(moved);
     ++stats_.compact_rounds;
-    stats_.compact_steps += long(report.steps.size());
-    stats_.compact_drop += report.potential_before - report.potential_after;
+    stats_.compact_drop += before - after;
     stats_.compact_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-#endif
     misses_in_row_ = 0;
+  }
+
+  /// The particle at `at` as the pile keeps it, by Euler angles. They hold the rotation to
+  /// round-off, so a particle touching a wall may come out by that much: it is moved back in by
+  /// as much (the compaction keeps every pair apart by far more).
+  Particle particle_inside(int shape, const Placement<double>& at) const {
+    Pose<double> pose{at.translation, euler_zxz_from_matrix(at.rotation)};
+    const auto& s = pile_.shape(shape);
+    const auto placed = to_placement(pose);
+    const Vec3<double> box(room_.L, room_.W, room_.H);
+    for (int a = 0; a < 3; ++a) {
+      Vec3<double> e = Vec3<double>::Zero();
+      e[a] = 1;
+      const double low = -support_value(s, placed, Vec3<double>(-e)), high = support_value(s, placed, e) - box[a];
+      const double tiny = 8 * std::numeric_limits<double>::epsilon() * (box[a] + s.bounding_radius());
+      if (low < 0 && -low < tiny) pose.translation[a] += -low + tiny;
+      if (high > 0 && high < tiny) pose.translation[a] -= high + tiny;
+    }
+    return pile_.make_particle(shape, pose);
   }
 
   /// The pile made again of `kept` (after step 10 or a compaction round).

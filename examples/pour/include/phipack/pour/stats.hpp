@@ -13,6 +13,7 @@ struct Stats {
   double s_seconds = 0, d_seconds = 0;
   long compact_rounds = 0;  ///< compaction rounds done
   long compact_steps = 0;   ///< LP steps in them
+  long compact_sweeps = 0;  ///< Monte Carlo sweeps in them
   double compact_seconds = 0;
   double compact_drop = 0;  ///< the volume-weighted mean drop of the centres they gave, normalised units
 
