@@ -17,7 +17,8 @@ add_library(phipack::phipack ALIAS phipack)
 target_compile_features(phipack INTERFACE cxx_std_20)
 target_include_directories(phipack INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(phipack INTERFACE Eigen3::Eigen Qhull::qhull_r)
+find_package(Threads REQUIRED)  # the compaction's and the pour's threads
+target_link_libraries(phipack INTERFACE Eigen3::Eigen Qhull::qhull_r Threads::Threads)
 # The NLP adapters are headers too; they need their backend's library, linked when it is found.
 # The geometry headers never include them.
 find_package(NLopt CONFIG QUIET)
@@ -62,6 +63,7 @@ if(PHIPACK_BUILD_REFERENCE)
     target_include_directories(phipack_platform INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/examples/platform/include>
                                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
     target_link_libraries(phipack_platform INTERFACE phipack nlohmann_json::nlohmann_json)
+    target_compile_definitions(phipack_platform INTERFACE PHIPACK_WITH_CLP=$<BOOL:${PHIPACK_WITH_CLP}>)
     install(TARGETS phipack_platform EXPORT phipackTargets)
     install(DIRECTORY examples/platform/include/phipack DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
     set(PHIPACK_WITH_PLATFORM ON)

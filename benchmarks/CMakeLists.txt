@@ -26,6 +26,12 @@ if(PHIPACK_WITH_NLOPT)
   target_compile_definitions(phipack-nlp-trade PRIVATE PHIPACK_WITH_IPOPT=$<BOOL:${PHIPACK_WITH_IPOPT}>)
 endif()
 
+# Compaction step and sweep times against the particle count (Clp for the LP steps).
+if(PHIPACK_WITH_CLP)
+  add_executable(phipack-compaction-scaling compaction_scaling.cpp)
+  target_link_libraries(phipack-compaction-scaling PRIVATE phipack::phipack phipack_warnings Threads::Threads)
+endif()
+
 # The signed distance's stability at contact (not a test: millions of pairs; a reduced draw runs in
 # tests/distance/stability.cpp).
 add_executable(phipack-stability stability.cpp)

@@ -2,7 +2,8 @@
 # The reference experiments: builds the two example programs and runs them at the papers' sizes,
 # printing our figures beside the papers':
 #   Scheithauer et al., Ceramics 6 (2023)   phipack-platform: CG1–CG3 on the 102 × 64 mm platform (about a second);
-#   Duriagina et al., Computation 11 (2023) phipack-pour: Table 1's three fractions in 2000³ µm (a few minutes).
+#   Duriagina et al., Computation 11 (2023) phipack-pour: Table 1's three fractions in 2000³ µm, plain, searching
+#                                           harder and with compaction rounds (about ten minutes).
 # Outputs (summary.json, packing.json, PLY, SVG) go to out/platform and out/pour/fraction-N.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,3 +21,6 @@ echo "== Duriagina 2023: pouring polyhedral powder (paper's Table 2 beside ours)
 echo
 echo "== Duriagina 2023 searching harder (--thorough: g 100, four starts, four shakes, turn 1 rad, 8 rounds), fractions 1 and 2"
 "$build/examples/phipack-pour" --fraction 1 2 --thorough --out out/pour-thorough --fresh "$@"
+echo
+echo "== Duriagina 2023 with compaction (--compact mc: four rounds of annealed hard-particle Monte Carlo, each refilled under the lid)"
+"$build/examples/phipack-pour" --fraction 1 2 3 --compact mc --out out/pour-compact --fresh "$@"

@@ -13,6 +13,9 @@
 #include "../common/packing_io.hpp"
 
 #include <phipack/platform.hpp>
+#if PHIPACK_WITH_CLP
+#include <phipack/lp/clp_backend.hpp>
+#endif
 
 #include <fmt/core.h>
 
@@ -73,7 +76,21 @@ int main(int argc, char** argv) {
   std::vector<platform::Board> singles;
   for (int g = 0; g < G; ++g) singles.push_back(platform::single_type(comb, scene, g));
   const platform::Board mix = platform::mix(comb, scene, mix_sections);
-  const platform::Plan plan = platform::plan(comb, scene, singles, mix_sections);
+  const platform::Plan greedy = platform::plan(comb, scene, singles, mix_sections);
+  platform::Plan plan = greedy;
+  nlohmann::json cutting_stock = nullptr;
+#if PHIPACK_WITH_CLP
+  // The cutting-stock LP over every layout stage 2 can make (column generation): its bound, and
+  // its rounded plan where that needs fewer platforms than the greedy one.
+  std::vector<platform::Board> columns = singles;
+  columns.push_back(mix);
+  const platform::CuttingStock cs =
+      platform::cutting_stock(comb, scene, columns, phipack::lp::ClpSolver{}, mix_sections);
+  if (cs.plan.platforms < plan.platforms) plan = cs.plan;
+  cutting_stock = {{"lp_platforms", cs.lp_platforms}, {"lower_bound", cs.lower_bound},
+                   {"bound_proven", cs.proven},       {"columns", cs.columns.size()},
+                   {"lp_solves", cs.iterations},      {"rounded_plan_platforms", cs.plan.platforms}};
+#endif
 
   // Certify and write every distinct platform: singles, the mix, the plan's.
   std::filesystem::create_directories(out);
@@ -202,12 +219,22 @@ int main(int argc, char** argv) {
   for (int g = 0; g < G; ++g) table += std::to_string(plan.produced[std::size_t(g)]) + " | ";
   table += "\n";
   summary["platforms"] = plan.platforms;
+  summary["greedy_platforms"] = greedy.platforms;
+  summary["cutting_stock"] = cutting_stock;
   summary["baseline"] = {{"platforms_single_type", box_platforms}, {"mix_per_type", box_mix}};
   summary["boards"] = boards_json;
   phipack_examples::write_atomically(out + "/plan.md", table);
   phipack_examples::write_atomically(out + "/summary.json", summary.dump(2) + "\n");
   fmt::print("\nplan ({} platforms; bounding-box tool, one type per platform: {}):\n{}", plan.platforms, box_platforms,
              table);
+  if (!cutting_stock.is_null())
+    fmt::print(
+        "cutting-stock LP over stage 2's layouts: {:.3f} platforms, so no such plan has fewer than {}{} ({} "
+        "columns); greedy plan {}, LP rounded {}\n",
+        cutting_stock["lp_platforms"].get<double>(), cutting_stock["lower_bound"].get<int>(),
+        cutting_stock["bound_proven"].get<bool>() ? "" : " (column generation stopped early: not proven)",
+        cutting_stock["columns"].get<std::size_t>(), greedy.platforms,
+        cutting_stock["rounded_plan_platforms"].get<int>());
   fmt::print("\nsmallest certified 3D distance {:.9f} mm (rho {}), worst containment violation {:.2e} mm, {:.2f} s\n",
              min_distance, scene.rho, worst_outside, seconds);
   return summary["certified"].get<bool>() ? 0 : 1;

@@ -198,6 +198,7 @@ nlohmann::json finish(const Run& run, const pour::Pouring& p, double seconds) {
                          {"max_containment_violation", r.certificate.worst_outside},
                          {"certified_pairs", r.certificate.pairs},
                          {"mean_contacts_per_particle", r.mean_contacts()},
+                         {"near_contacts_per_particle", r.mean_near_contacts()},
                          {"certified", r.certified()},
                          {"tolerance_used_for_certificate", r.tolerance},
                          {"mean_feret", p.unit()},

@@ -42,8 +42,32 @@ got = (a["trials"], a["starts"], a["shakes"], a["turn"], a["rounds"])
 assert got == (7, 4, 4, 1.0, 8), got
 PY
 
+# Compaction rounds: certified, the checker agrees, and a run killed after the first round
+# resumes to the very same packing.
+cargs=("${args[@]}" --compact both --compact-rounds 2 --compact-sweeps 60 --compact-steps 4)
+"$pour" "${cargs[@]}" --out "$dir/compact" > /dev/null
+grep -q '"certified": true' "$dir/compact/summary.json"
+python3 "$checker" "$dir/compact/packing.json"
+after_first=$(python3 - "$dir/compact/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+stages = [g["stage"] for g in s["stages"]]
+assert stages == ["pour", "both", "level", "both", "level"], stages
+assert s["stats"]["compaction_rounds"] == 2 and s["stats"]["compaction_sweeps"] == 120
+print(s["stages"][2]["particles"])
+PY
+)
+set +e
+"$pour" "${cargs[@]}" --out "$dir/compact-killed" --kill-after "$after_first" > /dev/null
+rc=$?
+set -e
+test "$rc" -eq 3
+"$pour" "${cargs[@]}" --out "$dir/compact-killed" > /dev/null
+cmp "$dir/compact/packing.json" "$dir/compact-killed/packing.json"
+
 # Bad input: a clear message and exit code 2.
-for bad in "--classes 100:0.5,150:0.4" "--container 100" "--shapes sphere:1" "--solver magic" "--far-gap 0"; do
+for bad in "--classes 100:0.5,150:0.4" "--container 100" "--shapes sphere:1" "--solver magic" "--far-gap 0" \
+  "--compact magic" "--compact mc --finish cut" "--compact lp --compact-turn 0.7" "--compact mc --compact-cooling 0"; do
   set +e
   msg=$("$pour" $bad --out "$dir/bad" 2>&1 > /dev/null)
   rc=$?

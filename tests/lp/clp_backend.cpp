@@ -28,6 +28,10 @@ TEST_CASE("Clp solves a small LP by every method to its corner", "[lp]") {
     CHECK(s.x[0] == Approx(1.6).margin(1e-7));
     CHECK(s.x[1] == Approx(1.2).margin(1e-7));
     CHECK(s.objective == Approx(-2.8).margin(1e-7));
+    // Both rows are active: the duals solve y·A = c, (−0.2, −0.4) for (x + 2y ≤ 4, 3x + y ≤ 6).
+    REQUIRE(s.duals.size() == 2);
+    CHECK(s.duals[0] == Approx(-0.4).margin(1e-7));
+    CHECK(s.duals[1] == Approx(-0.2).margin(1e-7));
   }
 }
 

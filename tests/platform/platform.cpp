@@ -88,3 +88,42 @@ TEST_CASE("platform: bad scenes get a clear error", "[platform]") {
   s.x = std::numeric_limits<double>::infinity();
   CHECK_THROWS(platform::validate(s));
 }
+
+#if PHIPACK_WITH_CLP
+#include <phipack/lp/clp_backend.hpp>
+
+TEST_CASE("platform: the cutting-stock LP bounds every plan from below and its plan meets the demand", "[platform]") {
+  auto scene = platform::scheithauer2023_scene();
+  scene.x = 50;  // a smaller platform: more platforms, a bound that is not trivially 1
+  scene.y = 40;
+  scene.geometries[0].demand = 300;
+  scene.geometries[1].demand = 200;
+  scene.geometries[2].demand = 100;
+  const platform::Combiners comb(scene);
+  std::vector<platform::Board> singles;
+  for (int g = 0; g < 3; ++g) singles.push_back(platform::single_type(comb, scene, g));
+  const auto greedy = platform::plan(comb, scene, singles);
+  const auto cs = platform::cutting_stock(comb, scene, singles, phipack::lp::ClpSolver{});
+  CHECK(cs.proven);
+  CHECK(cs.columns.size() > singles.size());  // the duals priced in mixed layouts
+  CHECK(cs.lower_bound <= greedy.platforms);
+  CHECK(cs.lower_bound <= cs.plan.platforms);
+  // The single-type layouts alone give Σ d_g / (single-type maximum); mixed ones do better here.
+  double singles_only = 0;
+  for (int g = 0; g < 3; ++g)
+    singles_only +=
+        double(scene.geometries[std::size_t(g)].demand) / singles[std::size_t(g)].layout.counts[std::size_t(g)];
+  CHECK(cs.lp_platforms < singles_only - 1e-3);
+  // The LP's copies cover the demand, and so does the rounded plan.
+  for (int g = 0; g < 3; ++g) {
+    double covered = 0;
+    for (std::size_t p = 0; p < cs.columns.size(); ++p)
+      covered += cs.x[p] * cs.columns[p].layout.counts[std::size_t(g)];
+    CHECK(covered >= scene.geometries[std::size_t(g)].demand - 1e-6);
+    CHECK(cs.plan.produced[std::size_t(g)] >= scene.geometries[std::size_t(g)].demand);
+  }
+  int copies = 0;
+  for (const auto& j : cs.plan.jobs) copies += j.copies;
+  CHECK(copies == cs.plan.platforms);
+}
+#endif

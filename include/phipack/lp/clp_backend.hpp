@@ -57,6 +57,8 @@ struct ClpSolver {
       out.status = LpStatus::optimal;
       const double* x = model.primalColumnSolution();
       out.x.assign(x, x + program.columns());
+      const double* y = model.dualRowSolution();
+      out.duals.assign(y, y + program.rows());
       out.objective = model.objectiveValue();
     } else if (model.isProvenPrimalInfeasible()) {
       out.status = LpStatus::infeasible;

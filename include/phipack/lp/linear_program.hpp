@@ -84,6 +84,9 @@ inline const char* to_string(LpStatus s) {
 struct LpSolution {
   LpStatus status = LpStatus::failed;
   std::vector<double> x;  ///< one value per column (empty unless optimal)
+  /// One dual value per row (empty unless optimal): the objective's rate of change as the row's
+  /// active bound moves up (≥ 0 on an active lower bound of a minimisation).
+  std::vector<double> duals;
   double objective = 0;
   int iterations = 0;
 };

@@ -26,6 +26,7 @@ struct CertifyOptions {
   S reach = S(0);                    ///< pairs whose bounding spheres are at most this apart (ρ)
   std::optional<Vec3<S>> container;  ///< the cuboid [0, l] × [0, w] × [0, h], if any
   S contact = S(0);                  ///< a pair whose proven upper bound is below this touches
+  S near = S(0);  ///< a pair whose proven upper bound is below this is a near contact (set reach ≥ near)
 };
 
 template <class S = double>
@@ -35,6 +36,7 @@ struct PackingCertificate {
   S worst_outside = S(0);  ///< largest containment violation (0: all inside, or no container)
   long pairs = 0;          ///< pairs certified
   long contacts = 0;       ///< pairs closer than CertifyOptions::contact (each touches two objects)
+  long near_contacts = 0;  ///< pairs closer than CertifyOptions::near
 
   /// True when every pair keeps ρ and every object is inside, both up to `tolerance`.
   [[nodiscard]] bool holds(S rho, S tolerance) const {
@@ -76,6 +78,7 @@ PackingCertificate<S> certify(const std::vector<Shape>& shapes, const std::vecto
     ++c.pairs;
     if (d.lower < c.min_distance) c.min_distance = d.lower, c.closest = {i, j};
     if (d.upper < options.contact) ++c.contacts;
+    if (d.upper < options.near) ++c.near_contacts;
   }
   return c;
 }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "phipack/platform/baseline.hpp"
+#include "phipack/platform/cutting_stock.hpp"
 #include "phipack/platform/lattice.hpp"
 #include "phipack/platform/place.hpp"
 #include "phipack/platform/plan.hpp"

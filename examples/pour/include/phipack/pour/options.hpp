@@ -174,7 +174,7 @@ struct Options {
   double wall_pull = 0.3;
   double far_gap = 0.05;
   Compaction compact = Compaction::none;
-  int compact_rounds = 3;
+  int compact_rounds = 4;
   int compact_steps = 30;
   double compact_step = 0.01;
   double compact_turn = 0.02;

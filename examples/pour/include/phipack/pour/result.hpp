@@ -33,6 +33,10 @@ struct PourResult {
   [[nodiscard]] double mean_contacts() const {
     return 2.0 * double(certificate.contacts) / double(std::max<std::size_t>(1, kept.size()));
   }
+  /// Mean number of neighbours closer than 1 % of the mean Feret diameter.
+  [[nodiscard]] double mean_near_contacts() const {
+    return 2.0 * double(certificate.near_contacts) / double(std::max<std::size_t>(1, kept.size()));
+  }
 };
 
 /// Step 10, the measures and the certificate of a pour (usually a finished one).
@@ -59,6 +63,10 @@ inline PourResult summarise(const Pouring& p, bool measure_interior = true) {
   CertifyOptions<double> c;
   c.container = box;
   c.contact = 1e-5 * unit;
+  // Packings that Monte Carlo moved last rest a little apart (no force holds them together): the
+  // near contacts, closer than 1 % of the mean size, are their coordination number.
+  c.near = 1e-2 * unit;
+  c.reach = c.near;
   r.certificate = certify(r.shapes, r.shape_of, r.placements, c);
   double largest = 0;
   for (int s : r.shape_of) largest = std::max(largest, r.shapes[std::size_t(s)].bounding_radius());
