@@ -29,13 +29,14 @@ done
 python3 - "$out" $fractions <<'PY'
 import json, sys
 out, fractions = sys.argv[1], sys.argv[2:]
-print("| fraction | method | stages: filling factor % at seconds | final | interior | particles | contacts / particle (gap < 1e-2 d) | certified |")
+print("| fraction | method | after each round's refill: % (seconds) | final | interior | particles | neighbours closer than 1 % of d | certified |")
 print("|---|---|---|---:|---:|---:|---:|---|")
 for f in fractions:
     for m in ["none", "lp", "mc", "both"]:
         s = json.load(open(f"{out}/f{f}-{m}/summary.json"))
-        stages = " → ".join(f"{100 * g['filling_factor']:.2f} @ {g['seconds']:.0f} s" for g in s["stages"] if g["stage"] != "pour") or "-"
+        # The filling factor after each refill, at the seconds it took.
+        stages = " → ".join(f"{100 * g['filling_factor']:.2f} ({g['seconds']:.0f} s)" for g in s["stages"] if g["stage"] == "level") or "-"
         interior = f"{100 * s['interior']['filling_factor']:.2f} %" if s["interior"] else "-"
         print(f"| {f} | {m} | {stages} | **{100 * s['filling_factor']:.2f} %** in {s['seconds']:.0f} s | {interior} | "
-              f"{s['particles']} | {s["near_contacts_per_particle"]:.2f} | {'yes' if s['certified'] else 'NO'} |")
+              f"{s['particles']} | {s['near_contacts_per_particle']:.2f} | {'yes' if s['certified'] else 'NO'} |")
 PY

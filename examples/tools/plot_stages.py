@@ -3,7 +3,7 @@
 
 Each summary.json given holds `stages`: the filling factor when the pour, each compaction round
 and each refill after it ended, with the seconds taken. Each run is one curve; Duriagina 2023's
-computed filling factor of the run's fraction is drawn as a dashed line in the same colour.
+computed filling factor of the runs' fractions is drawn as a dashed grey line.
 
 usage: plot_stages.py OUT.svg NAME=DIR/summary.json [NAME=DIR/summary.json ...]
 """
@@ -64,10 +64,13 @@ def main(argv):
         path = " ".join(f"{x(t):.1f},{y(v):.1f}" for t, v in points)
         svg.append(f'<polyline points="{path}" fill="none" stroke="{c}" stroke-width="2"/>')
         for t, v in points:
-            svg.append(f'<circle cx="{x(t):.1f}" cy="{y(v):.1f}" r="2.5" fill="{c}"/>')
-        if paper is not None:
-            svg.append(f'<line x1="{left}" y1="{y(paper):.1f}" x2="{left + pw}" y2="{y(paper):.1f}" stroke="{c}" '
-                       'stroke-dasharray="5,4"/>')
+            r = 5 if len(points) == 1 else 2.5
+            svg.append(f'<circle cx="{x(t):.1f}" cy="{y(v):.1f}" r="{r}" fill="{c}"/>')
+    for paper in sorted({r[2] for r in runs if r[2] is not None}):
+        svg.append(f'<line x1="{left}" y1="{y(paper):.1f}" x2="{left + pw}" y2="{y(paper):.1f}" stroke="#555" '
+                   'stroke-dasharray="5,4"/>')
+    for k, (name, points, paper) in enumerate(runs):
+        c = COLOURS[k % len(COLOURS)]
         ly = top + 14 + 18 * k
         svg.append(f'<line x1="{left + pw + 12}" y1="{ly - 4}" x2="{left + pw + 32}" y2="{ly - 4}" stroke="{c}" '
                    'stroke-width="2"/>')
