@@ -211,6 +211,56 @@ double wall_slack(const Shape& shape, const Placement<double>& at, const Vec3<do
   return slack;
 }
 
+/// What both compactions measure of a scene once they have checked it: one shape index in range
+/// and one proper placement per particle, a positive finite container, a non-zero gravity and a
+/// movable flag per particle (or none).
+struct CompactionScene {
+  std::vector<double> radius, volume;  ///< bounding radius and volume per particle
+  double total_volume = 0, mean_radius = 0, largest_radius = 0;
+  int shape_count = 0;  ///< 1 + the largest shape index used
+  Vec3<double> up;      ///< against gravity, unit
+
+  /// The volume-weighted mean height of the centres.
+  [[nodiscard]] double potential(const std::vector<Placement<double>>& at) const {
+    double p = 0;
+    for (std::size_t i = 0; i < at.size(); ++i) p += volume[i] * up.dot(at[i].translation);
+    return p / total_volume;
+  }
+};
+
+template <class Shape>
+CompactionScene compaction_scene(const std::vector<Shape>& shapes, const std::vector<int>& shape_of,
+                                 const std::vector<Placement<double>>& placements, const Vec3<double>& container,
+                                 const Vec3<double>& gravity, const std::vector<char>& movable,
+                                 const std::string& who) {
+  const std::size_t n = placements.size();
+  if (shape_of.size() != n) throw invalid_input("phipack: " + who + " needs one shape index per placement");
+  if (!movable.empty() && movable.size() != n)
+    throw invalid_input("phipack: " + who + ": movable needs one entry per particle");
+  require_finite(container, "compaction container");
+  if (!(container.array() > 0).all()) throw invalid_input("phipack: " + who + " needs a container with positive sides");
+  require_finite(gravity, "compaction gravity");
+  if (!(gravity.norm() > 0)) throw invalid_input("phipack: " + who + " needs a non-zero gravity direction");
+  CompactionScene scene;
+  scene.radius.resize(n);
+  scene.volume.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int k = shape_of[i];
+    if (k < 0 || std::size_t(k) >= shapes.size())
+      throw invalid_input("phipack: " + who + ": a shape index is out of range");
+    check_placement(placements[i], "compaction placement");
+    scene.radius[i] = radius_of_shape(shapes[std::size_t(k)]);
+    scene.volume[i] = volume_of(shapes[std::size_t(k)]);
+    scene.total_volume += scene.volume[i];
+    scene.mean_radius += scene.radius[i];
+    scene.largest_radius = std::max(scene.largest_radius, scene.radius[i]);
+    scene.shape_count = std::max(scene.shape_count, k + 1);
+  }
+  if (n > 0) scene.mean_radius /= double(n);
+  scene.up = -gravity.normalized();
+  return scene;
+}
+
 }  // namespace detail
 
 /// Compacts particle i = shapes[shape_of[i]] at placements[i] (changed in place) by sequential
@@ -224,46 +274,25 @@ CompactionReport compact(const std::vector<Shape>& shapes, const std::vector<int
   const auto start = Clock::now();
   const auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
   const std::size_t n = placements.size();
-  if (shape_of.size() != n) throw invalid_input("phipack: compact needs one shape index per placement");
-  if (!options.movable.empty() && options.movable.size() != n)
-    throw invalid_input("phipack: compact: movable needs one entry per particle");
-  detail::require_finite(options.container, "compaction container");
-  if (!(options.container.array() > 0).all())
-    throw invalid_input("phipack: compact needs a container with positive sides");
-  detail::require_finite(options.gravity, "compaction gravity");
-  if (!(options.gravity.norm() > 0)) throw invalid_input("phipack: compact needs a non-zero gravity direction");
+  const detail::CompactionScene scene = detail::compaction_scene(shapes, shape_of, placements, options.container,
+                                                                 options.gravity, options.movable, "compact");
   if (!(options.turn >= 0) || !(options.step >= 0) || !(options.margin >= 0) || !std::isfinite(options.turn) ||
       !std::isfinite(options.step) || !std::isfinite(options.margin))
     throw invalid_input("phipack: compact needs a finite step, turn and margin ≥ 0");
   if (!(options.floor > 0 && options.floor <= 1)) throw invalid_input("phipack: compact needs a floor in (0, 1]");
   if (options.block_particles < 0) throw invalid_input("phipack: compact needs block_particles ≥ 0");
-
-  std::vector<double> radius(n), volume(n);
-  double total_volume = 0, mean_radius = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const int k = shape_of[i];
-    if (k < 0 || std::size_t(k) >= shapes.size())
-      throw invalid_input("phipack: compact: a shape index is out of range");
-    check_placement(placements[i], "compaction placement");
-    radius[i] = detail::radius_of_shape(shapes[std::size_t(k)]);
-    volume[i] = detail::volume_of(shapes[std::size_t(k)]);
-    total_volume += volume[i];
-    mean_radius += radius[i];
-  }
+  const std::vector<double>& radius = scene.radius;
+  const std::vector<double>& volume = scene.volume;
+  const double total_volume = scene.total_volume, mean_radius = scene.mean_radius;
   CompactionReport report;
   if (n == 0) return report;
-  mean_radius /= double(n);
-  const Vec3<double> up = -options.gravity.normalized();
+  const Vec3<double>& up = scene.up;
   const double margin = options.margin > 0 ? options.margin : 2e-6 * mean_radius;
   double step = options.step > 0 ? options.step : 0.02 * mean_radius;
   double turn = options.turn;
   const double step_floor = options.floor * step;
   const auto movable = [&](std::size_t i) { return options.movable.empty() || options.movable[i] != 0; };
-  const auto potential = [&] {
-    double p = 0;
-    for (std::size_t i = 0; i < n; ++i) p += volume[i] * up.dot(placements[i].translation);
-    return p / total_volume;
-  };
+  const auto potential = [&] { return scene.potential(placements); };
   report.potential_before = report.potential_after = potential();
 
   std::vector<int> column_of(n, -1);  // first of the particle's 12 columns, while its block is solved

@@ -96,49 +96,26 @@ MonteCarloReport monte_carlo_compact(const std::vector<Shape>& shapes, const std
   const auto start = Clock::now();
   const auto since = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   const std::size_t n = placements.size();
-  if (shape_of.size() != n) throw invalid_input("phipack: monte_carlo_compact needs one shape index per placement");
-  if (!options.movable.empty() && options.movable.size() != n)
-    throw invalid_input("phipack: monte_carlo_compact: movable needs one entry per particle");
-  detail::require_finite(options.container, "Monte Carlo container");
-  if (!(options.container.array() > 0).all())
-    throw invalid_input("phipack: monte_carlo_compact needs a container with positive sides");
-  detail::require_finite(options.gravity, "Monte Carlo gravity");
-  if (!(options.gravity.norm() > 0)) throw invalid_input("phipack: monte_carlo_compact needs a non-zero gravity");
+  const detail::CompactionScene scene = detail::compaction_scene(
+      shapes, shape_of, placements, options.container, options.gravity, options.movable, "monte_carlo_compact");
   if (!(options.temperature >= 0) || !std::isfinite(options.temperature) || !(options.cooling > 0) ||
       !(options.cooling <= 1) || !(options.acceptance > 0 && options.acceptance < 1) || !(options.margin >= 0) ||
       !std::isfinite(options.margin) || options.sweeps < 0)
     throw invalid_input(
         "phipack: monte_carlo_compact needs temperature ≥ 0, cooling in (0, 1], acceptance in (0, 1), a finite "
         "margin ≥ 0 and sweeps ≥ 0");
-
-  std::vector<double> radius(n), volume(n);
-  double total_volume = 0, mean_radius = 0, largest = 0;
-  int kinds = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const int k = shape_of[i];
-    if (k < 0 || std::size_t(k) >= shapes.size())
-      throw invalid_input("phipack: monte_carlo_compact: a shape index is out of range");
-    check_placement(placements[i], "Monte Carlo placement");
-    radius[i] = detail::radius_of_shape(shapes[std::size_t(k)]);
-    volume[i] = detail::volume_of(shapes[std::size_t(k)]);
-    total_volume += volume[i];
-    mean_radius += radius[i];
-    largest = std::max(largest, radius[i]);
-    kinds = std::max(kinds, k + 1);
-  }
+  const std::vector<double>& radius = scene.radius;
+  const std::vector<double>& volume = scene.volume;
+  const double mean_radius = scene.mean_radius, largest = scene.largest_radius;
+  const int kinds = scene.shape_count;
   MonteCarloReport report;
   report.stopped = "sweeps";
   if (n == 0) return report;
-  mean_radius /= double(n);
-  const double mean_volume = total_volume / double(n);
-  const Vec3<double> up = -options.gravity.normalized();
+  const double mean_volume = scene.total_volume / double(n);
+  const Vec3<double>& up = scene.up;
   const double margin = options.margin > 0 ? options.margin : 1e-7 * mean_radius;
   const auto movable = [&](std::size_t i) { return options.movable.empty() || options.movable[i] != 0; };
-  const auto potential = [&] {
-    double p = 0;
-    for (std::size_t i = 0; i < n; ++i) p += volume[i] * up.dot(placements[i].translation);
-    return p / total_volume;
-  };
+  const auto potential = [&] { return scene.potential(placements); };
   report.potential_before = report.potential_after = potential();
 
   // Checkerboard cells: of side at least 2·(largest radius) + margin, so the neighbours of a
