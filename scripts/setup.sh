@@ -16,6 +16,8 @@ pkgs=(
   nlohmann-json3-dev libcli11-dev   # example programs: scene files, command lines
   libfcl-dev libccd-dev    # peers the benchmarks compare against
   coinor-libclp-dev        # sparse LPs: the collective compaction's steps
+  coinor-libcbc-dev        # integer programs: the build-platform plans
+  lib3mf-dev libzip-dev    # 3MF build files of the build platforms (lib3MF.pc links -lzip)
   python3                  # the example tests' independent packing checker, benchmark table scripts
 )
 optional=(coinor-libipopt-dev)

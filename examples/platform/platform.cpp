@@ -9,12 +9,16 @@
 //
 // Writes DIR/summary.json, DIR/plan.md (the plan as a table like the paper's Tables 3–5), and per
 // distinct platform DIR/platform-K.json (the packing format of examples/common/packing_io.hpp),
-// DIR/platform-K-top.svg and DIR/platform-K-side.svg.
+// DIR/platform-K.3mf (a build plate for slicers), DIR/platform-K.stl, DIR/platform-K-top.svg and
+// DIR/platform-K-side.svg.
 #include "../common/packing_io.hpp"
 
 #include <phipack/platform.hpp>
 #if PHIPACK_WITH_CLP
 #include <phipack/lp/clp_backend.hpp>
+#endif
+#if PHIPACK_WITH_CBC
+#include <phipack/lp/cbc_backend.hpp>
 #endif
 
 #include <fmt/core.h>
@@ -23,6 +27,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 namespace {
 
@@ -48,6 +53,15 @@ int main(int argc, char** argv) {
   app.add_option("--shift-step", step, "lattice parameter step in mm (default 0.05)")->check(CLI::PositiveNumber);
   app.add_option("--sections", mix_sections, "most sections on a mixed platform")->check(CLI::Range(1, 6));
   app.add_option("--out", out, "output directory");
+  bool stl = false, two_level = false;
+  app.add_flag("--two-level", two_level,
+               "also price two-level layouts (strips across the rows, each a stack of sections); slower");
+  int ip_nodes = 100000;
+  app.add_option("--ip-nodes", ip_nodes,
+                 "branch-and-bound nodes for the integer program of the plan (Cbc; a node limit gives the same plan on "
+                 "every machine, and there is a 120 s limit as well)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--stl", stl, "also write every platform as binary STL (a few MB each)");
   CLI11_PARSE(app, argc, argv);
 
   const auto start = std::chrono::steady_clock::now();
@@ -71,25 +85,64 @@ int main(int argc, char** argv) {
   }
   const int G = int(scene.geometries.size());
   const platform::Combiners comb(scene);  // stages 1 and 2
+  const auto since = [&start] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  fmt::print(stderr, "phipack-platform: {} geometries, lattices in {:.2f} s\n", G, since());
 
-  // Single-type maxima, the mix at the scene's ratio (equal mix by default), and the plan (stage 3).
+  // Single-type maxima: stage 2's search or the two-level dynamic programme, the more parts.
   std::vector<platform::Board> singles;
-  for (int g = 0; g < G; ++g) singles.push_back(platform::single_type(comb, scene, g));
-  const platform::Board mix = platform::mix(comb, scene, mix_sections);
-  const platform::Plan greedy = platform::plan(comb, scene, singles, mix_sections);
+  for (int g = 0; g < G; ++g) {
+    platform::Board b = platform::single_type(comb, scene, g);
+    std::vector<double> w(std::size_t(G), 0);
+    w[std::size_t(g)] = 1;
+    platform::PricingOptions pricing;
+    pricing.two_level = two_level;
+    platform::Board d = platform::best_linear(comb, w, scene.rho, pricing);
+    if (d.layout.counts[std::size_t(g)] > b.layout.counts[std::size_t(g)]) b = d;
+    singles.push_back(b);
+  }
+  // The mix at the scene's ratio and stage 3's greedy plan search sequences of kinds exhaustively:
+  // for more than four geometries the baseline is one type per platform.
+  const bool exhaustive = G <= 4;
+  std::optional<platform::Board> mix;
+  if (exhaustive) mix = platform::mix(comb, scene, mix_sections);
+  const platform::Plan greedy =
+      exhaustive ? platform::plan(comb, scene, singles, mix_sections) : platform::single_type_plan(scene, singles);
+  const platform::Plan one_type = platform::single_type_plan(scene, singles);
   platform::Plan plan = greedy;
+  fmt::print(stderr, "phipack-platform: single types{} and the {} plan ({} platforms) in {:.2f} s\n",
+             exhaustive ? ", the mix" : "", exhaustive ? "greedy" : "one-type", greedy.platforms, since());
   nlohmann::json cutting_stock = nullptr;
 #if PHIPACK_WITH_CLP
-  // The cutting-stock LP over every layout stage 2 can make (column generation): its bound, and
-  // its rounded plan where that needs fewer platforms than the greedy one.
+  // The cutting-stock LP over every layout the pricing searches (column generation): its bound,
+  // and its integer plan where that needs fewer platforms than the greedy one.
   std::vector<platform::Board> columns = singles;
-  columns.push_back(mix);
+  if (mix) columns.push_back(*mix);
+  platform::CuttingStockOptions cs_options;
+  cs_options.max_sections = mix_sections;
+  cs_options.pricing.two_level = two_level;
+#if PHIPACK_WITH_CBC
+  phipack::lp::CbcSolver integer;
+  integer.seconds = 120;
+  integer.nodes = ip_nodes;
+#else
+  std::nullptr_t integer = nullptr;
+#endif
   const platform::CuttingStock cs =
-      platform::cutting_stock(comb, scene, columns, phipack::lp::ClpSolver{}, mix_sections);
+      platform::cutting_stock(comb, scene, columns, phipack::lp::ClpSolver{}, cs_options, integer);
   if (cs.plan.platforms < plan.platforms) plan = cs.plan;
-  cutting_stock = {{"lp_platforms", cs.lp_platforms}, {"lower_bound", cs.lower_bound},
-                   {"bound_proven", cs.proven},       {"columns", cs.columns.size()},
-                   {"lp_solves", cs.iterations},      {"rounded_plan_platforms", cs.plan.platforms}};
+  cutting_stock = {{"lp_platforms", cs.lp_platforms},
+                   {"lower_bound", cs.lower_bound},
+                   {"bound_proven", cs.proven},
+                   {"columns", cs.columns.size()},
+                   {"lp_solves", cs.iterations},
+                   {"rounded_plan_platforms", cs.rounded_platforms},
+                   {"residual_plan_platforms", cs.residual_platforms},
+                   {"integer_plan_platforms", cs.integer_platforms},
+                   {"integer_plan_proven", cs.integer_proven}};
+  fmt::print(stderr, "phipack-platform: cutting stock ({} columns, {} LP solves) in {:.2f} s\n", cs.columns.size(),
+             cs.iterations, since());
 #endif
 
   // Certify and write every distinct platform: singles, the mix, the plan's.
@@ -98,7 +151,8 @@ int main(int argc, char** argv) {
   std::vector<std::pair<std::string, platform::Board>> boards;
   for (int g = 0; g < G; ++g)
     boards.push_back({"single " + scene.geometries[std::size_t(g)].name, singles[std::size_t(g)]});
-  boards.push_back({"mix", mix});
+  if (mix) boards.push_back({"mix", *mix});
+  const std::size_t first_plan_board = boards.size();
   for (std::size_t k = 0; k < plan.jobs.size(); ++k)
     boards.push_back({fmt::format("plan {}", k + 1), plan.jobs[k].board});
   nlohmann::json boards_json = nlohmann::json::array();
@@ -113,12 +167,18 @@ int main(int argc, char** argv) {
     std::vector<phipack_examples::Mesh> meshes;
     std::vector<std::array<int, 3>> colours;
     std::map<const platform::Oriented*, int> index;
+    std::vector<platform::PartMesh> part_meshes;
+    std::vector<platform::BuildItem> items;
     for (const auto& p : parts) {
       auto [it, fresh] = index.try_emplace(p.o, int(shapes.size()));
-      if (fresh)
+      if (fresh) {
         shapes.push_back(std::visit([](const auto& s) { return phipack_examples::shape_json(s); }, p.o->shape));
+        const auto local = std::visit([](const auto& s) { return phipack_examples::local_mesh(s, 48); }, p.o->shape);
+        part_meshes.push_back({scene.geometries[std::size_t(p.geometry)].name, local.vertices, local.triangles});
+      }
       auto at = phipack::to_placement(p.o->rotation);
       at.translation = p.position;
+      items.push_back({it->second, at});
       objects.push_back({{"shape", it->second},
                          {"position", phipack_examples::to_json(at.translation)},
                          {"rotation", phipack_examples::to_json(at.rotation)},
@@ -135,6 +195,10 @@ int main(int argc, char** argv) {
                                  {"objects", objects}};
     const std::string stem = fmt::format("{}/platform-{}", out, b + 1);
     phipack_examples::write_atomically(stem + ".json", packing.dump());
+    if (stl) platform::write_stl(stem + ".stl", part_meshes, items);
+#if PHIPACK_WITH_3MF
+    platform::write_3mf(stem + ".3mf", part_meshes, items);
+#endif
     const std::string caption = fmt::format("{}: {} ({})", name, counts_text(board.layout.counts),
                                             fmt::format("min distance {:.6f} mm", cert.min_distance));
     phipack_examples::write_svg(stem + "-top.svg", meshes, colours, box, {0, 1, 2, true, caption + ", top view"}, 900);
@@ -160,7 +224,7 @@ int main(int argc, char** argv) {
       for (const auto& k : c.kinds())
         if (k.o.geometry == g) best_cell[std::size_t(g)] = std::min(best_cell[std::size_t(g)], k.lattice.cell());
   }
-  const int box_mix = platform::boxes_mix(scene);
+  const int box_mix = exhaustive ? platform::boxes_mix(scene) : -1;
   double mix_cell = 0;
   for (int g = 0; g < G; ++g) mix_cell += scene.geometries[std::size_t(g)].ratio > 0 ? best_cell[std::size_t(g)] : 0;
   const double area = scene.x * scene.y;
@@ -188,18 +252,22 @@ int main(int argc, char** argv) {
     const int bound = int(std::floor(area / best_cell[std::size_t(g)]));
     const int mix_bound = int(std::floor(area / mix_cell * geo.ratio));
     fmt::print("| {} | {} | {} | {} | {} | {} (bound {}) | {} |\n", geo.name,
-               geo.inclination_deg > 0 ? platform::to_string(geo.model) : "right", single, bound,
-               box_single[std::size_t(g)], mix.layout.counts[std::size_t(g)], mix_bound, box_mix);
-    summary["geometries"].push_back({{"name", geo.name},
-                                     {"model", platform::to_string(geo.model)},
-                                     {"single_type_max", single},
-                                     {"single_type_lattice_area_bound", bound},
-                                     {"mix_count", mix.layout.counts[std::size_t(g)]},
-                                     {"mix_lattice_area_bound", mix_bound},
-                                     {"produced", plan.produced[std::size_t(g)]},
-                                     {"demand", geo.demand},
-                                     {"baseline_single_type", box_single[std::size_t(g)]},
-                                     {"baseline_mix", box_mix}});
+               geo.shape != platform::PartShape::cylinder ? platform::to_string(geo.shape)
+               : geo.inclination_deg > 0                  ? platform::to_string(geo.model)
+                                                          : "right",
+               single, bound, box_single[std::size_t(g)],
+               mix ? std::to_string(mix->layout.counts[std::size_t(g)]) : "-", mix_bound, box_mix);
+    summary["geometries"].push_back(
+        {{"name", geo.name},
+         {"model", platform::to_string(geo.model)},
+         {"single_type_max", single},
+         {"single_type_lattice_area_bound", bound},
+         {"mix_count", mix ? nlohmann::json(mix->layout.counts[std::size_t(g)]) : nlohmann::json()},
+         {"mix_lattice_area_bound", mix_bound},
+         {"produced", plan.produced[std::size_t(g)]},
+         {"demand", geo.demand},
+         {"baseline_single_type", box_single[std::size_t(g)]},
+         {"baseline_mix", box_mix}});
   }
   std::string table = "| platform | copies | ";
   for (const auto& g : scene.geometries) table += g.name + " | ";
@@ -211,7 +279,7 @@ int main(int argc, char** argv) {
     table += fmt::format("| plan {} | {} | ", k + 1, job.copies);
     for (int g = 0; g < G; ++g) table += std::to_string(job.board.layout.counts[std::size_t(g)]) + " | ";
     table += "\n";
-    summary["plan"].push_back({{"platform_file", fmt::format("platform-{}.json", G + 2 + int(k))},
+    summary["plan"].push_back({{"platform_file", fmt::format("platform-{}.json", first_plan_board + k + 1)},
                                {"copies", job.copies},
                                {"counts", job.board.layout.counts}});
   }
@@ -220,6 +288,8 @@ int main(int argc, char** argv) {
   table += "\n";
   summary["platforms"] = plan.platforms;
   summary["greedy_platforms"] = greedy.platforms;
+  summary["greedy_kind"] = exhaustive ? "stage 3 (Scheithauer 2023)" : "one type per platform";
+  summary["one_type_platforms"] = one_type.platforms;
   summary["cutting_stock"] = cutting_stock;
   summary["baseline"] = {{"platforms_single_type", box_platforms}, {"mix_per_type", box_mix}};
   summary["boards"] = boards_json;
@@ -229,12 +299,14 @@ int main(int argc, char** argv) {
              table);
   if (!cutting_stock.is_null())
     fmt::print(
-        "cutting-stock LP over stage 2's layouts: {:.3f} platforms, so no such plan has fewer than {}{} ({} "
-        "columns); greedy plan {}, LP rounded {}\n",
+        "cutting-stock LP over the priced layouts: {:.3f} platforms, so no plan of them has fewer than {}{} ({} "
+        "columns); {} plan {}, LP rounded {}, residual {}, integer program {}{}\n",
         cutting_stock["lp_platforms"].get<double>(), cutting_stock["lower_bound"].get<int>(),
         cutting_stock["bound_proven"].get<bool>() ? "" : " (column generation stopped early: not proven)",
-        cutting_stock["columns"].get<std::size_t>(), greedy.platforms,
-        cutting_stock["rounded_plan_platforms"].get<int>());
+        cutting_stock["columns"].get<std::size_t>(), exhaustive ? "greedy" : "one-type", greedy.platforms,
+        cutting_stock["rounded_plan_platforms"].get<int>(), cutting_stock["residual_plan_platforms"].get<int>(),
+        cutting_stock["integer_plan_platforms"].get<int>(),
+        cutting_stock["integer_plan_proven"].get<bool>() ? " (optimal over the columns)" : "");
   fmt::print("\nsmallest certified 3D distance {:.9f} mm (rho {}), worst containment violation {:.2e} mm, {:.2f} s\n",
              min_distance, scene.rho, worst_outside, seconds);
   return summary["certified"].get<bool>() ? 0 : 1;

@@ -117,8 +117,7 @@ TEST_CASE("platform: the cutting-stock LP bounds every plan from below and its p
   // The LP's copies cover the demand, and so does the rounded plan.
   for (int g = 0; g < 3; ++g) {
     double covered = 0;
-    for (std::size_t p = 0; p < cs.columns.size(); ++p)
-      covered += cs.x[p] * cs.columns[p].layout.counts[std::size_t(g)];
+    for (std::size_t p = 0; p < cs.x.size(); ++p) covered += cs.x[p] * cs.columns[p].layout.counts[std::size_t(g)];
     CHECK(covered >= scene.geometries[std::size_t(g)].demand - 1e-6);
     CHECK(cs.plan.produced[std::size_t(g)] >= scene.geometries[std::size_t(g)].demand);
   }

@@ -60,6 +60,7 @@ struct ClpSolver {
       const double* y = model.dualRowSolution();
       out.duals.assign(y, y + program.rows());
       out.objective = model.objectiveValue();
+      out.bound = out.objective;
     } else if (model.isProvenPrimalInfeasible()) {
       out.status = LpStatus::infeasible;
     } else if (model.isProvenDualInfeasible()) {

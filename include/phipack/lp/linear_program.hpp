@@ -27,7 +27,14 @@ class LinearProgram {
     cost_.push_back(cost);
     column_lower_.push_back(lower);
     column_upper_.push_back(upper);
+    integer_.push_back(false);
     return columns() - 1;
+  }
+  /// The column takes whole values only (a mixed-integer program; cbc_backend.hpp solves those,
+  /// an LP backend solves the relaxation).
+  void set_integer(int column) {
+    if (column < 0 || column >= columns()) throw std::out_of_range("phipack::lp: no column " + std::to_string(column));
+    integer_[std::size_t(column)] = true;
   }
   /// A new row lower ≤ (its entries)·x ≤ upper.
   int add_row(double lower, double upper) {
@@ -58,19 +65,25 @@ class LinearProgram {
   [[nodiscard]] const std::vector<int>& entry_row() const { return entry_row_; }
   [[nodiscard]] const std::vector<int>& entry_column() const { return entry_column_; }
   [[nodiscard]] const std::vector<double>& entry_value() const { return entry_value_; }
+  [[nodiscard]] const std::vector<bool>& integer() const { return integer_; }
 
  private:
   std::vector<double> cost_, column_lower_, column_upper_, row_lower_, row_upper_;
   std::vector<int> entry_row_, entry_column_;
   std::vector<double> entry_value_;
+  std::vector<bool> integer_;
 };
 
-enum class LpStatus { optimal, infeasible, unbounded, failed };
+/// `feasible`: a solution of a mixed-integer program whose optimality was not proven (a time or
+/// node limit stopped the search; LpSolution::bound says how far it may be from optimal).
+enum class LpStatus { optimal, feasible, infeasible, unbounded, failed };
 
 inline const char* to_string(LpStatus s) {
   switch (s) {
     case LpStatus::optimal:
       return "optimal";
+    case LpStatus::feasible:
+      return "feasible (not proven optimal)";
     case LpStatus::infeasible:
       return "infeasible";
     case LpStatus::unbounded:
@@ -88,6 +101,8 @@ struct LpSolution {
   /// active bound moves up (≥ 0 on an active lower bound of a minimisation).
   std::vector<double> duals;
   double objective = 0;
+  /// The best proven bound on the objective (a mixed-integer program's; an LP's is `objective`).
+  double bound = 0;
   int iterations = 0;
 };
 

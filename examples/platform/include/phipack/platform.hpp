@@ -6,9 +6,11 @@
 #pragma once
 
 #include "phipack/platform/baseline.hpp"
+#include "phipack/platform/build_file.hpp"
 #include "phipack/platform/cutting_stock.hpp"
 #include "phipack/platform/lattice.hpp"
 #include "phipack/platform/place.hpp"
+#include "phipack/platform/pricing.hpp"
 #include "phipack/platform/plan.hpp"
 #include "phipack/platform/scene_file.hpp"
 #include "phipack/platform/scheithauer2023.hpp"

@@ -3,78 +3,121 @@
 //
 //   minimise Σ_p x_p  subject to  Σ_p n_gp x_p ≥ d_g for every geometry g,  x ≥ 0,
 //
-// and a new column is the layout that the duals π_g of the demand rows value most, found by
-// stage 2's own search with the score Σ_g π_g n_g (the pricing problem). When no layout is worth
-// more than one platform, the LP is solved over all layouts stage 2 can make: ⌈z_LP⌉ is then a
-// lower bound on the platforms of any plan made of such layouts, printed beside the plan so that
-// the gap to optimal is visible. The integer plan rounds the LP down and covers what is left
-// greedily with the generated columns.
+// and a new column is the layout that the duals π_g of the demand rows value most (the pricing
+// problem): the two-level dynamic programme of pricing.hpp with the score Σ_g π_g n_g and, where
+// there are few kinds, stage 2's exhaustive search as well. When no layout is worth more than one
+// platform, the LP is solved over all layouts the pricing searches: ⌈z_LP⌉ is then a lower bound
+// on the platforms of any plan made of such layouts, printed beside the plan so that the gap to
+// optimal is visible. The integer plan is the integer program over the generated columns (branch
+// and bound, when an integer solver is given) or the LP rounded down with the rest covered
+// greedily; the fewer platforms win.
 #pragma once
 
 #include "phipack/platform/plan.hpp"
+#include "phipack/platform/pricing.hpp"
 
 #include <phipack/lp/linear_program.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <optional>
+#include <type_traits>
 #include <vector>
 
 namespace phipack::platform {
 
+struct CuttingStockOptions {
+  PricingOptions pricing;
+  /// Also price with stage 2's exhaustive search (sequences of up to `max_sections` kinds) when a
+  /// platform direction has at most this many kinds; its layouts then fall under the bound too.
+  int exhaustive_kinds = 8;
+  int max_sections = 3;
+  int max_columns = 400;
+  int capped_rounds = 4;  ///< the residual plan's capped pricings per step
+};
+
 struct CuttingStock {
   std::vector<Board> columns;  ///< the layouts generated
-  std::vector<double> x;       ///< the LP's copies of each
+  std::vector<double> x;       ///< the first LP's copies of each column (of the columns it had)
   double lp_platforms = 0;     ///< z_LP
   int lower_bound = 0;         ///< ⌈z_LP − 1e-9⌉: no plan of stage 2's layouts needs fewer
   bool proven = false;         ///< the pricing found no improving layout (else the bound is not proven)
   int iterations = 0;
-  Plan plan;  ///< the LP rounded down, the rest covered greedily
+  Plan plan;                    ///< the better of the integer program's plan and the LP rounded down and repaired
+  int rounded_platforms = 0;    ///< the LP rounded down, the rest covered greedily
+  int residual_platforms = 0;   ///< the LP rounded down, the rest planned by column generation again
+  int integer_platforms = 0;    ///< the integer program over the columns (0: not solved)
+  bool integer_proven = false;  ///< the integer program over all columns for the whole demand was solved to optimality
 };
 
-/// Column generation from the single-type layouts (and `start`, if any) until no layout improves
-/// the LP, or `max_columns` layouts.
-template <lp::LinearProgramSolver Solver>
+/// Column generation from `start` (the single-type layouts, say) until no layout improves the LP,
+/// or `max_columns` layouts; then the integer plan. `integer` is an integer-program solver
+/// (LinearProgramSolver honouring set_integer), or nullptr_t for the rounded plan alone.
+template <lp::LinearProgramSolver Solver, class IntegerSolver = std::nullptr_t>
 CuttingStock cutting_stock(const Combiners& c, const Scene& scene, const std::vector<Board>& start, Solver&& solve,
-                           int max_sections = 3, int max_columns = 200) {
+                           const CuttingStockOptions& options = {}, IntegerSolver&& integer = nullptr) {
   const int G = int(scene.geometries.size());
   CuttingStock out;
   for (const auto& b : start) out.columns.push_back(b);
-  lp::LpSolution solution;
-  while (true) {
-    lp::LinearProgram master;
-    for (std::size_t p = 0; p < out.columns.size(); ++p) master.add_column(1, 0, lp::infinity);
-    for (int g = 0; g < G; ++g) {
-      const int row = master.add_row(double(scene.geometries[std::size_t(g)].demand), lp::infinity);
-      for (std::size_t p = 0; p < out.columns.size(); ++p)
-        if (out.columns[p].layout.counts[std::size_t(g)] > 0)
-          master.add_entry(row, int(p), double(out.columns[p].layout.counts[std::size_t(g)]));
+  // Column generation for the demands d: the LP over the columns, then the layouts its duals value
+  // most (one per platform direction) as new columns, until none is worth more than a platform.
+  // Returns the last LP's solution and whether the pricing proved it optimal.
+  const auto generate = [&](const std::vector<long>& d) {
+    lp::LpSolution solution;
+    bool proven = false;
+    while (true) {
+      lp::LinearProgram master;
+      for (std::size_t p = 0; p < out.columns.size(); ++p) master.add_column(1, 0, lp::infinity);
+      for (int g = 0; g < G; ++g) {
+        const int row = master.add_row(double(d[std::size_t(g)]), lp::infinity);
+        for (std::size_t p = 0; p < out.columns.size(); ++p)
+          if (out.columns[p].layout.counts[std::size_t(g)] > 0)
+            master.add_entry(row, int(p), double(out.columns[p].layout.counts[std::size_t(g)]));
+      }
+      solution = solve(master);
+      ++out.iterations;
+      if (solution.status != lp::LpStatus::optimal)
+        throw std::runtime_error(std::string("the cutting-stock LP is ") + lp::to_string(solution.status) +
+                                 ": a geometry that no layout holds?");
+      const std::vector<double>& pi = solution.duals;
+      const auto value = [&](const std::vector<int>& n) {
+        double v = 0;
+        for (int g = 0; g < G; ++g) v += std::max(0.0, pi[std::size_t(g)]) * n[std::size_t(g)];
+        return v;
+      };
+      if (int(out.columns.size()) >= options.max_columns) break;
+      std::vector<double> weights(static_cast<std::size_t>(G), 0.0);
+      for (int g = 0; g < G; ++g) weights[std::size_t(g)] = std::max(0.0, pi[std::size_t(g)]);
+      // The reduced cost of a column is 1 − Σ π_g n_g: none below zero, no better LP.
+      bool added = false;
+      double best = 0;
+      for (const auto& comb : c.directions) {
+        auto [layout, v] = best_linear_layout(comb, weights, scene.rho, options.pricing);
+        Board next{layout, &comb};
+        if (int(comb.kinds().size()) <= options.exhaustive_kinds) {
+          auto l = comb.best(std::vector<bool>(std::size_t(G), true), value, options.max_sections);
+          if (l && value(l->counts) > value(next.layout.counts) + 1e-9) next = {*l, &comb};
+        }
+        best = std::max(best, value(next.layout.counts));
+        if (value(next.layout.counts) <= 1 + 1e-9) continue;
+        const bool known = std::any_of(out.columns.begin(), out.columns.end(),
+                                       [&](const Board& b) { return b.layout.counts == next.layout.counts; });
+        if (known) continue;  // round-off: the same layout again
+        out.columns.push_back(next);
+        added = true;
+      }
+      if (!added) {
+        proven = best <= 1 + 1e-6;
+        break;
+      }
     }
-    solution = solve(master);
-    ++out.iterations;
-    if (solution.status != lp::LpStatus::optimal)
-      throw std::runtime_error(std::string("the cutting-stock LP is ") + lp::to_string(solution.status) +
-                               ": a geometry that no layout holds?");
-    const std::vector<double>& pi = solution.duals;
-    const auto value = [&](const std::vector<int>& n) {
-      double v = 0;
-      for (int g = 0; g < G; ++g) v += std::max(0.0, pi[std::size_t(g)]) * n[std::size_t(g)];
-      return v;
-    };
-    if (int(out.columns.size()) >= max_columns) break;
-    Board next = best_layout(c, std::vector<bool>(std::size_t(G), true), value, max_sections);
-    // The reduced cost of the new column is 1 − Σ π_g n_g: no layout below zero, no better LP.
-    if (value(next.layout.counts) <= 1 + 1e-9) {
-      out.proven = true;
-      break;
-    }
-    const bool known = std::any_of(out.columns.begin(), out.columns.end(),
-                                   [&](const Board& b) { return b.layout.counts == next.layout.counts; });
-    if (known) {  // round-off: the same layout again
-      out.proven = true;
-      break;
-    }
-    out.columns.push_back(next);
-  }
+    return std::pair{solution, proven};
+  };
+  std::vector<long> demand(static_cast<std::size_t>(G), 0L);
+  for (int g = 0; g < G; ++g) demand[std::size_t(g)] = scene.geometries[std::size_t(g)].demand;
+  auto [solution, proven] = generate(demand);
+  out.proven = proven;
   out.x = solution.x;
   out.lp_platforms = solution.objective;
   out.lower_bound = int(std::ceil(solution.objective - 1e-9));
@@ -108,11 +151,108 @@ CuttingStock cutting_stock(const Combiners& c, const Scene& scene, const std::ve
     if (best_cover <= 0) throw std::runtime_error("no layout covers the demand left");
     take(best, 1);
   }
-  out.plan.produced.assign(std::size_t(G), 0);
-  for (const auto& j : out.plan.jobs) {
-    out.plan.platforms += j.copies;
-    for (int g = 0; g < G; ++g)
-      out.plan.produced[std::size_t(g)] += long(j.copies) * j.board.layout.counts[std::size_t(g)];
+  const auto finish = [G](Plan& p) {
+    p.platforms = 0;
+    p.produced.assign(std::size_t(G), 0);
+    for (const auto& j : p.jobs) {
+      p.platforms += j.copies;
+      for (int g = 0; g < G; ++g) p.produced[std::size_t(g)] += long(j.copies) * j.board.layout.counts[std::size_t(g)];
+    }
+  };
+  finish(out.plan);
+  out.rounded_platforms = out.plan.platforms;
+
+  // The residual plan: ⌊x⌋ copies of the LP's columns (or, when every x is below one, one copy of
+  // the column that covers the most of what is left), then column generation again for the
+  // demand left, until none is left. Its columns, and capped ones (a layout priced by the duals
+  // may hold more of a geometry than is left: the weight is scaled down by the share used and the
+  // layout priced again), also feed the integer program.
+  {
+    Plan p;
+    std::vector<long> left = demand;
+    const auto any_left = [&] { return *std::max_element(left.begin(), left.end()) > 0; };
+    for (int guard = 0; guard < 1000 && any_left(); ++guard) {
+      const lp::LpSolution sol = generate(left).first;
+      std::vector<double> w(static_cast<std::size_t>(G), 0.0);
+      for (int g = 0; g < G; ++g)
+        w[std::size_t(g)] = left[std::size_t(g)] > 0 ? std::max(0.0, sol.duals[std::size_t(g)]) : 0;
+      for (int round = 0; round < options.capped_rounds; ++round) {
+        Board b = best_linear(c, w, scene.rho, options.pricing);
+        bool over = false;
+        for (int g = 0; g < G; ++g) {
+          const long n = b.layout.counts[std::size_t(g)];
+          if (n > left[std::size_t(g)]) over = true, w[std::size_t(g)] *= double(left[std::size_t(g)]) / double(n);
+        }
+        if (std::none_of(out.columns.begin(), out.columns.end(),
+                         [&](const Board& x) { return x.layout.counts == b.layout.counts; }))
+          out.columns.push_back(b);
+        if (!over) break;
+      }
+      std::vector<std::pair<std::size_t, int>> picks;
+      for (std::size_t q = 0; q < sol.x.size(); ++q) {
+        const int copies = int(std::floor(sol.x[q] + 1e-9));
+        if (copies > 0) picks.push_back({q, copies});
+      }
+      if (picks.empty()) {
+        std::size_t best = 0;
+        double best_cover = -1;
+        for (std::size_t q = 0; q < out.columns.size(); ++q) {
+          double cover = 0;
+          for (int g = 0; g < G; ++g)
+            cover += std::max(0.0, sol.duals[std::size_t(g)]) *
+                     double(std::min<long>(left[std::size_t(g)], out.columns[q].layout.counts[std::size_t(g)]));
+          if (cover > best_cover) best_cover = cover, best = q;
+        }
+        picks.push_back({best, 1});
+      }
+      for (const auto& [q, copies] : picks) {
+        auto same = std::find_if(p.jobs.begin(), p.jobs.end(),
+                                 [&](const Job& j) { return j.board.layout.counts == out.columns[q].layout.counts; });
+        if (same != p.jobs.end())
+          same->copies += copies;
+        else
+          p.jobs.push_back({out.columns[q], copies});
+        for (int g = 0; g < G; ++g)
+          left[std::size_t(g)] =
+              std::max<long>(0, left[std::size_t(g)] - long(copies) * out.columns[q].layout.counts[std::size_t(g)]);
+      }
+    }
+    finish(p);
+    out.residual_platforms = p.platforms;
+    if (!any_left() && p.platforms < out.plan.platforms) out.plan = std::move(p);
+  }
+
+  if constexpr (!std::is_same_v<std::remove_cvref_t<IntegerSolver>, std::nullptr_t>) {
+    // The integer program over every column generated: the fewest platforms covering d.
+    const auto integer_plan = [&](const std::vector<long>& d, Plan base) -> std::optional<std::pair<Plan, bool>> {
+      lp::LinearProgram ip;
+      for (std::size_t p = 0; p < out.columns.size(); ++p) ip.set_integer(ip.add_column(1, 0, lp::infinity));
+      for (int g = 0; g < G; ++g) {
+        const int row = ip.add_row(double(d[std::size_t(g)]), lp::infinity);
+        for (std::size_t p = 0; p < out.columns.size(); ++p)
+          if (out.columns[p].layout.counts[std::size_t(g)] > 0)
+            ip.add_entry(row, int(p), double(out.columns[p].layout.counts[std::size_t(g)]));
+      }
+      const lp::LpSolution solved = integer(ip);
+      if (solved.status != lp::LpStatus::optimal && solved.status != lp::LpStatus::feasible) return std::nullopt;
+      for (std::size_t q = 0; q < out.columns.size(); ++q) {
+        const int copies = int(std::lround(solved.x[q]));
+        if (copies > 0) base.jobs.push_back({out.columns[q], copies});
+      }
+      finish(base);
+      for (int g = 0; g < G; ++g)
+        if (base.produced[std::size_t(g)] < demand[std::size_t(g)]) return std::nullopt;
+      return std::pair{base, solved.status == lp::LpStatus::optimal};
+    };
+    const auto consider = [&](std::optional<std::pair<Plan, bool>> p, bool whole) {
+      if (!p) return;
+      if (out.integer_platforms == 0 || p->first.platforms < out.integer_platforms) {
+        out.integer_platforms = p->first.platforms;
+        out.integer_proven = whole && p->second;
+      }
+      if (p->first.platforms < out.plan.platforms) out.plan = std::move(p->first);
+    };
+    consider(integer_plan(demand, {}), true);
   }
   return out;
 }

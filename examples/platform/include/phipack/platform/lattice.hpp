@@ -10,6 +10,7 @@
 
 #include <phipack/distance/contact_along.hpp>
 #include <phipack/scene/shape_set.hpp>
+#include <phipack/shapes/convex_polyhedron.hpp>
 #include <phipack/shapes/cylinder.hpp>
 #include <phipack/shapes/oblique_cylinder.hpp>
 
@@ -20,8 +21,9 @@
 
 namespace phipack::platform {
 
-/// The shapes a platform holds: a cylinder-only scene compiles no polyhedron code.
-using Shape = ShapeSet<Cylinder<double>, ObliqueCylinder<double>>;
+/// The shapes a platform holds; a cylinder-only scene evaluates no polyhedron code (the variant
+/// dispatches on the part).
+using Shape = ShapeSet<Cylinder<double>, ObliqueCylinder<double>, ConvexPolyhedron<double>>;
 
 /// A component in one orientation: its shape and rotation, and its exact extents.
 struct Oriented {
@@ -35,6 +37,20 @@ struct Oriented {
 /// The shape of a geometry, inclined towards +x (its rotation turns it afterwards).
 inline Shape make_shape(const Geometry& g) {
   const double a = g.inclination_deg * std::numbers::pi / 180;
+  if (g.shape == PartShape::prism) {
+    std::vector<Vec3<double>> v;
+    for (int k = 0; k < g.sides; ++k) {
+      const double t = 2 * std::numbers::pi * k / g.sides;
+      for (const double z : {-g.length / 2, g.length / 2})
+        v.push_back({g.diameter / 2 * std::cos(t), g.diameter / 2 * std::sin(t), z});
+    }
+    return ConvexPolyhedron<double>::from_points(v);
+  }
+  if (g.shape == PartShape::polyhedron) {
+    std::vector<Vec3<double>> v;
+    for (const auto& p : g.points) v.push_back({p[0], p[1], p[2]});
+    return ConvexPolyhedron<double>::from_points(v);
+  }
   if (g.model == CylinderModel::oblique || a == 0) {
     if (a == 0) return Cylinder<double>(g.diameter / 2, g.length);
     return ObliqueCylinder<double>::inclined(g.diameter / 2, g.length, a);
@@ -53,9 +69,9 @@ inline Oriented orient(const Scene& scene, int geometry, bool across) {
   const double a = g.inclination_deg * std::numbers::pi / 180;
   const double turn = across ? std::numbers::pi / 2 : 0;  // about z
   // z-x-z Euler angles: a tilt about y is Rz(π/2)·Rx(a)·Rz(−π/2); the turn adds to the first angle.
-  o.rotation.euler = (g.model == CylinderModel::tilted && a != 0)
-                         ? Vec3<double>(turn + std::numbers::pi / 2, a, -std::numbers::pi / 2)
-                         : Vec3<double>(turn, 0, 0);
+  const bool tilt = g.shape != PartShape::cylinder || g.model == CylinderModel::tilted;
+  o.rotation.euler =
+      (tilt && a != 0) ? Vec3<double>(turn + std::numbers::pi / 2, a, -std::numbers::pi / 2) : Vec3<double>(turn, 0, 0);
   const auto at = to_placement(o.rotation);
   for (int i = 0; i < 3; ++i) {
     Vec3<double> e = Vec3<double>::Zero();

@@ -35,10 +35,10 @@ inline std::vector<Placed> place(const Combiner& c, const Layout& l, std::vector
   for (std::size_t si = 0; si < l.sections.size(); ++si) {
     const auto& s = l.sections[si];
     const auto& k = c.kinds()[std::size_t(s.kind)];
-    const auto positions = section_positions(k, c.width(), s.rows);
+    const auto positions = section_positions(k, s.width < 0 ? c.width() : s.width, s.rows);
     for (std::size_t i = 0; i < positions.size(); ++i) {
       const auto& p = positions[i];
-      const Vec3<double> local(p[0], p[1] + s.y, p[2]);
+      const Vec3<double> local(p[0] + s.x0, p[1] + s.y, p[2]);
       // A quarter turn maps local (x, y) to world (−y, x); shift back into the platform.
       const Vec3<double> world = l.rows_along_x ? local : Vec3<double>(-local[1], local[0], local[2]);
       int kind = s.kind;

@@ -18,7 +18,14 @@ namespace phipack::platform {
 /// Stage 2 in both platform directions: rows along x, and rows along y.
 struct Combiners {
   std::array<Combiner, 2> directions;
-  explicit Combiners(const Scene& scene) : directions{Combiner(scene, true), Combiner(scene, false)} {}
+  explicit Combiners(const Scene& scene) : directions{make(scene)} {}
+
+ private:
+  static std::array<Combiner, 2> make(const Scene& scene) {
+    Combiner x(scene, true);
+    Combiner y(scene, false, &x);
+    return {std::move(x), std::move(y)};
+  }
 };
 
 /// A layout and the combiner (platform direction) that made it.
@@ -160,6 +167,25 @@ inline Plan plan(const Combiners& c, const Scene& scene, const std::vector<Board
   for (const auto& j : best.jobs)
     for (int g = 0; g < G; ++g) best.produced[std::size_t(g)] += long(j.copies) * j.board.layout.counts[std::size_t(g)];
   return best;
+}
+
+/// One type per platform: ⌈d_g / single-type maximum⌉ platforms of each geometry (what a print
+/// farm does without mixing; the baseline where stage 3's search is too large).
+inline Plan single_type_plan(const Scene& scene, const std::vector<Board>& singles) {
+  const int G = int(scene.geometries.size());
+  Plan p;
+  p.produced.assign(std::size_t(G), 0);
+  for (int g = 0; g < G; ++g) {
+    const long d = scene.geometries[std::size_t(g)].demand;
+    const int most = singles[std::size_t(g)].layout.counts[std::size_t(g)];
+    if (d == 0) continue;
+    if (most <= 0) throw std::runtime_error(scene.geometries[std::size_t(g)].name + " does not fit on the platform");
+    const int copies = int((d + most - 1) / most);
+    p.jobs.push_back({singles[std::size_t(g)], copies});
+    p.platforms += copies;
+    p.produced[std::size_t(g)] = long(copies) * most;
+  }
+  return p;
 }
 
 }  // namespace phipack::platform

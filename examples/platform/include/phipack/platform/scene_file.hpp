@@ -5,6 +5,15 @@
 //   {"platform": {"x": 102, "y": 64, "height": 100}, "rho": 1, "shift_step": 0.05,
 //    "components": [{"name": "CG1", "length": 12.5, "diameter": 3, "inclination_deg": 0,
 //                    "demand": 1000, "ratio": 1, "model": "oblique"}, ...]}
+//
+// A component may also be a prism or a convex polyhedron (its hull; inclined ones are tilted):
+//
+//   {"name": "hex", "shape": "prism", "sides": 6, "diameter": 4, "length": 8, "inclination_deg": 0}
+//   {"name": "P", "shape": "polyhedron", "points": [[x, y, z], ...]}      // or
+//   {"name": "P", "shape": "polyhedron", "points_file": "p.xyz"}           // lines "x y z"; or
+//   {"name": "P", "shape": "polyhedron", "stl": "part.stl"}                // binary or ASCII STL
+//
+// Files are found relative to the scene file.
 #pragma once
 
 #include "phipack/platform/scheithauer2023.hpp"
@@ -12,14 +21,66 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace phipack::platform {
 
-/// The scene of a parsed scene file; std::invalid_argument says what is wrong.
-inline Scene scene_from_json(const nlohmann::json& j) {
+/// The points of an "x y z" file (blank lines and lines starting with # skipped).
+inline std::vector<std::array<double, 3>> read_points(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot read point file " + path);
+  std::vector<std::array<double, 3>> out;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
+    std::istringstream words(line);
+    std::array<double, 3> p{};
+    if (!(words >> p[0] >> p[1] >> p[2]))
+      throw std::invalid_argument(path + ":" + std::to_string(n) + ": expected three numbers");
+    out.push_back(p);
+  }
+  return out;
+}
+
+/// The vertices of an STL mesh, binary or ASCII (its convex hull is the part).
+inline std::vector<std::array<double, 3>> read_stl_points(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument("cannot read STL file " + path);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<std::array<double, 3>> out;
+  if (bytes.size() >= 84) {
+    std::uint32_t n = 0;
+    std::memcpy(&n, bytes.data() + 80, 4);
+    if (bytes.size() == 84 + std::size_t(n) * 50) {  // binary
+      for (std::uint32_t f = 0; f < n; ++f)
+        for (int v = 0; v < 3; ++v) {
+          float x[3];
+          std::memcpy(x, bytes.data() + 84 + std::size_t(f) * 50 + 12 + std::size_t(v) * 12, sizeof x);
+          out.push_back({x[0], x[1], x[2]});
+        }
+      return out;
+    }
+  }
+  std::istringstream words(bytes);
+  for (std::string w; words >> w;) {
+    if (w != "vertex") continue;
+    std::array<double, 3> p{};
+    if (!(words >> p[0] >> p[1] >> p[2])) throw std::invalid_argument(path + ": a vertex without three numbers");
+    out.push_back(p);
+  }
+  if (out.empty()) throw std::invalid_argument(path + ": no vertices (neither binary nor ASCII STL?)");
+  return out;
+}
+
+/// The scene of a parsed scene file; std::invalid_argument says what is wrong. Files named in it
+/// are found relative to `base`.
+inline Scene scene_from_json(const nlohmann::json& j, const std::filesystem::path& base = {}) {
   Scene s;
   const auto get = [](const nlohmann::json& o, const char* key, double fallback) {
     if (!o.contains(key)) return fallback;
@@ -44,6 +105,23 @@ inline Scene scene_from_json(const nlohmann::json& j) {
     g.diameter = get(c, "diameter", g.diameter);
     g.inclination_deg = get(c, "inclination_deg", g.inclination_deg);
     if (c.contains("model")) g.model = cylinder_model(c["model"].get<std::string>());
+    if (c.contains("shape")) g.shape = part_shape(c["shape"].get<std::string>());
+    if (c.contains("sides")) {
+      if (!c["sides"].is_number_integer())
+        throw std::invalid_argument("scene: " + g.name + ": 'sides' must be a whole number");
+      g.sides = c["sides"].get<int>();
+    }
+    if (c.contains("points")) {
+      for (const auto& p : c["points"]) {
+        if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
+          throw std::invalid_argument("scene: " + g.name + ": a point must be [x, y, z]");
+        g.points.push_back({p[0].get<double>(), p[1].get<double>(), p[2].get<double>()});
+      }
+    }
+    if (c.contains("points_file")) g.points = read_points((base / c["points_file"].get<std::string>()).string());
+    if (c.contains("stl")) g.points = read_stl_points((base / c["stl"].get<std::string>()).string());
+    if (g.shape == PartShape::polyhedron && g.points.empty())
+      throw std::invalid_argument("scene: " + g.name + ": a polyhedron needs 'points', 'points_file' or 'stl'");
     if (c.contains("demand")) {
       const auto& d = c["demand"];
       if (!d.is_number_integer() && !(d.is_number() && d.get<double>() == std::floor(d.get<double>())))
@@ -59,7 +137,7 @@ inline Scene scene_from_json(const nlohmann::json& j) {
 inline Scene read_scene(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("cannot read scene file " + path);
-  return scene_from_json(nlohmann::json::parse(in));
+  return scene_from_json(nlohmann::json::parse(in), std::filesystem::path(path).parent_path());
 }
 
 }  // namespace phipack::platform

@@ -7,6 +7,7 @@
 // Units: mm. The platform is [0, X] × [0, Y] at z = 0; components stand on it.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -25,11 +26,30 @@ inline CylinderModel cylinder_model(const std::string& name) {
   throw std::invalid_argument("model must be 'oblique' or 'tilted', not '" + name + "'");
 }
 
-/// A component geometry of Scheithauer 2023: a cylinder of length and diameter, inclined to Z.
+/// What a component is: a cylinder (Scheithauer 2023's parts), a right prism over a regular
+/// polygon, or the convex hull of given points.
+enum class PartShape { cylinder, prism, polyhedron };
+
+inline const char* to_string(PartShape s) {
+  return s == PartShape::cylinder ? "cylinder" : s == PartShape::prism ? "prism" : "polyhedron";
+}
+inline PartShape part_shape(const std::string& name) {
+  if (name == "cylinder") return PartShape::cylinder;
+  if (name == "prism") return PartShape::prism;
+  if (name == "polyhedron") return PartShape::polyhedron;
+  throw std::invalid_argument("shape must be 'cylinder', 'prism' or 'polyhedron', not '" + name + "'");
+}
+
+/// A component geometry: Scheithauer 2023's cylinder of length and diameter inclined to Z, or a
+/// prism (`sides`-gon of circumscribed diameter `diameter`, height `length`; inclined by tilting),
+/// or a convex polyhedron (the hull of `points`, in its own frame; inclined by tilting).
 struct Geometry {
   std::string name;
   double length = 12.5, diameter = 3, inclination_deg = 0;
   CylinderModel model = CylinderModel::oblique;
+  PartShape shape = PartShape::cylinder;
+  int sides = 6;
+  std::vector<std::array<double, 3>> points{};
   long demand = 1000;
   double ratio = 1;  ///< share in a mixed platform (equal mix: all 1)
 };
@@ -57,8 +77,16 @@ inline void validate(const Scene& s) {
   if (!finite_positive(s.shift_step)) throw std::invalid_argument("the lattice step must be positive");
   if (s.geometries.empty()) throw std::invalid_argument("the scene has no component geometries");
   for (const auto& g : s.geometries) {
-    if (!finite_positive(g.length) || !finite_positive(g.diameter))
+    if (g.shape != PartShape::polyhedron && (!finite_positive(g.length) || !finite_positive(g.diameter)))
       throw std::invalid_argument(g.name + ": length and diameter must be positive");
+    if (g.shape == PartShape::prism && g.sides < 3)
+      throw std::invalid_argument(g.name + ": a prism needs 3 sides or more");
+    if (g.shape == PartShape::polyhedron) {
+      if (g.points.size() < 4) throw std::invalid_argument(g.name + ": a polyhedron needs 4 points or more");
+      for (const auto& p : g.points)
+        if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+          throw std::invalid_argument(g.name + ": a point is not finite");
+    }
     if (!(g.inclination_deg >= 0 && g.inclination_deg < 80))
       throw std::invalid_argument(g.name + ": the inclination must be in [0, 80) degrees");
     if (g.demand < 0) throw std::invalid_argument(g.name + ": the demand must be a whole number >= 0");

@@ -97,7 +97,9 @@ inline std::vector<Vec3<double>> section_positions(const SectionKind& k, double 
 struct Section {
   int kind;
   int rows;
-  double y;  ///< first row's centre, across the rows
+  double y;           ///< first row's centre, across the rows
+  double x0 = 0;      ///< start of the section's strip along the rows
+  double width = -1;  ///< the strip's length along the rows (< 0: the whole platform side)
 };
 /// The swap technique of Scheithauer 2023: a part may take the slot of a larger one that contains it (in
 /// the same orientation), so slots of a section can go to a smaller geometry.
@@ -137,12 +139,23 @@ inline bool contains(const Oriented& a, const Oriented& b) {
 /// and every row count; `score` picks the best count vector (higher is better).
 class Combiner {
  public:
-  Combiner(const Scene& scene, bool rows_along_x) : scene_(scene), along_x_(rows_along_x) {
+  /// `same_kinds`: a combiner of the other platform direction whose kinds, lattices and gaps
+  /// (which do not depend on the direction) are reused.
+  Combiner(const Scene& scene, bool rows_along_x, const Combiner* same_kinds = nullptr)
+      : scene_(scene), along_x_(rows_along_x) {
     width_ = rows_along_x ? scene.x : scene.y;
     depth_ = rows_along_x ? scene.y : scene.x;
+    if (same_kinds != nullptr) {
+      kinds_ = same_kinds->kinds_;
+      swaps_ = same_kinds->swaps_;
+      gap_ = same_kinds->gap_;
+      counts_ = counts_for(width_);
+      return;
+    }
     for (int g = 0; g < int(scene.geometries.size()); ++g) {
       for (bool across : {false, true}) {
-        if (scene.geometries[std::size_t(g)].inclination_deg == 0 && across) continue;  // the same part
+        const auto& geo = scene.geometries[std::size_t(g)];
+        if (geo.shape == PartShape::cylinder && geo.inclination_deg == 0 && across) continue;  // the same part
         SectionKind k{orient(scene, g, across), {}};
         k.lattice = best_lattice(k.o, scene.rho, scene.shift_step);
         kinds_.push_back(std::move(k));
@@ -164,6 +177,18 @@ class Combiner {
 
   [[nodiscard]] const std::vector<SectionKind>& kinds() const { return kinds_; }
   [[nodiscard]] double width() const { return width_; }
+  [[nodiscard]] double depth() const { return depth_; }
+  [[nodiscard]] bool rows_along_x() const { return along_x_; }
+  [[nodiscard]] const std::vector<std::pair<int, int>>& swaps() const { return swaps_; }
+  /// Parts in a section of kind k with 0…max_rows(k) rows along a strip of length `width`.
+  [[nodiscard]] std::vector<std::vector<int>> counts_for(double width) const {
+    std::vector<std::vector<int>> c(kinds_.size());
+    for (std::size_t k = 0; k < kinds_.size(); ++k) {
+      c[k].push_back(0);
+      for (int r = 1; r <= max_rows(int(k)); ++r) c[k].push_back(section_count(kinds_[k], width, r));
+    }
+    return c;
+  }
   [[nodiscard]] double gap(int a, int b) const { return gap_[std::size_t(a)][std::size_t(b)]; }
   [[nodiscard]] int max_rows(int k) const {
     const auto& s = kinds_[std::size_t(k)];
