@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdio>
+
 using Approx = Catch::Detail::Approx;
 namespace platform = phipack::platform;
 
@@ -89,8 +91,169 @@ TEST_CASE("platform: bad scenes get a clear error", "[platform]") {
   CHECK_THROWS(platform::validate(s));
 }
 
+namespace {
+/// The closest pair (all pairs) and the worst containment violation of a placed layout, and
+/// whether every part stands on the platform.
+struct BruteForce {
+  double closest = 1e300, outside = 0;
+  bool standing = true;
+};
+BruteForce brute_force(const platform::Scene& scene, const std::vector<platform::Placed>& parts) {
+  BruteForce b;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    auto at = phipack::to_placement(parts[i].o->rotation);
+    at.translation = parts[i].position;
+    b.outside = std::max(b.outside, -std::visit(
+                                        [&](const auto& s) {
+                                          return phipack::containment_phi(
+                                              s, at, phipack::Vec3<double>(scene.x, scene.y, scene.height));
+                                        },
+                                        parts[i].o->shape));
+    const double bottom = std::visit(
+        [&](const auto& s) { return phipack::support_value(s, at, phipack::Vec3<double>(0, 0, -1)); }, parts[i].o->shape);
+    b.standing = b.standing && std::abs(bottom) < 1e-9;
+    for (std::size_t j = i + 1; j < parts.size(); ++j)
+      b.closest = std::min(b.closest, platform::distance(*parts[i].o, parts[i].position, *parts[j].o, parts[j].position));
+  }
+  return b;
+}
+
+platform::Scene mixed_scene() {
+  auto scene = platform::scheithauer2023_scene();
+  scene.x = 36;
+  scene.y = 28;
+  platform::Geometry hex;
+  hex.name = "hex";
+  hex.shape = platform::PartShape::prism;
+  hex.sides = 6;
+  hex.diameter = 4;
+  hex.length = 6;
+  hex.inclination_deg = 10;
+  scene.geometries.push_back(hex);
+  return scene;
+}
+}  // namespace
+
+TEST_CASE("platform: the pricing's layouts (one and two levels) are certified by brute force", "[platform]") {
+  const auto scene = mixed_scene();
+  const platform::Combiners comb(scene);
+  const int G = int(scene.geometries.size());
+  for (bool two : {false, true}) {
+    platform::PricingOptions o;
+    o.two_level = two;
+    for (const std::vector<double>& w : {std::vector<double>{1, 1.2, 1.5, 1.1}, std::vector<double>{0, 0, 0, 1},
+                                         std::vector<double>{1, 0, 1, 0}}) {
+      const auto board = platform::best_linear(comb, w, scene.rho, o);
+      std::vector<platform::Oriented> turned;
+      const auto parts = platform::place(*board.owner, board.layout, turned);
+      int total = 0;
+      for (int g = 0; g < G; ++g) total += board.layout.counts[std::size_t(g)];
+      REQUIRE(int(parts.size()) == total);
+      REQUIRE(total > 0);
+      std::vector<int> placed(std::size_t(G), 0);
+      for (const auto& p : parts) ++placed[std::size_t(p.geometry)];
+      CHECK(placed == board.layout.counts);
+      for (int g = 0; g < G; ++g)
+        if (w[std::size_t(g)] == 0) CHECK(board.layout.counts[std::size_t(g)] == 0);
+      const auto b = brute_force(scene, parts);
+      INFO((two ? "two levels" : "one level") << ", " << board.layout.sections.size() << " sections");
+      CHECK(b.closest >= scene.rho - 1e-9);
+      CHECK(b.outside <= 1e-9);
+      CHECK(b.standing);
+    }
+  }
+}
+
+TEST_CASE("platform: the dynamic programme holds at least as many of one type as stage 2's search", "[platform]") {
+  const auto scene = mixed_scene();
+  const platform::Combiners comb(scene);
+  for (int g = 0; g < int(scene.geometries.size()); ++g) {
+    std::vector<double> w(scene.geometries.size(), 0);
+    w[std::size_t(g)] = 1;
+    const int dp = platform::best_linear(comb, w, scene.rho).layout.counts[std::size_t(g)];
+    const int exhaustive = platform::single_type(comb, scene, g).layout.counts[std::size_t(g)];
+    INFO(scene.geometries[std::size_t(g)].name);
+    CHECK(dp >= exhaustive);
+    CHECK(dp > 0);
+  }
+}
+
+TEST_CASE("platform: prisms and polyhedra from scene files; bad ones refused", "[platform]") {
+  const auto scene = platform::scene_from_json(nlohmann::json::parse(R"({
+    "platform": {"x": 40, "y": 30, "height": 20},
+    "components": [
+      {"name": "tri", "shape": "prism", "sides": 3, "diameter": 5, "length": 4},
+      {"name": "wedge", "shape": "polyhedron", "points": [[0,0,0],[4,0,0],[0,3,0],[4,3,0],[0,0,2],[4,0,2]]}]})"));
+  platform::validate(scene);
+  REQUIRE(scene.geometries.size() == 2);
+  CHECK(scene.geometries[0].shape == platform::PartShape::prism);
+  CHECK(scene.geometries[1].points.size() == 6);
+  const auto o = platform::orient(scene, 1, false);
+  CHECK(o.low[0] + o.high[0] == Approx(4).margin(1e-9));  // the wedge's extents
+  CHECK(o.low[2] + o.high[2] == Approx(2).margin(1e-9));
+  const platform::Combiners comb(scene);
+  const auto board = platform::best_linear(comb, {1, 1}, scene.rho);
+  std::vector<platform::Oriented> turned;
+  const auto parts = platform::place(*board.owner, board.layout, turned);
+  REQUIRE(!parts.empty());
+  const auto b = brute_force(scene, parts);
+  CHECK(b.closest >= scene.rho - 1e-9);
+  CHECK(b.outside <= 1e-9);
+  CHECK(b.standing);
+
+  const auto refuse = [](const char* text, const char* says) {
+    CHECK_THROWS_WITH(platform::validate(platform::scene_from_json(nlohmann::json::parse(text))), Catch::Contains(says));
+  };
+  refuse(R"({"components": [{"shape": "prism", "sides": 2}]})", "3 sides");
+  refuse(R"({"components": [{"shape": "polyhedron"}]})", "points");
+  refuse(R"({"components": [{"shape": "polyhedron", "points": [[0,0,0],[1,0,0],[0,1,0]]}]})", "4 points");
+  refuse(R"({"components": [{"shape": "blob"}]})", "'blob'");
+  refuse(R"({"components": [{"shape": "polyhedron", "points_file": "/nonexistent.xyz"}]})", "cannot read");
+}
+
+#if PHIPACK_WITH_3MF
+TEST_CASE("platform: a 3MF build file reads back with every part at its placement", "[platform]") {
+  const auto scene = mixed_scene();
+  const platform::Combiners comb(scene);
+  const auto board = platform::best_linear(comb, {1, 1, 1, 1}, scene.rho);
+  std::vector<platform::Oriented> turned;
+  const auto parts = platform::place(*board.owner, board.layout, turned);
+  std::vector<platform::PartMesh> meshes;
+  std::vector<const platform::Oriented*> mesh_of;
+  std::vector<platform::BuildItem> items;
+  for (const auto& p : parts) {
+    auto it = std::find(mesh_of.begin(), mesh_of.end(), p.o);
+    if (it == mesh_of.end()) {
+      // A box around the part stands in for its mesh: the file's structure is under test.
+      platform::PartMesh m{"part", {}, {{0, 1, 2}, {0, 2, 3}}};
+      for (int k = 0; k < 4 + int(meshes.size()); ++k) m.vertices.push_back({double(k % 2), double(k / 2), 0});
+      meshes.push_back(m);
+      mesh_of.push_back(p.o);
+      it = mesh_of.end() - 1;
+    }
+    auto at = phipack::to_placement(p.o->rotation);
+    at.translation = p.position;
+    items.push_back({int(it - mesh_of.begin()), at});
+  }
+  const std::string path = "phipack-test-platform.3mf";
+  platform::write_3mf(path, meshes, items);
+  const auto read = platform::read_3mf_items(path);
+  std::remove(path.c_str());
+  REQUIRE(read.size() == items.size());
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    CHECK(read[i].vertices == meshes[std::size_t(items[i].mesh)].vertices.size());
+    CHECK((read[i].at.translation - items[i].at.translation).norm() < 1e-4);  // single precision in the file
+    CHECK((read[i].at.rotation - items[i].at.rotation).norm() < 1e-6);
+  }
+  CHECK_THROWS(platform::read_3mf_items("/nonexistent/platform.3mf"));
+}
+#endif
+
 #if PHIPACK_WITH_CLP
 #include <phipack/lp/clp_backend.hpp>
+#if PHIPACK_WITH_CBC
+#include <phipack/lp/cbc_backend.hpp>
+#endif
 
 TEST_CASE("platform: the cutting-stock LP bounds every plan from below and its plan meets the demand", "[platform]") {
   auto scene = platform::scheithauer2023_scene();
@@ -103,7 +266,14 @@ TEST_CASE("platform: the cutting-stock LP bounds every plan from below and its p
   std::vector<platform::Board> singles;
   for (int g = 0; g < 3; ++g) singles.push_back(platform::single_type(comb, scene, g));
   const auto greedy = platform::plan(comb, scene, singles);
+#if PHIPACK_WITH_CBC
+  const auto cs = platform::cutting_stock(comb, scene, singles, phipack::lp::ClpSolver{}, {}, phipack::lp::CbcSolver{});
+  CHECK(cs.integer_platforms >= cs.lower_bound);
+  CHECK(cs.integer_platforms <= cs.rounded_platforms);
+#else
   const auto cs = platform::cutting_stock(comb, scene, singles, phipack::lp::ClpSolver{});
+#endif
+  CHECK(cs.plan.platforms <= std::min(cs.rounded_platforms, cs.residual_platforms));
   CHECK(cs.proven);
   CHECK(cs.columns.size() > singles.size());  // the duals priced in mixed layouts
   CHECK(cs.lower_bound <= greedy.platforms);

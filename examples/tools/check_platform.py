@@ -1,0 +1,135 @@
+#!/usr/bin/env python3
+"""Re-checks a build platform (a phipack packing.json of cylinders, oblique cylinders and convex
+polyhedra) on its own, without phipack: every pair at least RHO apart, every part inside the
+building space and standing on the platform.
+
+    python3 check_platform.py DIR/platform-1.json --rho 1 [--tolerance 1e-6]
+
+A pair is proven RHO apart by a direction n whose slab separates the two parts by RHO or more:
+-(h_A(n) + h_B(-n)) >= RHO, h the closed-form support functions. The direction is searched from
+the centre line by a pattern search on the sphere; a pair for which none is found fails (a
+failure is not a proof of overlap, only that this check could not prove the distance). Exits 1
+on any failure."""
+import argparse
+import itertools
+import json
+import math
+import sys
+
+
+def dot(a, b): return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+def mat_vec(R, v): return tuple(sum(R[i][k] * v[k] for k in range(3)) for i in range(3))
+def mat_t_vec(R, v): return tuple(sum(R[k][i] * v[k] for k in range(3)) for i in range(3))
+
+
+def unit(v):
+    n = math.sqrt(dot(v, v))
+    return (v[0] / n, v[1] / n, v[2] / n)
+
+
+class Part:
+    def __init__(self, shape, obj):
+        self.shape, self.R, self.p = shape, obj["rotation"], tuple(obj["position"])
+        kind = shape["type"]
+        if kind == "convex_polyhedron":
+            self.world = [tuple(self.p[i] + mat_vec(self.R, v)[i] for i in range(3)) for v in shape["vertices"]]
+        elif kind not in ("cylinder", "oblique_cylinder"):
+            raise SystemExit("check_platform: cannot check shape type " + kind)
+
+    def support(self, n):
+        """max over the part of x·n."""
+        kind = self.shape["type"]
+        if kind == "convex_polyhedron":
+            return max(dot(v, n) for v in self.world)
+        m = mat_t_vec(self.R, n)  # n in the part's frame
+        r = self.shape["radius"]
+        if kind == "cylinder":
+            half = self.shape["length"] / 2
+            return dot(self.p, n) + half * abs(m[2]) + r * math.sqrt(max(0.0, m[0] ** 2 + m[1] ** 2))
+        sx, sy = self.shape["shear"]
+        top = (sx / 2, sy / 2, self.shape["height"] / 2)
+        return dot(self.p, n) + abs(dot(top, m)) + r * math.sqrt(m[0] ** 2 + m[1] ** 2)
+
+    def box(self):
+        return [(-self.support(tuple(-e for e in ax)), self.support(ax)) for ax in ((1, 0, 0), (0, 1, 0), (0, 0, 1))]
+
+
+def separation(a, b, n):
+    """The width of the empty slab between a and b normal to n (b on the +n side)."""
+    return -a.support(n) - b.support(tuple(-x for x in n))
+
+
+MOVES = [m for m in itertools.product((-1, 0, 1), repeat=3) if any(m)]
+
+
+def proven_gap(a, b, rho):
+    """The widest slab found between a and b: a pattern search over the 26 grid moves (the support
+    functions have kinks, where coordinate moves alone stall), from the centre line and from its
+    horizontal part."""
+    d = tuple(b.p[i] - a.p[i] for i in range(3))
+    starts = [d, (d[0], d[1], 0.0), (1.0, 0.0, 0.0)]
+    best = -math.inf
+    for start in starts:
+        if dot(start, start) < 1e-24:
+            continue
+        n = unit(start)
+        value = separation(a, b, n)
+        step = 0.25
+        while step > 1e-9 and value < rho:
+            moved = False
+            for m in MOVES:
+                c = unit(tuple(n[i] + step * m[i] for i in range(3)))
+                v = separation(a, b, c)
+                if v > value:
+                    value, n, moved = v, c, True
+            if not moved:
+                step /= 2
+        best = max(best, value)
+        if best >= rho:
+            break
+    return best
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("packing")
+    ap.add_argument("--rho", type=float, required=True)
+    ap.add_argument("--tolerance", type=float, default=1e-6)
+    args = ap.parse_args()
+    data = json.load(open(args.packing))
+    size = data["container"]["size"]
+    parts = [Part(data["shapes"][o["shape"]], o) for o in data["objects"]]
+    boxes = [p.box() for p in parts]
+    worst_outside, lowest_gap, pairs, failed = 0.0, math.inf, 0, 0
+    for p, b in zip(parts, boxes):
+        for k in range(3):
+            worst_outside = max(worst_outside, -b[k][0], b[k][1] - size[k])
+        if abs(b[2][0]) > args.tolerance:
+            print("check_platform: a part does not stand on the platform (bottom at %.3g)" % b[2][0])
+            failed += 1
+    # Pairs whose boxes come within rho: a sweep along x.
+    order = sorted(range(len(parts)), key=lambda i: boxes[i][0][0])
+    for ii, i in enumerate(order):
+        for j in order[ii + 1:]:
+            if boxes[j][0][0] - boxes[i][0][1] >= args.rho:
+                break
+            if any(boxes[j][k][0] - boxes[i][k][1] >= args.rho or boxes[i][k][0] - boxes[j][k][1] >= args.rho
+                   for k in (1, 2)):
+                continue
+            pairs += 1
+            gap = proven_gap(parts[i], parts[j], args.rho - args.tolerance)
+            lowest_gap = min(lowest_gap, gap)
+            if gap < args.rho - args.tolerance:
+                failed += 1
+    print("check_platform: %d parts, %d close pairs, least proven gap %.9f (searched up to rho - tolerance; rho %g), "
+          "containment violation %.2e"
+          % (len(parts), pairs, lowest_gap, args.rho, worst_outside))
+    if worst_outside > args.tolerance:
+        failed += 1
+    if failed:
+        print("check_platform: %d failures" % failed)
+        sys.exit(1)
+
+
+if __name__ == "__main__":
+    main()
