@@ -109,11 +109,13 @@ BruteForce brute_force(const platform::Scene& scene, const std::vector<platform:
                                               s, at, phipack::Vec3<double>(scene.x, scene.y, scene.height));
                                         },
                                         parts[i].o->shape));
-    const double bottom = std::visit(
-        [&](const auto& s) { return phipack::support_value(s, at, phipack::Vec3<double>(0, 0, -1)); }, parts[i].o->shape);
+    const double bottom =
+        std::visit([&](const auto& s) { return phipack::support_value(s, at, phipack::Vec3<double>(0, 0, -1)); },
+                   parts[i].o->shape);
     b.standing = b.standing && std::abs(bottom) < 1e-9;
     for (std::size_t j = i + 1; j < parts.size(); ++j)
-      b.closest = std::min(b.closest, platform::distance(*parts[i].o, parts[i].position, *parts[j].o, parts[j].position));
+      b.closest =
+          std::min(b.closest, platform::distance(*parts[i].o, parts[i].position, *parts[j].o, parts[j].position));
   }
   return b;
 }
@@ -141,8 +143,8 @@ TEST_CASE("platform: the pricing's layouts (one and two levels) are certified by
   for (bool two : {false, true}) {
     platform::PricingOptions o;
     o.two_level = two;
-    for (const std::vector<double>& w : {std::vector<double>{1, 1.2, 1.5, 1.1}, std::vector<double>{0, 0, 0, 1},
-                                         std::vector<double>{1, 0, 1, 0}}) {
+    for (const std::vector<double>& w :
+         {std::vector<double>{1, 1.2, 1.5, 1.1}, std::vector<double>{0, 0, 0, 1}, std::vector<double>{1, 0, 1, 0}}) {
       const auto board = platform::best_linear(comb, w, scene.rho, o);
       std::vector<platform::Oriented> turned;
       const auto parts = platform::place(*board.owner, board.layout, turned);
@@ -202,7 +204,8 @@ TEST_CASE("platform: prisms and polyhedra from scene files; bad ones refused", "
   CHECK(b.standing);
 
   const auto refuse = [](const char* text, const char* says) {
-    CHECK_THROWS_WITH(platform::validate(platform::scene_from_json(nlohmann::json::parse(text))), Catch::Contains(says));
+    CHECK_THROWS_WITH(platform::validate(platform::scene_from_json(nlohmann::json::parse(text))),
+                      Catch::Contains(says));
   };
   refuse(R"({"components": [{"shape": "prism", "sides": 2}]})", "3 sides");
   refuse(R"({"components": [{"shape": "polyhedron"}]})", "points");

@@ -25,7 +25,7 @@ namespace phipack::platform {
 struct PricingOptions {
   double grid = 0.05;  ///< mm: section positions are rounded up to it
   /// Strips across the rows (two levels); false: one strip of the whole platform side. On the
-  /// scenes measured (docs/platform.md) two levels lowered the LP by at most 0.3 % at 3–10× the
+  /// scenes measured (examples/platform/README.md) two levels lowered the LP by at most 0.3 % at 2–5× the
   /// time, so one level is the default.
   bool two_level = false;
   int max_widths = 40;  ///< strip lengths tried (the snug lengths of the kinds, thinned evenly)
