@@ -139,6 +139,7 @@ int main(int argc, char** argv) {
                    {"lp_solves", cs.iterations},
                    {"rounded_plan_platforms", cs.rounded_platforms},
                    {"residual_plan_platforms", cs.residual_platforms},
+                   {"leftover_plan_platforms", cs.leftover_platforms},
                    {"integer_plan_platforms", cs.integer_platforms},
                    {"integer_plan_proven", cs.integer_proven}};
   fmt::print(stderr, "phipack-platform: cutting stock ({} columns, {} LP solves) in {:.2f} s\n", cs.columns.size(),
@@ -300,12 +301,12 @@ int main(int argc, char** argv) {
   if (!cutting_stock.is_null())
     fmt::print(
         "cutting-stock LP over the priced layouts: {:.3f} platforms, so no plan of them has fewer than {}{} ({} "
-        "columns); {} plan {}, LP rounded {}, residual {}, integer program {}{}\n",
+        "columns); {} plan {}, LP rounded {}, residual {}, leftovers stacked {}, integer program {}{}\n",
         cutting_stock["lp_platforms"].get<double>(), cutting_stock["lower_bound"].get<int>(),
         cutting_stock["bound_proven"].get<bool>() ? "" : " (column generation stopped early: not proven)",
         cutting_stock["columns"].get<std::size_t>(), exhaustive ? "greedy" : "one-type", greedy.platforms,
         cutting_stock["rounded_plan_platforms"].get<int>(), cutting_stock["residual_plan_platforms"].get<int>(),
-        cutting_stock["integer_plan_platforms"].get<int>(),
+        cutting_stock["leftover_plan_platforms"].get<int>(), cutting_stock["integer_plan_platforms"].get<int>(),
         cutting_stock["integer_plan_proven"].get<bool>() ? " (optimal over the columns)" : "");
   fmt::print("\nsmallest certified 3D distance {:.9f} mm (rho {}), worst containment violation {:.2e} mm, {:.2f} s\n",
              min_distance, scene.rho, worst_outside, seconds);

@@ -277,6 +277,23 @@ TEST_CASE("platform: the cutting-stock LP bounds every plan from below and its p
   const auto cs = platform::cutting_stock(comb, scene, singles, phipack::lp::ClpSolver{});
 #endif
   CHECK(cs.plan.platforms <= std::min(cs.rounded_platforms, cs.residual_platforms));
+  REQUIRE(cs.leftover_platforms > 0);
+  CHECK(cs.plan.platforms <= cs.leftover_platforms);
+  CHECK(cs.leftover_platforms >= cs.lower_bound);
+  // The leftovers' stacks hold what is left and are certified like every layout.
+  const auto stacks = platform::leftover_layouts(comb, scene, {150, 90, 40});
+  std::vector<long> held(3, 0);
+  for (const auto& b : stacks)
+    for (int g = 0; g < 3; ++g) held[std::size_t(g)] += b.layout.counts[std::size_t(g)];
+  CHECK(held[0] >= 150);
+  CHECK(held[1] >= 90);
+  CHECK(held[2] >= 40);
+  for (const auto& b : stacks) {
+    std::vector<platform::Oriented> turned;
+    const auto parts = platform::place(*b.owner, b.layout, turned);
+    CHECK(platform::certify(scene, parts).min_distance >= scene.rho - 1e-9);
+    CHECK(b.layout.counts[0] + b.layout.counts[1] + b.layout.counts[2] == int(parts.size()));
+  }
   CHECK(cs.proven);
   CHECK(cs.columns.size() > singles.size());  // the duals priced in mixed layouts
   CHECK(cs.lower_bound <= greedy.platforms);

@@ -8,9 +8,10 @@
 // there are few kinds, stage 2's exhaustive search as well. When no layout is worth more than one
 // platform, the LP is solved over all layouts the pricing searches: ⌈z_LP⌉ is then a lower bound
 // on the platforms of any plan made of such layouts, printed beside the plan so that the gap to
-// optimal is visible. The integer plan is the integer program over the generated columns (branch
-// and bound, when an integer solver is given) or the LP rounded down with the rest covered
-// greedily; the fewer platforms win.
+// optimal is visible. The integer plan is the fewest platforms of: the LP rounded down with the
+// rest covered greedily; a residual plan (the LP rounded down, column generation again for what
+// is left); one type per platform while one fills with the leftovers stacked by first fit; and,
+// when an integer solver is given, the integer program over every column the others generated.
 #pragma once
 
 #include "phipack/platform/plan.hpp"
@@ -44,12 +45,98 @@ struct CuttingStock {
   int lower_bound = 0;         ///< ⌈z_LP − 1e-9⌉: no plan of stage 2's layouts needs fewer
   bool proven = false;         ///< the pricing found no improving layout (else the bound is not proven)
   int iterations = 0;
-  Plan plan;                    ///< the better of the integer program's plan and the LP rounded down and repaired
+  Plan plan;                    ///< the fewest platforms of the plans below
   int rounded_platforms = 0;    ///< the LP rounded down, the rest covered greedily
   int residual_platforms = 0;   ///< the LP rounded down, the rest planned by column generation again
+  int leftover_platforms = 0;   ///< one type per platform while one fills, the leftovers stacked (first fit)
   int integer_platforms = 0;    ///< the integer program over the columns (0: not solved)
   bool integer_proven = false;  ///< the integer program over all columns for the whole demand was solved to optimality
 };
+
+/// The leftovers of a plan packed into mixed platforms by first fit decreasing: each geometry's
+/// leftover becomes the shallowest section (of its kinds, rows along the platform side) that
+/// holds it, and the sections are stacked into as few platforms as fit, each tried at every place
+/// in every open platform (the gaps depend on the neighbours). Both platform directions are
+/// tried; the fewer platforms win.
+inline std::vector<Board> leftover_layouts(const Combiners& c, const Scene& scene, std::vector<long> left) {
+  const int G = int(scene.geometries.size());
+  std::vector<Board> best;
+  for (const auto& comb : c.directions) {
+    const auto counts = comb.counts_for(comb.width());
+    const auto& kinds = comb.kinds();
+    struct Item {
+      int kind, rows;
+      double depth;
+    };
+    std::vector<Item> items;
+    std::vector<long> rest = left;
+    for (int guard = 0; guard < 100 && *std::max_element(rest.begin(), rest.end()) > 0; ++guard) {
+      for (int g = 0; g < G; ++g) {
+        if (rest[std::size_t(g)] <= 0) continue;
+        Item pick{-1, 0, 1e300};
+        Item most{-1, 0, 0};
+        int most_n = 0;
+        for (int k = 0; k < int(kinds.size()); ++k) {
+          if (kinds[std::size_t(k)].o.geometry != g) continue;
+          for (int r = 1; r <= comb.max_rows(k); ++r) {
+            const int n = counts[std::size_t(k)][std::size_t(r)];
+            const double d = (r - 1) * kinds[std::size_t(k)].lattice.s + kinds[std::size_t(k)].o.low[1] +
+                             kinds[std::size_t(k)].o.high[1];
+            if (n >= rest[std::size_t(g)] && d < pick.depth) pick = {k, r, d};
+            if (n > most_n) most_n = n, most = {k, r, d};
+          }
+        }
+        if (pick.kind < 0) pick = most;
+        if (pick.kind < 0) return {};  // the geometry fits in no section
+        items.push_back(pick);
+        rest[std::size_t(g)] -= counts[std::size_t(pick.kind)][std::size_t(pick.rows)];
+      }
+    }
+    std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.depth > b.depth; });
+    // A stack's first-row positions, or an empty vector when it does not fit the depth.
+    const auto place = [&](const std::vector<Item>& stack) {
+      std::vector<double> y;
+      for (std::size_t j = 0; j < stack.size(); ++j) {
+        const auto& k = kinds[std::size_t(stack[j].kind)];
+        y.push_back(j == 0 ? k.o.low[1]
+                           : y.back() + (stack[j - 1].rows - 1) * kinds[std::size_t(stack[j - 1].kind)].lattice.s +
+                                 comb.gap(stack[j - 1].kind, stack[j].kind));
+      }
+      const auto& last = kinds[std::size_t(stack.back().kind)];
+      if (y.back() + (stack.back().rows - 1) * last.lattice.s + last.o.high[1] > comb.depth() + 1e-12) y.clear();
+      return y;
+    };
+    std::vector<std::vector<Item>> bins;
+    for (const Item& item : items) {
+      bool placed = false;
+      for (auto& bin : bins) {
+        for (std::size_t at = 0; at <= bin.size() && !placed; ++at) {
+          auto trial = bin;
+          trial.insert(trial.begin() + std::ptrdiff_t(at), item);
+          if (!place(trial).empty()) bin = std::move(trial), placed = true;
+        }
+        if (placed) break;
+      }
+      if (!placed) bins.push_back({item});
+    }
+    std::vector<Board> boards;
+    for (const auto& bin : bins) {
+      const auto y = place(bin);
+      if (y.empty()) return {};  // a single section deeper than the platform: cannot happen
+      Layout l;
+      l.rows_along_x = comb.rows_along_x();
+      l.counts.assign(std::size_t(G), 0);
+      for (std::size_t j = 0; j < bin.size(); ++j) {
+        l.sections.push_back({bin[j].kind, bin[j].rows, y[j]});
+        l.counts[std::size_t(kinds[std::size_t(bin[j].kind)].o.geometry)] +=
+            counts[std::size_t(bin[j].kind)][std::size_t(bin[j].rows)];
+      }
+      boards.push_back({l, &comb});
+    }
+    if (best.empty() || boards.size() < best.size()) best = std::move(boards);
+  }
+  return best;
+}
 
 /// Column generation from `start` (the single-type layouts, say) until no layout improves the LP,
 /// or `max_columns` layouts; then the integer plan. `integer` is an integer-program solver
@@ -161,6 +248,39 @@ CuttingStock cutting_stock(const Combiners& c, const Scene& scene, const std::ve
   };
   finish(out.plan);
   out.rounded_platforms = out.plan.platforms;
+
+  // One type per platform while a platform fills, the leftovers stacked into mixed platforms.
+  {
+    Plan p;
+    std::vector<long> left = demand;
+    for (int g = 0; g < G; ++g) {
+      const Board* single = nullptr;
+      for (const auto& b : out.columns) {
+        bool only = true;
+        for (int t = 0; t < G; ++t) only = only && (t == g || b.layout.counts[std::size_t(t)] == 0);
+        if (only && (single == nullptr || b.layout.counts[std::size_t(g)] > single->layout.counts[std::size_t(g)]))
+          single = &b;
+      }
+      if (single == nullptr || single->layout.counts[std::size_t(g)] == 0) continue;
+      const long copies = left[std::size_t(g)] / single->layout.counts[std::size_t(g)];
+      if (copies > 0) p.jobs.push_back({*single, int(copies)});
+      left[std::size_t(g)] -= copies * single->layout.counts[std::size_t(g)];
+    }
+    const auto mixed = leftover_layouts(c, scene, left);
+    for (const auto& b : mixed) {
+      p.jobs.push_back({b, 1});
+      if (std::none_of(out.columns.begin(), out.columns.end(),
+                       [&](const Board& x) { return x.layout.counts == b.layout.counts; }))
+        out.columns.push_back(b);
+    }
+    finish(p);
+    bool covers = true;
+    for (int g = 0; g < G; ++g) covers = covers && p.produced[std::size_t(g)] >= demand[std::size_t(g)];
+    if (covers) {
+      out.leftover_platforms = p.platforms;
+      if (p.platforms < out.plan.platforms) out.plan = std::move(p);
+    }
+  }
 
   // The residual plan: ⌊x⌋ copies of the LP's columns (or, when every x is below one, one copy of
   // the column that covers the most of what is left), then column generation again for the
