@@ -73,11 +73,14 @@ int main(int argc, char** argv) {
     if (step > 0) scene.shift_step = step;
     platform::validate(scene);
     for (std::size_t g = 0; g < scene.geometries.size(); ++g) {
-      const auto o = platform::orient(scene, int(g), false);
-      const double w = o.low[0] + o.high[0], d = o.low[1] + o.high[1];
-      if (std::min(w, d) > std::min(scene.x, scene.y) || std::max(w, d) > std::max(scene.x, scene.y) ||
-          o.low[2] + o.high[2] > scene.height)
-        throw std::invalid_argument(scene.geometries[g].name + " is larger than the building space");
+      bool fits = false;  // in some allowed orientation
+      for (int k = 0; k < std::max<int>(1, int(scene.geometries[g].orientations.size())); ++k) {
+        const auto o = platform::orient(scene, int(g), false, k);
+        const double w = o.low[0] + o.high[0], d = o.low[1] + o.high[1];
+        fits = fits || (std::min(w, d) <= std::min(scene.x, scene.y) && std::max(w, d) <= std::max(scene.x, scene.y) &&
+                        o.low[2] + o.high[2] <= scene.height);
+      }
+      if (!fits) throw std::invalid_argument(scene.geometries[g].name + " is larger than the building space");
     }
   } catch (const std::exception& e) {
     fmt::print(stderr, "phipack-platform: {}\n", e.what());

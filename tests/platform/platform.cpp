@@ -203,6 +203,24 @@ TEST_CASE("platform: prisms and polyhedra from scene files; bad ones refused", "
   CHECK(b.outside <= 1e-9);
   CHECK(b.standing);
 
+  // A hexagonal prism allowed upright or lying: in a building space lower than it, only lying.
+  const auto lying = platform::scene_from_json(nlohmann::json::parse(R"({
+    "platform": {"x": 30, "y": 24, "height": 6},
+    "components": [{"name": "hex", "shape": "prism", "sides": 6, "diameter": 4, "length": 9,
+                    "orientations": [[0, 0, 0], [0, 90, 0]]}]})"));
+  platform::validate(lying);
+  const platform::Combiners lying_comb(lying);
+  REQUIRE(lying_comb.directions[0].kinds().size() == 2);  // lying, along and across the rows
+  for (const auto& k : lying_comb.directions[0].kinds()) CHECK(k.o.low[2] + k.o.high[2] <= 6);
+  const auto flat = platform::best_linear(lying_comb, {1}, lying.rho);
+  std::vector<platform::Oriented> flat_turned;
+  const auto flat_parts = platform::place(*flat.owner, flat.layout, flat_turned);
+  REQUIRE(!flat_parts.empty());
+  const auto fb = brute_force(lying, flat_parts);
+  CHECK(fb.closest >= lying.rho - 1e-9);
+  CHECK(fb.outside <= 1e-9);
+  CHECK(fb.standing);
+
   const auto refuse = [](const char* text, const char* says) {
     CHECK_THROWS_WITH(platform::validate(platform::scene_from_json(nlohmann::json::parse(text))),
                       Catch::Contains(says));
@@ -211,6 +229,8 @@ TEST_CASE("platform: prisms and polyhedra from scene files; bad ones refused", "
   refuse(R"({"components": [{"shape": "polyhedron"}]})", "points");
   refuse(R"({"components": [{"shape": "polyhedron", "points": [[0,0,0],[1,0,0],[0,1,0]]}]})", "4 points");
   refuse(R"({"components": [{"shape": "blob"}]})", "'blob'");
+  refuse(R"({"components": [{"length": 5, "diameter": 2, "orientations": [[0, 90, 0]]}]})", "prisms and polyhedra");
+  refuse(R"({"components": [{"shape": "prism", "orientations": [[0, 90]]}]})", "[a, b, c]");
   refuse(R"({"components": [{"shape": "polyhedron", "points_file": "/nonexistent.xyz"}]})", "cannot read");
 }
 

@@ -29,6 +29,7 @@ using Shape = ShapeSet<Cylinder<double>, ObliqueCylinder<double>, ConvexPolyhedr
 struct Oriented {
   int geometry = 0;
   bool across = false;  ///< inclination across the rows (else along them)
+  int orientation = 0;  ///< which of the geometry's allowed orientations (prisms and polyhedra)
   Shape shape = Cylinder<double>(1, 1);
   Pose<double> rotation;   ///< translation zero
   Vec3<double> low, high;  ///< support in −e_i and +e_i: the part spans centre − low .. centre + high
@@ -60,11 +61,14 @@ inline Shape make_shape(const Geometry& g) {
 
 /// Rows run along the lattice's first axis (local x of the section). `across`: the inclination
 /// points across the rows. For a tilted right cylinder the tilt is a rotation about y by the angle.
-inline Oriented orient(const Scene& scene, int geometry, bool across) {
+/// A prism or polyhedron is first turned by its allowed orientation `orientation` (z-x-z Euler
+/// angles in the scene), then tilted, then turned about z.
+inline Oriented orient(const Scene& scene, int geometry, bool across, int orientation = 0) {
   const auto& g = scene.geometries[std::size_t(geometry)];
   Oriented o;
   o.geometry = geometry;
   o.across = across;
+  o.orientation = orientation;
   o.shape = make_shape(g);
   const double a = g.inclination_deg * std::numbers::pi / 180;
   const double turn = across ? std::numbers::pi / 2 : 0;  // about z
@@ -72,6 +76,12 @@ inline Oriented orient(const Scene& scene, int geometry, bool across) {
   const bool tilt = g.shape != PartShape::cylinder || g.model == CylinderModel::tilted;
   o.rotation.euler =
       (tilt && a != 0) ? Vec3<double>(turn + std::numbers::pi / 2, a, -std::numbers::pi / 2) : Vec3<double>(turn, 0, 0);
+  if (g.shape != PartShape::cylinder && orientation < int(g.orientations.size())) {
+    const auto& e = g.orientations[std::size_t(orientation)];
+    const double deg = std::numbers::pi / 180;
+    const Mat3<double> r = euler_zxz(o.rotation.euler) * euler_zxz(Vec3<double>(e[0] * deg, e[1] * deg, e[2] * deg));
+    o.rotation.euler = euler_zxz_from_matrix(r);
+  }
   const auto at = to_placement(o.rotation);
   for (int i = 0; i < 3; ++i) {
     Vec3<double> e = Vec3<double>::Zero();

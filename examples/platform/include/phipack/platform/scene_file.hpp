@@ -13,6 +13,9 @@
 //   {"name": "P", "shape": "polyhedron", "points_file": "p.xyz"}           // lines "x y z"; or
 //   {"name": "P", "shape": "polyhedron", "stl": "part.stl"}                // binary or ASCII STL
 //
+// and allowed orientations, z-x-z Euler angles in degrees before standing on the platform (each
+// also turned a quarter about z): "orientations": [[0, 0, 0], [0, 90, 0]] (upright, lying).
+//
 // Files are found relative to the scene file.
 #pragma once
 
@@ -116,6 +119,13 @@ inline Scene scene_from_json(const nlohmann::json& j, const std::filesystem::pat
         if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
           throw std::invalid_argument("scene: " + g.name + ": a point must be [x, y, z]");
         g.points.push_back({p[0].get<double>(), p[1].get<double>(), p[2].get<double>()});
+      }
+    }
+    if (c.contains("orientations")) {
+      for (const auto& e : c["orientations"]) {
+        if (!e.is_array() || e.size() != 3 || !e[0].is_number() || !e[1].is_number() || !e[2].is_number())
+          throw std::invalid_argument("scene: " + g.name + ": an orientation must be [a, b, c] (z-x-z, degrees)");
+        g.orientations.push_back({e[0].get<double>(), e[1].get<double>(), e[2].get<double>()});
       }
     }
     if (c.contains("points_file")) g.points = read_points((base / c["points_file"].get<std::string>()).string());

@@ -50,6 +50,9 @@ struct Geometry {
   PartShape shape = PartShape::cylinder;
   int sides = 6;
   std::vector<std::array<double, 3>> points{};
+  /// Allowed orientations of a prism or polyhedron before it stands on the platform (z-x-z Euler
+  /// angles in degrees; empty: as given). Each is also tried turned a quarter about z.
+  std::vector<std::array<double, 3>> orientations{};
   long demand = 1000;
   double ratio = 1;  ///< share in a mixed platform (equal mix: all 1)
 };
@@ -81,6 +84,11 @@ inline void validate(const Scene& s) {
       throw std::invalid_argument(g.name + ": length and diameter must be positive");
     if (g.shape == PartShape::prism && g.sides < 3)
       throw std::invalid_argument(g.name + ": a prism needs 3 sides or more");
+    for (const auto& e : g.orientations)
+      if (!std::isfinite(e[0]) || !std::isfinite(e[1]) || !std::isfinite(e[2]))
+        throw std::invalid_argument(g.name + ": an orientation is not finite");
+    if (!g.orientations.empty() && g.shape == PartShape::cylinder)
+      throw std::invalid_argument(g.name + ": orientations are for prisms and polyhedra (a cylinder has its model)");
     if (g.shape == PartShape::polyhedron) {
       if (g.points.size() < 4) throw std::invalid_argument(g.name + ": a polyhedron needs 4 points or more");
       for (const auto& p : g.points)

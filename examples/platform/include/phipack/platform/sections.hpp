@@ -153,13 +153,17 @@ class Combiner {
       return;
     }
     for (int g = 0; g < int(scene.geometries.size()); ++g) {
-      for (bool across : {false, true}) {
-        const auto& geo = scene.geometries[std::size_t(g)];
-        if (geo.shape == PartShape::cylinder && geo.inclination_deg == 0 && across) continue;  // the same part
-        SectionKind k{orient(scene, g, across), {}};
-        k.lattice = best_lattice(k.o, scene.rho, scene.shift_step);
-        kinds_.push_back(std::move(k));
-      }
+      const auto& geo = scene.geometries[std::size_t(g)];
+      for (int orientation = 0; orientation < std::max<int>(1, int(geo.orientations.size())); ++orientation)
+        for (bool across : {false, true}) {
+          if (geo.shape == PartShape::cylinder && geo.inclination_deg == 0 && across) continue;  // the same part
+          SectionKind k{orient(scene, g, across, orientation), {}};
+          // An orientation taller than the building space is no kind (a footprint too large for
+          // one platform direction holds no row there).
+          if (k.o.low[2] + k.o.high[2] > scene.height + 1e-12) continue;
+          k.lattice = best_lattice(k.o, scene.rho, scene.shift_step);
+          kinds_.push_back(std::move(k));
+        }
     }
     for (std::size_t a = 0; a < kinds_.size(); ++a)
       for (std::size_t b = 0; b < kinds_.size(); ++b)
