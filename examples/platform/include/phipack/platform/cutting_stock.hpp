@@ -56,9 +56,11 @@ struct CuttingStock {
 /// The leftovers of a plan packed into mixed platforms by first fit decreasing: each geometry's
 /// leftover becomes the shallowest section (of its kinds, rows along the platform side) that
 /// holds it, and the sections are stacked into as few platforms as fit, each tried at every place
-/// in every open platform (the gaps depend on the neighbours). Both platform directions are
-/// tried; the fewer platforms win.
-inline std::vector<Board> leftover_layouts(const Combiners& c, const Scene& scene, std::vector<long> left) {
+/// in every open platform (the gaps depend on the neighbours); with `split`, a section that fits
+/// nowhere gives as many rows as fit to an open platform and the rest is placed again. Both
+/// platform directions are tried; the fewer platforms win.
+inline std::vector<Board> leftover_layouts(const Combiners& c, const Scene& scene, std::vector<long> left,
+                                           bool split = true) {
   const int G = int(scene.geometries.size());
   std::vector<Board> best;
   for (const auto& comb : c.directions) {
@@ -107,17 +109,60 @@ inline std::vector<Board> leftover_layouts(const Combiners& c, const Scene& scen
       return y;
     };
     std::vector<std::vector<Item>> bins;
-    for (const Item& item : items) {
-      bool placed = false;
-      for (auto& bin : bins) {
-        for (std::size_t at = 0; at <= bin.size() && !placed; ++at) {
+    const auto fits_whole = [&](const Item& item) {
+      for (auto& bin : bins)
+        for (std::size_t at = 0; at <= bin.size(); ++at) {
           auto trial = bin;
           trial.insert(trial.begin() + std::ptrdiff_t(at), item);
-          if (!place(trial).empty()) bin = std::move(trial), placed = true;
+          if (!place(trial).empty()) {
+            bin = std::move(trial);
+            return true;
+          }
         }
-        if (placed) break;
+      return false;
+    };
+    for (const Item& whole : items) {
+      if (fits_whole(whole)) continue;
+      if (!split) {
+        bins.push_back({whole});
+        continue;
       }
-      if (!placed) bins.push_back({item});
+      // Split: the most rows of the item that fit in some open platform go there, and the rest
+      // is placed again (whole if it fits, else split further, else in a new platform).
+      const int g = kinds[std::size_t(whole.kind)].o.geometry;
+      long need = counts[std::size_t(whole.kind)][std::size_t(whole.rows)];
+      need = std::min<long>(need, left[std::size_t(g)]);
+      Item item = whole;
+      for (int guard = 0; guard < 100 && need > 0; ++guard) {
+        if (fits_whole(item)) {
+          need = 0;
+          break;
+        }
+        int best_rows = 0;
+        std::size_t best_bin = 0, best_at = 0;
+        for (std::size_t b = 0; b < bins.size(); ++b)
+          for (std::size_t at = 0; at <= bins[b].size(); ++at)
+            for (int r = item.rows - 1; r > best_rows; --r) {
+              auto trial = bins[b];
+              trial.insert(trial.begin() + std::ptrdiff_t(at), Item{item.kind, r, 0});
+              if (!place(trial).empty()) {
+                best_rows = r, best_bin = b, best_at = at;
+                break;
+              }
+            }
+        if (best_rows == 0) {
+          bins.push_back({item});
+          need = 0;
+          break;
+        }
+        bins[best_bin].insert(bins[best_bin].begin() + std::ptrdiff_t(best_at), Item{item.kind, best_rows, 0});
+        need -= counts[std::size_t(item.kind)][std::size_t(best_rows)];
+        if (need <= 0) break;
+        // The shallowest section of the same kind holding what is still needed.
+        int r = 1;
+        while (r < comb.max_rows(item.kind) && counts[std::size_t(item.kind)][std::size_t(r)] < need) ++r;
+        item.rows = r;
+      }
     }
     std::vector<Board> boards;
     for (const auto& bin : bins) {
