@@ -109,7 +109,9 @@ SignedDistance<S> signed_distance_of_cores(const A& a, const Placement<S>& pa, c
   const S inflation = inflation_a + inflation_b;
   const S rel = options.relative_tolerance > S(0) ? options.relative_tolerance : default_relative_tolerance<S>();
   const S tol = rel * size;
-  const auto [noise, err] = round_off(size, S(support.tb.norm()), inflation);
+  // (Not a structured binding: lambdas below use err, which Clang before 16 cannot capture.)
+  const auto round = round_off(size, S(support.tb.norm()), inflation);
+  const S noise = round.noise, err = round.err;
 
   SignedDistance<S> out{};
   out.tolerance = tol;

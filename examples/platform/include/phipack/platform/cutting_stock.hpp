@@ -370,7 +370,9 @@ CuttingStock cutting_stock(const Combiners& c, const Scene& scene, const std::ve
         }
         picks.push_back({best, 1});
       }
-      for (const auto& [q, copies] : picks) {
+      for (const auto& pick : picks) {
+        const std::size_t q = pick.first;  // (not a structured binding: the lambda uses it)
+        const int copies = pick.second;
         auto same = std::find_if(p.jobs.begin(), p.jobs.end(),
                                  [&](const Job& j) { return j.board.layout.counts == out.columns[q].layout.counts; });
         if (same != p.jobs.end())
