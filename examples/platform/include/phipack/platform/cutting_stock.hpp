@@ -53,6 +53,24 @@ struct CuttingStock {
   bool integer_proven = false;  ///< the integer program over all columns for the whole demand was solved to optimality
 };
 
+namespace detail {
+/// The cutting-stock master: minimise Σ_p x_p subject to Σ_p n_gp x_p ≥ d_g, x ≥ 0 (whole if
+/// `integer`).
+inline lp::LinearProgram cover_program(const std::vector<Board>& columns, const std::vector<long>& d, bool integer) {
+  lp::LinearProgram master;
+  for (std::size_t p = 0; p < columns.size(); ++p) {
+    const int x = master.add_column(1, 0, lp::infinity);
+    if (integer) master.set_integer(x);
+  }
+  for (std::size_t g = 0; g < d.size(); ++g) {
+    const int row = master.add_row(double(d[g]), lp::infinity);
+    for (std::size_t p = 0; p < columns.size(); ++p)
+      if (columns[p].layout.counts[g] > 0) master.add_entry(row, int(p), double(columns[p].layout.counts[g]));
+  }
+  return master;
+}
+}  // namespace detail
+
 /// The leftovers of a plan packed into mixed platforms by first fit decreasing: each geometry's
 /// leftover becomes the shallowest section (of its kinds, rows along the platform side) that
 /// holds it, and the sections are stacked into as few platforms as fit, each tried at every place
@@ -199,15 +217,7 @@ CuttingStock cutting_stock(const Combiners& c, const Scene& scene, const std::ve
     lp::LpSolution solution;
     bool proven = false;
     while (true) {
-      lp::LinearProgram master;
-      for (std::size_t p = 0; p < out.columns.size(); ++p) master.add_column(1, 0, lp::infinity);
-      for (int g = 0; g < G; ++g) {
-        const int row = master.add_row(double(d[std::size_t(g)]), lp::infinity);
-        for (std::size_t p = 0; p < out.columns.size(); ++p)
-          if (out.columns[p].layout.counts[std::size_t(g)] > 0)
-            master.add_entry(row, int(p), double(out.columns[p].layout.counts[std::size_t(g)]));
-      }
-      solution = solve(master);
+      solution = solve(detail::cover_program(out.columns, d, false));
       ++out.iterations;
       if (solution.status != lp::LpStatus::optimal)
         throw std::runtime_error(std::string("the cutting-stock LP is ") + lp::to_string(solution.status) +
@@ -392,15 +402,7 @@ CuttingStock cutting_stock(const Combiners& c, const Scene& scene, const std::ve
   if constexpr (!std::is_same_v<std::remove_cvref_t<IntegerSolver>, std::nullptr_t>) {
     // The integer program over every column generated: the fewest platforms covering d.
     const auto integer_plan = [&](const std::vector<long>& d, Plan base) -> std::optional<std::pair<Plan, bool>> {
-      lp::LinearProgram ip;
-      for (std::size_t p = 0; p < out.columns.size(); ++p) ip.set_integer(ip.add_column(1, 0, lp::infinity));
-      for (int g = 0; g < G; ++g) {
-        const int row = ip.add_row(double(d[std::size_t(g)]), lp::infinity);
-        for (std::size_t p = 0; p < out.columns.size(); ++p)
-          if (out.columns[p].layout.counts[std::size_t(g)] > 0)
-            ip.add_entry(row, int(p), double(out.columns[p].layout.counts[std::size_t(g)]));
-      }
-      const lp::LpSolution solved = integer(ip);
+      const lp::LpSolution solved = integer(detail::cover_program(out.columns, d, true));
       if (solved.status != lp::LpStatus::optimal && solved.status != lp::LpStatus::feasible) return std::nullopt;
       for (std::size_t q = 0; q < out.columns.size(); ++q) {
         const int copies = int(std::lround(solved.x[q]));
