@@ -2,7 +2,8 @@
 // build platform of U. Scheithauer et al., "Potentials of Numerical Methods for Increasing the
 // Productivity of Additive Manufacturing Processes", Ceramics 6:630–650, 2023 — the umbrella
 // header of the phipack::platform target (stage 1: lattice.hpp, stage 2: sections.hpp, stage 3:
-// plan.hpp; the bounding-box baseline; scene files need nlohmann-json).
+// plan.hpp; the cutting-stock plan: pricing.hpp, cutting_stock.hpp; the bounding-box baseline;
+// scene files need nlohmann-json; 3MF build files in build_file.hpp need lib3mf).
 #pragma once
 
 #include "phipack/platform/baseline.hpp"
