@@ -169,6 +169,14 @@ TEST_CASE("platform: the pricing's layouts (one and two levels) are certified by
 TEST_CASE("platform: the dynamic programme holds at least as many of one type as stage 2's search", "[platform]") {
   const auto scene = mixed_scene();
   const platform::Combiners comb(scene);
+  // The section counts by prefix sums are section_count's, for every kind, row count and length.
+  for (const auto& c : comb.directions)
+    for (const double width : {c.width(), 17.3, 9.0}) {
+      const auto counts = c.counts_for(width);
+      for (std::size_t k = 0; k < c.kinds().size(); ++k)
+        for (int r = 1; r <= c.max_rows(int(k)); ++r)
+          CHECK(counts[k][std::size_t(r)] == platform::section_count(c.kinds()[k], width, r));
+    }
   for (int g = 0; g < int(scene.geometries.size()); ++g) {
     std::vector<double> w(scene.geometries.size(), 0);
     w[std::size_t(g)] = 1;

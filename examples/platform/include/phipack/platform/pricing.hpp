@@ -57,27 +57,6 @@ inline std::vector<SlotValue> slot_values(const Combiner& c, const std::vector<d
   return v;
 }
 
-/// Section counts [kind][rows] along a strip of length `width`: for each first row at the edge,
-/// prefix sums over the rows (section_best's choice, in O(rows²) per kind).
-inline std::vector<std::vector<int>> fast_counts(const Combiner& c, double width) {
-  std::vector<std::vector<int>> out(c.kinds().size());
-  for (std::size_t k = 0; k < c.kinds().size(); ++k) {
-    const auto& kind = c.kinds()[k];
-    const int rows = c.max_rows(int(k));
-    out[k].assign(std::size_t(rows) + 1, 0);
-    const int firsts = kind.lattice.q == 0 ? 1 : std::max(1, rows);
-    for (int first = 0; first < firsts; ++first) {
-      const double u = row_phase(kind.lattice, 0, -first);
-      int n = 0;
-      for (int r = 0; r < rows; ++r) {
-        n += row_count(kind, width, row_phase(kind.lattice, u, r));
-        if (first < std::max(1, r + 1)) out[k][std::size_t(r) + 1] = std::max(out[k][std::size_t(r) + 1], n);
-      }
-    }
-  }
-  return out;
-}
-
 }  // namespace detail
 
 /// The stack of greatest Σ_g w_g n_g in a strip of length `width` (a dynamic programme over the
@@ -88,7 +67,7 @@ inline Stack best_stack(const Combiner& c, double width, const std::vector<doubl
   const double depth = c.depth();
   const int P = int(std::ceil(depth / grid)) + 2;
   const auto slot = detail::slot_values(c, w);
-  const auto counts = detail::fast_counts(c, width);
+  const auto counts = c.counts_for(width);
   const auto cell = [&](double y) { return int(std::ceil(y / grid - 1e-9)); };
   constexpr double none = -std::numeric_limits<double>::infinity();
   // Two layers of states per kind b and grid cell i: open[b][i], a section of b may start its

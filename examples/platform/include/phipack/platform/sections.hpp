@@ -169,11 +169,7 @@ class Combiner {
       for (std::size_t b = 0; b < kinds_.size(); ++b)
         if (contains(kinds_[a].o, kinds_[b].o)) swaps_.push_back({int(a), int(b)});
     // Stage 1's section sizes: the count of every section of every kind, once.
-    counts_.resize(kinds_.size());
-    for (std::size_t k = 0; k < kinds_.size(); ++k) {
-      counts_[k].push_back(0);
-      for (int r = 1; r <= max_rows(int(k)); ++r) counts_[k].push_back(section_count(kinds_[k], width_, r));
-    }
+    counts_ = counts_for(width_);
     gap_.assign(kinds_.size(), std::vector<double>(kinds_.size(), 0));
     for (std::size_t a = 0; a < kinds_.size(); ++a)
       for (std::size_t b = 0; b < kinds_.size(); ++b) gap_[a][b] = row_gap(kinds_[a].o, kinds_[b].o, scene.rho);
@@ -184,14 +180,26 @@ class Combiner {
   [[nodiscard]] double depth() const { return depth_; }
   [[nodiscard]] bool rows_along_x() const { return along_x_; }
   [[nodiscard]] const std::vector<std::pair<int, int>>& swaps() const { return swaps_; }
-  /// Parts in a section of kind k with 0…max_rows(k) rows along a strip of length `width`.
+  /// Parts in a section of kind k with 0…max_rows(k) rows along a strip of length `width`
+  /// (section_count for every row count: for each first row at the edge, prefix sums over the
+  /// rows, in O(rows²) per kind).
   [[nodiscard]] std::vector<std::vector<int>> counts_for(double width) const {
-    std::vector<std::vector<int>> c(kinds_.size());
+    std::vector<std::vector<int>> out(kinds_.size());
     for (std::size_t k = 0; k < kinds_.size(); ++k) {
-      c[k].push_back(0);
-      for (int r = 1; r <= max_rows(int(k)); ++r) c[k].push_back(section_count(kinds_[k], width, r));
+      const auto& kind = kinds_[k];
+      const int rows = max_rows(int(k));
+      out[k].assign(std::size_t(rows) + 1, 0);
+      const int firsts = kind.lattice.q == 0 ? 1 : std::max(1, rows);
+      for (int first = 0; first < firsts; ++first) {
+        const double u = row_phase(kind.lattice, 0, -first);
+        int n = 0;
+        for (int r = 0; r < rows; ++r) {
+          n += row_count(kind, width, row_phase(kind.lattice, u, r));
+          if (first <= r) out[k][std::size_t(r) + 1] = std::max(out[k][std::size_t(r) + 1], n);
+        }
+      }
     }
-    return c;
+    return out;
   }
   [[nodiscard]] double gap(int a, int b) const { return gap_[std::size_t(a)][std::size_t(b)]; }
   [[nodiscard]] int max_rows(int k) const {
