@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
   bool stl = false, two_level = false;
   app.add_flag("--two-level", two_level,
                "also price two-level layouts (strips across the rows, each a stack of sections); slower");
-  int ip_nodes = 100000;
+  int ip_nodes = 20000;
   app.add_option("--ip-nodes", ip_nodes,
                  "branch-and-bound nodes for the integer program of the plan (Cbc; a node limit gives the same plan on "
                  "every machine, and there is a 120 s limit as well)")

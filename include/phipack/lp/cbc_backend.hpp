@@ -1,4 +1,4 @@
-// The mixed-integer backend on COIN-OR Cbc (Debian's coinor-libcbc-dev): branch and bound over
+// The mixed-integer backend on COIN-OR Cbc (Debian's coinor-libcbc-dev): Cbc's branch and cut over
 // Clp's LPs, for the small integer programs of planning (columns that take whole values, marked
 // with LinearProgram::set_integer). A time limit stops the search with the best solution found,
 // its status `feasible` and LpSolution::bound the best proven bound; a node limit does the same,
@@ -10,6 +10,7 @@
 #include <CbcModel.hpp>
 #include <CoinPackedMatrix.hpp>
 #include <OsiClpSolverInterface.hpp>
+#include <string>
 
 namespace phipack::lp {
 
@@ -36,10 +37,26 @@ struct CbcSolver {
     CbcModel model(lp);
     model.setLogLevel(log_level);
     model.messageHandler()->setLogLevel(log_level);
-    model.setMaximumSeconds(seconds);
-    model.setMaximumNodes(nodes);
-    model.setAllowableFractionGap(gap);
-    model.branchAndBound();
+    // Cbc's standard driver (its presolve, heuristics and cut generators), cuts at the root only:
+    // on a 20-type platform plan it found and proved 87 platforms within 100 000 nodes where bare
+    // branch and bound stopped at 88 after 200 000; cuts at every node made each node dearer.
+    CbcMain0(model);
+    const std::string limit_seconds = std::to_string(seconds), limit_nodes = std::to_string(nodes),
+                      limit_gap = std::to_string(gap), log = std::to_string(log_level);
+    const char* argv[] = {"phipack",
+                          "-log",
+                          log.c_str(),
+                          "-sec",
+                          limit_seconds.c_str(),
+                          "-maxNodes",
+                          limit_nodes.c_str(),
+                          "-ratioGap",
+                          limit_gap.c_str(),
+                          "-cuts",
+                          "root",
+                          "-solve",
+                          "-quit"};
+    CbcMain1(int(sizeof argv / sizeof argv[0]), argv, model);
     out.iterations = model.getIterationCount();
     const double* x = model.bestSolution();
     if (x != nullptr) {
