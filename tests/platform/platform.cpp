@@ -120,6 +120,18 @@ BruteForce brute_force(const platform::Scene& scene, const std::vector<platform:
   return b;
 }
 
+/// A layout placed and checked by brute force: ρ apart, inside, standing; its parts.
+std::vector<platform::Placed> check_by_brute_force(const platform::Scene& scene, const platform::Board& board,
+                                                   std::vector<platform::Oriented>& turned) {
+  auto parts = platform::place(*board.owner, board.layout, turned);
+  REQUIRE(!parts.empty());
+  const auto b = brute_force(scene, parts);
+  CHECK(b.closest >= scene.rho - 1e-9);
+  CHECK(b.outside <= 1e-9);
+  CHECK(b.standing);
+  return parts;
+}
+
 platform::Scene mixed_scene() {
   auto scene = platform::scheithauer2023_scene();
   scene.x = 36;
@@ -202,14 +214,8 @@ TEST_CASE("platform: prisms and polyhedra from scene files; bad ones refused", "
   CHECK(o.low[0] + o.high[0] == Approx(4).margin(1e-9));  // the wedge's extents
   CHECK(o.low[2] + o.high[2] == Approx(2).margin(1e-9));
   const platform::Combiners comb(scene);
-  const auto board = platform::best_linear(comb, {1, 1}, scene.rho);
   std::vector<platform::Oriented> turned;
-  const auto parts = platform::place(*board.owner, board.layout, turned);
-  REQUIRE(!parts.empty());
-  const auto b = brute_force(scene, parts);
-  CHECK(b.closest >= scene.rho - 1e-9);
-  CHECK(b.outside <= 1e-9);
-  CHECK(b.standing);
+  check_by_brute_force(scene, platform::best_linear(comb, {1, 1}, scene.rho), turned);
 
   // A hexagonal prism allowed upright or lying: in a building space lower than it, only lying.
   const auto lying = platform::scene_from_json(nlohmann::json::parse(R"({
@@ -220,14 +226,8 @@ TEST_CASE("platform: prisms and polyhedra from scene files; bad ones refused", "
   const platform::Combiners lying_comb(lying);
   REQUIRE(lying_comb.directions[0].kinds().size() == 2);  // lying, along and across the rows
   for (const auto& k : lying_comb.directions[0].kinds()) CHECK(k.o.low[2] + k.o.high[2] <= 6);
-  const auto flat = platform::best_linear(lying_comb, {1}, lying.rho);
   std::vector<platform::Oriented> flat_turned;
-  const auto flat_parts = platform::place(*flat.owner, flat.layout, flat_turned);
-  REQUIRE(!flat_parts.empty());
-  const auto fb = brute_force(lying, flat_parts);
-  CHECK(fb.closest >= lying.rho - 1e-9);
-  CHECK(fb.outside <= 1e-9);
-  CHECK(fb.standing);
+  check_by_brute_force(lying, platform::best_linear(lying_comb, {1}, lying.rho), flat_turned);
 
   const auto refuse = [](const char* text, const char* says) {
     CHECK_THROWS_WITH(platform::validate(platform::scene_from_json(nlohmann::json::parse(text))),

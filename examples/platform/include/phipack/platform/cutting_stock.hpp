@@ -69,6 +69,29 @@ inline lp::LinearProgram cover_program(const std::vector<Board>& columns, const 
   }
   return master;
 }
+
+/// Adds `copies` of a layout to a plan (one job per distinct layout) and takes what they make
+/// off the demand left.
+inline void take_copies(Plan& plan, const Board& board, int copies, std::vector<long>& left) {
+  if (copies <= 0) return;
+  auto same = std::find_if(plan.jobs.begin(), plan.jobs.end(),
+                           [&](const Job& j) { return j.board.layout.counts == board.layout.counts; });
+  if (same != plan.jobs.end())
+    same->copies += copies;
+  else
+    plan.jobs.push_back({board, copies});
+  for (std::size_t g = 0; g < left.size(); ++g)
+    left[g] = std::max<long>(0, left[g] - long(copies) * board.layout.counts[g]);
+}
+
+/// Appends a layout to the columns unless one with the same counts is there; true if appended.
+inline bool add_column(std::vector<Board>& columns, const Board& board) {
+  if (std::any_of(columns.begin(), columns.end(),
+                  [&](const Board& b) { return b.layout.counts == board.layout.counts; }))
+    return false;
+  columns.push_back(board);
+  return true;
+}
 }  // namespace detail
 
 /// The leftovers of a plan packed into mixed platforms by first fit decreasing: each geometry's
@@ -243,11 +266,8 @@ CuttingStock cutting_stock(const Combiners& c, const Scene& scene, const std::ve
         }
         best = std::max(best, value(next.layout.counts));
         if (value(next.layout.counts) <= 1 + 1e-9) continue;
-        const bool known = std::any_of(out.columns.begin(), out.columns.end(),
-                                       [&](const Board& b) { return b.layout.counts == next.layout.counts; });
-        if (known) continue;  // round-off: the same layout again
-        out.columns.push_back(next);
-        added = true;
+        // The same layout again is round-off, not a new column.
+        if (detail::add_column(out.columns, next)) added = true;
       }
       if (!added) {
         proven = best <= 1 + 1e-6;
@@ -269,16 +289,7 @@ CuttingStock cutting_stock(const Combiners& c, const Scene& scene, const std::ve
   std::vector<long> remaining(static_cast<std::size_t>(G), 0L);
   for (int g = 0; g < G; ++g) remaining[std::size_t(g)] = scene.geometries[std::size_t(g)].demand;
   const auto take = [&](std::size_t p, int copies) {
-    if (copies <= 0) return;
-    auto same = std::find_if(out.plan.jobs.begin(), out.plan.jobs.end(),
-                             [&](const Job& j) { return j.board.layout.counts == out.columns[p].layout.counts; });
-    if (same != out.plan.jobs.end())
-      same->copies += copies;
-    else
-      out.plan.jobs.push_back({out.columns[p], copies});
-    for (int g = 0; g < G; ++g)
-      remaining[std::size_t(g)] =
-          std::max<long>(0, remaining[std::size_t(g)] - long(copies) * out.columns[p].layout.counts[std::size_t(g)]);
+    detail::take_copies(out.plan, out.columns[p], copies, remaining);
   };
   for (std::size_t p = 0; p < out.columns.size(); ++p) take(p, int(std::floor(out.x[p] + 1e-9)));
   while (*std::max_element(remaining.begin(), remaining.end()) > 0) {
@@ -324,9 +335,7 @@ CuttingStock cutting_stock(const Combiners& c, const Scene& scene, const std::ve
     const auto mixed = leftover_layouts(c, scene, left);
     for (const auto& b : mixed) {
       p.jobs.push_back({b, 1});
-      if (std::none_of(out.columns.begin(), out.columns.end(),
-                       [&](const Board& x) { return x.layout.counts == b.layout.counts; }))
-        out.columns.push_back(b);
+      detail::add_column(out.columns, b);
     }
     finish(p);
     bool covers = true;
@@ -358,9 +367,7 @@ CuttingStock cutting_stock(const Combiners& c, const Scene& scene, const std::ve
           const long n = b.layout.counts[std::size_t(g)];
           if (n > left[std::size_t(g)]) over = true, w[std::size_t(g)] *= double(left[std::size_t(g)]) / double(n);
         }
-        if (std::none_of(out.columns.begin(), out.columns.end(),
-                         [&](const Board& x) { return x.layout.counts == b.layout.counts; }))
-          out.columns.push_back(b);
+        detail::add_column(out.columns, b);
         if (!over) break;
       }
       std::vector<std::pair<std::size_t, int>> picks;
@@ -380,19 +387,7 @@ CuttingStock cutting_stock(const Combiners& c, const Scene& scene, const std::ve
         }
         picks.push_back({best, 1});
       }
-      for (const auto& pick : picks) {
-        const std::size_t q = pick.first;  // (not a structured binding: the lambda uses it)
-        const int copies = pick.second;
-        auto same = std::find_if(p.jobs.begin(), p.jobs.end(),
-                                 [&](const Job& j) { return j.board.layout.counts == out.columns[q].layout.counts; });
-        if (same != p.jobs.end())
-          same->copies += copies;
-        else
-          p.jobs.push_back({out.columns[q], copies});
-        for (int g = 0; g < G; ++g)
-          left[std::size_t(g)] =
-              std::max<long>(0, left[std::size_t(g)] - long(copies) * out.columns[q].layout.counts[std::size_t(g)]);
-      }
+      for (const auto& [q, copies] : picks) detail::take_copies(p, out.columns[q], copies, left);
     }
     finish(p);
     out.residual_platforms = p.platforms;
