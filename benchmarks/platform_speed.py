@@ -53,7 +53,7 @@ def families(exe, tmp, base):
     print("| types | seconds | platforms | LP bound ⌈z⌉ (z) | plan − bound | baseline | one type per platform |"
           " integer program |")
     print("|---:|---:|---:|---:|---:|---|---:|---|")
-    for n in [1, 2, 3, 5, 10, 20]:
+    for n in [1, 2, 3, 5, 10, 20, 30]:
         s = run(exe, dict(base, components=family(n)), tmp)
         cs = s["cutting_stock"]
         kind = "stage 3 greedy" if s["greedy_kind"].startswith("stage 3") else "one type per platform"

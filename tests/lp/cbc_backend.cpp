@@ -47,3 +47,15 @@ TEST_CASE("Cbc says when an integer program has no solution", "[lp]") {
   CHECK(CbcSolver{}(p).status == LpStatus::infeasible);
   CHECK_THROWS(p.set_integer(3));
 }
+
+TEST_CASE("Cbc proves that no integer point beats a cut-off the relaxation still meets", "[lp]") {
+  // 5x + 4y ≥ 20.5 on the knapsack: the LP's corner (value 21) meets it, no integer point does;
+  // the cutting-stock plan asks for "fewer platforms than the best plan" this way.
+  for (const bool integer : {true, false}) {
+    LinearProgram p = knapsack(integer);
+    const int better = p.add_row(-infinity, -20.5);
+    p.add_entry(better, 0, -5);
+    p.add_entry(better, 1, -4);
+    CHECK(CbcSolver{}(p).status == (integer ? LpStatus::infeasible : LpStatus::optimal));
+  }
+}

@@ -301,6 +301,8 @@ TEST_CASE("platform: the cutting-stock LP bounds every plan from below and its p
   const auto cs = platform::cutting_stock(comb, scene, singles, phipack::lp::ClpSolver{}, {}, phipack::lp::CbcSolver{});
   CHECK(cs.integer_platforms >= cs.lower_bound);
   CHECK(cs.integer_platforms <= cs.rounded_platforms);
+  // Every plan is made of the columns, so one proven optimal over them is the plan.
+  CHECK((!cs.integer_proven || cs.integer_platforms == cs.plan.platforms));
 #else
   const auto cs = platform::cutting_stock(comb, scene, singles, phipack::lp::ClpSolver{});
 #endif

@@ -348,14 +348,28 @@ CuttingStock cutting_stock(const Combiners& c, const Scene& scene, const std::ve
 
   // The residual plan: ⌊x⌋ copies of the LP's columns (or, when every x is below one, one copy of
   // the column that covers the most of what is left), then column generation again for the
-  // demand left, until none is left. Its columns, and capped ones (a layout priced by the duals
+  // demand left, until none is left; after every step the demand left stacked as leftovers is
+  // tried as well (the small remainders that the LP spreads over many columns fit a few mixed
+  // platforms exactly). Its columns, and capped ones (a layout priced by the duals
   // may hold more of a geometry than is left: the weight is scaled down by the share used and the
   // layout priced again), also feed the integer program.
   {
     Plan p;
     std::vector<long> left = demand;
     const auto any_left = [&] { return *std::max_element(left.begin(), left.end()) > 0; };
+    std::optional<Plan> stacked;  // the fewest platforms of "the plan so far, the rest stacked"
     for (int guard = 0; guard < 1000 && any_left(); ++guard) {
+      if (guard > 0) {
+        Plan q = p;
+        std::vector<long> rest = left;
+        for (const auto& b : leftover_layouts(c, scene, left)) {
+          detail::take_copies(q, b, 1, rest);
+          detail::add_column(out.columns, b);
+        }
+        finish(q);
+        if (*std::max_element(rest.begin(), rest.end()) <= 0 && (!stacked || q.platforms < stacked->platforms))
+          stacked = std::move(q);
+      }
       const lp::LpSolution sol = generate(left).first;
       std::vector<double> w(static_cast<std::size_t>(G), 0.0);
       for (int g = 0; g < G; ++g)
@@ -390,14 +404,24 @@ CuttingStock cutting_stock(const Combiners& c, const Scene& scene, const std::ve
       for (const auto& [q, copies] : picks) detail::take_copies(p, out.columns[q], copies, left);
     }
     finish(p);
-    out.residual_platforms = p.platforms;
-    if (!any_left() && p.platforms < out.plan.platforms) out.plan = std::move(p);
+    bool covers = !any_left();
+    if (stacked && (!covers || stacked->platforms < p.platforms)) p = std::move(*stacked), covers = true;
+    if (covers) {
+      out.residual_platforms = p.platforms;
+      if (p.platforms < out.plan.platforms) out.plan = std::move(p);
+    }
   }
 
   if constexpr (!std::is_same_v<std::remove_cvref_t<IntegerSolver>, std::nullptr_t>) {
-    // The integer program over every column generated: the fewest platforms covering d.
+    // The integer program over every column generated: the fewest platforms covering d, asked for
+    // fewer than the best plan so far (a cut-off that prunes most of the search: proving that no
+    // such plan exists is then proving the best plan optimal over the columns).
     const auto integer_plan = [&](const std::vector<long>& d, Plan base) -> std::optional<std::pair<Plan, bool>> {
-      const lp::LpSolution solved = integer(detail::cover_program(out.columns, d, true));
+      lp::LinearProgram program = detail::cover_program(out.columns, d, true);
+      const int fewer = program.add_row(-lp::infinity, double(out.plan.platforms - 1));
+      for (std::size_t q = 0; q < out.columns.size(); ++q) program.add_entry(fewer, int(q), 1);
+      const lp::LpSolution solved = integer(program);
+      if (solved.status == lp::LpStatus::infeasible) return std::pair{out.plan, true};
       if (solved.status != lp::LpStatus::optimal && solved.status != lp::LpStatus::feasible) return std::nullopt;
       for (std::size_t q = 0; q < out.columns.size(); ++q) {
         const int copies = int(std::lround(solved.x[q]));
