@@ -40,6 +40,31 @@ std::string counts_text(const std::vector<int>& c) {
   return s;
 }
 
+/// A part in the packing file: its shape, or for a union {"type": "union", "members": [{"shape",
+/// "position", "rotation"}, …]} in the part's frame.
+nlohmann::json part_json(const platform::Oriented& o) {
+  const auto convex = [](const platform::Piece& p) {
+    return std::visit([](const auto& s) { return phipack_examples::shape_json(s); }, p.shape);
+  };
+  if (o.pieces.size() == 1) return convex(o.pieces.front());
+  nlohmann::json members = nlohmann::json::array();
+  for (const auto& p : o.pieces)
+    members.push_back({{"shape", convex(p)},
+                       {"position", phipack_examples::to_json(p.local.translation)},
+                       {"rotation", phipack_examples::to_json(p.local.rotation)}});
+  return {{"type", "union"}, {"members", members}};
+}
+
+/// The mesh of a part placed at `at` (the identity: in its own frame), its pieces' meshes together.
+phipack_examples::Mesh part_mesh(const platform::Oriented& o, const phipack::Placement<double>& at, int segments) {
+  phipack_examples::Mesh m;
+  for (const auto& p : o.pieces)
+    phipack_examples::append(
+        m, std::visit([&](const auto& s) { return phipack_examples::world_mesh(s, at.compose(p.local), segments); },
+                      p.shape));
+  return m;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -176,8 +201,8 @@ int main(int argc, char** argv) {
     for (const auto& p : parts) {
       auto [it, fresh] = index.try_emplace(p.o, int(shapes.size()));
       if (fresh) {
-        shapes.push_back(std::visit([](const auto& s) { return phipack_examples::shape_json(s); }, p.o->shape));
-        const auto local = std::visit([](const auto& s) { return phipack_examples::local_mesh(s, 48); }, p.o->shape);
+        shapes.push_back(part_json(*p.o));
+        const auto local = part_mesh(*p.o, phipack::Placement<double>::identity(), 48);
         part_meshes.push_back({scene.geometries[std::size_t(p.geometry)].name, local.vertices, local.triangles});
       }
       auto at = phipack::to_placement(p.o->rotation);
@@ -187,7 +212,7 @@ int main(int argc, char** argv) {
                          {"position", phipack_examples::to_json(at.translation)},
                          {"rotation", phipack_examples::to_json(at.rotation)},
                          {"geometry", scene.geometries[std::size_t(p.geometry)].name}});
-      meshes.push_back(std::visit([&](const auto& s) { return phipack_examples::world_mesh(s, at, 24); }, p.o->shape));
+      meshes.push_back(part_mesh(*p.o, at, 24));
       colours.push_back(phipack_examples::palette(std::size_t(p.geometry)));
     }
     const Vec3<double> box(scene.x, scene.y, scene.height);

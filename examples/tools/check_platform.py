@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Re-checks a build platform (a phipack packing.json of cylinders, oblique cylinders and convex
-polyhedra) on its own, without phipack: every pair at least RHO apart, every part inside the
+"""Re-checks a build platform (a phipack packing.json of cylinders, oblique cylinders, convex
+polyhedra and unions of them) on its own, without phipack: every pair at least RHO apart, every part inside the
 building space and standing on the platform.
 
     python3 check_platform.py DIR/platform-1.json --rho 1 [--tolerance 1e-6]
@@ -8,8 +8,9 @@ building space and standing on the platform.
 A pair is proven RHO apart by a direction n whose slab separates the two parts by RHO or more:
 -(h_A(n) + h_B(-n)) >= RHO, h the closed-form support functions. The direction is searched from
 the centre line by a pattern search on the sphere; a pair for which none is found fails (a
-failure is not a proof of overlap, only that this check could not prove the distance). Exits 1
-on any failure."""
+failure is not a proof of overlap, only that this check could not prove the distance). A union
+is checked by its convex members, each against every member of the other parts. Exits 1 on any
+failure."""
 import argparse
 import itertools
 import json
@@ -27,9 +28,12 @@ def unit(v):
     return (v[0] / n, v[1] / n, v[2] / n)
 
 
+def mat_mat(A, B): return [[sum(A[i][k] * B[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+
+
 class Part:
-    def __init__(self, shape, obj):
-        self.shape, self.R, self.p = shape, obj["rotation"], tuple(obj["position"])
+    def __init__(self, shape, obj, owner=0):
+        self.shape, self.R, self.p, self.owner = shape, obj["rotation"], tuple(obj["position"]), owner
         kind = shape["type"]
         if kind == "convex_polyhedron":
             self.world = [tuple(self.p[i] + mat_vec(self.R, v)[i] for i in range(3)) for v in shape["vertices"]]
@@ -98,14 +102,26 @@ def main():
     args = ap.parse_args()
     data = json.load(open(args.packing))
     size = data["container"]["size"]
-    parts = [Part(data["shapes"][o["shape"]], o) for o in data["objects"]]
+    parts = []  # convex pieces; a union's members share their owner
+    for k, o in enumerate(data["objects"]):
+        shape = data["shapes"][o["shape"]]
+        if shape["type"] != "union":
+            parts.append(Part(shape, o, k))
+            continue
+        for m in shape["members"]:
+            at = {"rotation": mat_mat(o["rotation"], m["rotation"]),
+                  "position": [o["position"][i] + mat_vec(o["rotation"], m["position"])[i] for i in range(3)]}
+            parts.append(Part(m["shape"], at, k))
     boxes = [p.box() for p in parts]
     worst_outside, lowest_gap, pairs, failed = 0.0, math.inf, 0, 0
+    bottom = {}
     for p, b in zip(parts, boxes):
         for k in range(3):
             worst_outside = max(worst_outside, -b[k][0], b[k][1] - size[k])
-        if abs(b[2][0]) > args.tolerance:
-            print("check_platform: a part does not stand on the platform (bottom at %.3g)" % b[2][0])
+        bottom[p.owner] = min(bottom.get(p.owner, math.inf), b[2][0])
+    for z in bottom.values():
+        if abs(z) > args.tolerance:
+            print("check_platform: a part does not stand on the platform (bottom at %.3g)" % z)
             failed += 1
     # Pairs whose boxes come within rho: a sweep along x.
     order = sorted(range(len(parts)), key=lambda i: boxes[i][0][0])
@@ -113,6 +129,8 @@ def main():
         for j in order[ii + 1:]:
             if boxes[j][0][0] - boxes[i][0][1] >= args.rho:
                 break
+            if parts[i].owner == parts[j].owner:
+                continue
             if any(boxes[j][k][0] - boxes[i][k][1] >= args.rho or boxes[i][k][0] - boxes[j][k][1] >= args.rho
                    for k in (1, 2)):
                 continue
@@ -121,9 +139,9 @@ def main():
             lowest_gap = min(lowest_gap, gap)
             if gap < args.rho - args.tolerance:
                 failed += 1
-    print("check_platform: %d parts, %d close pairs, least proven gap %.9f (searched up to rho - tolerance; rho %g), "
+    print("check_platform: %d parts (%d convex pieces), %d close pairs, least proven gap %.9f (searched up to rho - tolerance; rho %g), "
           "containment violation %.2e"
-          % (len(parts), pairs, lowest_gap, args.rho, worst_outside))
+          % (len(bottom), len(parts), pairs, lowest_gap, args.rho, worst_outside))
     if worst_outside > args.tolerance:
         failed += 1
     if failed:

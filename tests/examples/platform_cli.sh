@@ -90,6 +90,28 @@ assert all(g["produced"] >= g["demand"] for g in s["geometries"]), "demand not m
 print("prism scene:", s["platforms"], "platforms, certified")
 PY
 python3 "$tools/check_platform.py" "$dir/prisms/platform-1.json" --rho 1
+# A union (a mushroom: stem, cap and a hexagonal lug turned on its side), tilted 10°, plans and
+# certifies by its pieces; the checker agrees.
+cat > "$dir/union.json" <<'JSON'
+{"platform": {"x": 60, "y": 40, "height": 50}, "rho": 1,
+ "components": [{"name": "mushroom", "shape": "union", "inclination_deg": 10, "demand": 100,
+                 "members": [{"shape": "cylinder", "diameter": 3, "length": 8},
+                             {"shape": "cylinder", "diameter": 7, "length": 2, "position": [0, 0, 5]},
+                             {"shape": "prism", "sides": 6, "diameter": 4, "length": 3, "position": [1.5, 0, -2.5],
+                              "rotation_deg": [0, 90, 0]}]},
+                {"name": "pin", "diameter": 2, "length": 6, "demand": 100}]}
+JSON
+"$exe" --scene "$dir/union.json" --out "$dir/union" > "$dir/union.log"
+python3 - "$dir/union/summary.json" "$dir/union/platform-1.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["certified"], "union platforms not certified"
+assert all(g["produced"] >= g["demand"] for g in s["geometries"]), "demand not met"
+p = json.load(open(sys.argv[2]))
+assert any(sh["type"] == "union" and len(sh["members"]) == 3 for sh in p["shapes"]), "no union in the packing file"
+print("union scene:", s["platforms"], "platforms, certified")
+PY
+python3 "$tools/check_platform.py" "$dir/union/platform-1.json" --rho 1
 bad() {
   echo "$1" > "$dir/bad.json"
   set +e
@@ -105,4 +127,6 @@ bad '{"components": [{"length": 10, "diameter": 3, "demand": 10.5}]}' "whole num
 bad '{"platform": {"x": 20, "y": 20}, "components": [{"length": 10, "diameter": 30}]}' larger
 bad '{"components": "none"}' components
 bad '{"components": [{"shape": "prism", "sides": 2, "length": 5, "diameter": 3}]}' sides
+bad '{"components": [{"shape": "union", "members": [{"shape": "union"}]}]}' convex
+bad '{"components": [{"shape": "union"}]}' members
 echo "platform CLI: all good"

@@ -9,6 +9,33 @@
 using Approx = Catch::Detail::Approx;
 namespace platform = phipack::platform;
 
+namespace {
+/// The closest pair (all pairs) and the worst containment violation of a placed layout, and
+/// whether every part stands on the platform.
+struct BruteForce {
+  double closest = 1e300, outside = 0;
+  bool standing = true;
+};
+BruteForce brute_force(const platform::Scene& scene, const std::vector<platform::Placed>& parts) {
+  BruteForce b;
+  const phipack::Vec3<double> box(scene.x, scene.y, scene.height);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const auto at = platform::placement_of(*parts[i].o, parts[i].position);
+    for (const auto& piece : parts[i].o->pieces)
+      b.outside =
+          std::max(b.outside,
+                   -std::visit([&](const auto& s) { return phipack::containment_phi(s, at.compose(piece.local), box); },
+                               piece.shape));
+    b.standing = b.standing && std::abs(platform::support(*parts[i].o, at, {0, 0, -1})) < 1e-9;
+    for (std::size_t j = i + 1; j < parts.size(); ++j)
+      b.closest =
+          std::min(b.closest, platform::distance(*parts[i].o, parts[i].position, *parts[j].o, parts[j].position));
+  }
+  return b;
+}
+
+}  // namespace
+
 TEST_CASE("platform: lattices have the spacings that Scheithauer 2023 and the oblique model imply", "[platform]") {
   auto scene = platform::scheithauer2023_scene();
   // CG1 (vertical, d = 3, ρ = 1): the hexagonal lattice, spacing 4 and rows 2√3 apart.
@@ -40,28 +67,13 @@ TEST_CASE("platform: every layout is certified in 3D by brute force", "[platform
       const auto parts = platform::place(comb, *layout, turned);
       REQUIRE(int(parts.size()) == layout->counts[0] + layout->counts[1] + layout->counts[2]);
       CHECK(std::min({layout->counts[0], layout->counts[1], layout->counts[2]}) > 0);
-      double closest = 1e300, outside = 0;
-      for (std::size_t i = 0; i < parts.size(); ++i) {
-        auto at = phipack::to_placement(parts[i].o->rotation);
-        at.translation = parts[i].position;
-        outside = std::max(outside, -std::visit(
-                                        [&](const auto& s) {
-                                          return phipack::containment_phi(
-                                              s, at, phipack::Vec3<double>(scene.x, scene.y, scene.height));
-                                        },
-                                        parts[i].o->shape));
-        // Standing on the platform: the lowest point at z = 0.
-        CHECK(std::visit([&](const auto& s) { return phipack::support_value(s, at, phipack::Vec3<double>(0, 0, -1)); },
-                         parts[i].o->shape) == Approx(0).margin(1e-12));
-        for (std::size_t j = i + 1; j < parts.size(); ++j)  // all pairs
-          closest =
-              std::min(closest, platform::distance(*parts[i].o, parts[i].position, *parts[j].o, parts[j].position));
-      }
+      const auto b = brute_force(scene, parts);
+      CHECK(b.standing);
       INFO(platform::to_string(model) << (along_x ? " rows along x" : " rows along y"));
-      CHECK(closest >= scene.rho - 1e-9);
-      CHECK(outside <= 1e-9);
+      CHECK(b.closest >= scene.rho - 1e-9);
+      CHECK(b.outside <= 1e-9);
       const auto cert = platform::certify(scene, parts);
-      CHECK(cert.min_distance == Approx(closest).margin(1e-12));
+      CHECK(cert.min_distance == Approx(b.closest).margin(1e-12));
     }
   }
 }
@@ -92,34 +104,6 @@ TEST_CASE("platform: bad scenes get a clear error", "[platform]") {
 }
 
 namespace {
-/// The closest pair (all pairs) and the worst containment violation of a placed layout, and
-/// whether every part stands on the platform.
-struct BruteForce {
-  double closest = 1e300, outside = 0;
-  bool standing = true;
-};
-BruteForce brute_force(const platform::Scene& scene, const std::vector<platform::Placed>& parts) {
-  BruteForce b;
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    auto at = phipack::to_placement(parts[i].o->rotation);
-    at.translation = parts[i].position;
-    b.outside = std::max(b.outside, -std::visit(
-                                        [&](const auto& s) {
-                                          return phipack::containment_phi(
-                                              s, at, phipack::Vec3<double>(scene.x, scene.y, scene.height));
-                                        },
-                                        parts[i].o->shape));
-    const double bottom =
-        std::visit([&](const auto& s) { return phipack::support_value(s, at, phipack::Vec3<double>(0, 0, -1)); },
-                   parts[i].o->shape);
-    b.standing = b.standing && std::abs(bottom) < 1e-9;
-    for (std::size_t j = i + 1; j < parts.size(); ++j)
-      b.closest =
-          std::min(b.closest, platform::distance(*parts[i].o, parts[i].position, *parts[j].o, parts[j].position));
-  }
-  return b;
-}
-
 /// A layout placed and checked by brute force: ρ apart, inside, standing; its parts.
 std::vector<platform::Placed> check_by_brute_force(const platform::Scene& scene, const platform::Board& board,
                                                    std::vector<platform::Oriented>& turned) {
@@ -147,6 +131,77 @@ platform::Scene mixed_scene() {
   return scene;
 }
 }  // namespace
+
+namespace {
+/// A plus sign standing on the platform: two crossed bars of 12 × 4 × 4 mm (a union), or the
+/// convex hull of the same corners.
+platform::Geometry plus_sign(bool hull) {
+  const auto bar = [](double a, double b) {
+    std::vector<std::array<double, 3>> v;
+    for (double x : {-a, a})
+      for (double y : {-b, b})
+        for (double z : {-2.0, 2.0}) v.push_back({x, y, z});
+    return v;
+  };
+  platform::Geometry g;
+  g.name = hull ? "hull" : "plus";
+  g.shape = hull ? platform::PartShape::polyhedron : platform::PartShape::composed;
+  if (hull) {
+    g.points = bar(6, 2);
+    for (const auto& p : bar(2, 6)) g.points.push_back(p);
+    return g;
+  }
+  for (const auto& points : {bar(6, 2), bar(2, 6)}) {
+    platform::Geometry m;
+    m.shape = platform::PartShape::polyhedron;
+    m.points = points;
+    g.members.push_back(m);
+  }
+  return g;
+}
+}  // namespace
+
+TEST_CASE("platform: a union packs by its pieces, closer than its convex hull", "[platform]") {
+  platform::Scene scene;
+  scene.x = 50;
+  scene.y = 40;
+  scene.geometries = {plus_sign(false), plus_sign(true)};
+  platform::validate(scene);
+  const auto plus = platform::orient(scene, 0, false), hull = platform::orient(scene, 1, false);
+  CHECK(plus.pieces.size() == 2);
+  CHECK(plus.low[2] == Approx(2));
+  // Rows of pluses nest: 13 mm apart in a row, the next row shifted by half that and 9 mm on
+  // (its lower arm between this row's upper arms, ρ from both); the hull's octagons cannot.
+  const auto a = platform::best_lattice(plus, scene.rho, 0.05), b = platform::best_lattice(hull, scene.rho, 0.05);
+  CHECK(a.p == Approx(13).margin(1e-6));
+  CHECK(a.cell() < 0.85 * b.cell());
+  const platform::Combiners comb(scene);
+  const auto one = platform::single_type(comb, scene, 0), other = platform::single_type(comb, scene, 1);
+  CHECK(one.layout.counts[0] > other.layout.counts[1]);
+  std::vector<platform::Oriented> turned;
+  const auto parts = check_by_brute_force(scene, one, turned);
+  CHECK(platform::certify(scene, parts).min_distance == Approx(brute_force(scene, parts).closest).margin(1e-9));
+  // A union is no slot for a smaller part (its hull is not the part).
+  CHECK_FALSE(platform::contains(plus, hull));
+  auto bad = scene;
+  bad.geometries[0].members.clear();
+  CHECK_THROWS_WITH(platform::validate(bad), Catch::Contains("members"));
+  bad = scene;
+  bad.geometries[0].members[1] = plus_sign(false);
+  CHECK_THROWS_WITH(platform::validate(bad), Catch::Contains("convex"));
+  bad = scene;
+  bad.geometries[0].members[0].inclination_deg = 10;
+  CHECK_THROWS_WITH(platform::validate(bad), Catch::Contains("inclined"));
+  bad = scene;
+  bad.geometries[0].members[0].position[1] = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_WITH(platform::validate(bad), Catch::Contains("finite"));
+  bad = scene;
+  bad.geometries[1].members.push_back(plus_sign(true));
+  CHECK_THROWS_WITH(platform::validate(bad), Catch::Contains("only a union"));
+  CHECK_THROWS_WITH(
+      platform::scene_from_json(nlohmann::json::parse(R"({"components": [{"shape": "union", "members": 3}]})")),
+      Catch::Contains("'members'"));
+}
 
 TEST_CASE("platform: the pricing's layouts (one and two levels) are certified by brute force", "[platform]") {
   const auto scene = mixed_scene();

@@ -50,3 +50,35 @@ TEST_CASE("certify: shape sets and bad input", "[scene][certify]") {
   CHECK_THROWS_AS(phipack::certify(shapes, std::vector<int>{0, 2}, at), phipack::invalid_input);
   CHECK_THROWS_AS(phipack::certify(shapes, std::vector<int>{0}, at), phipack::invalid_input);
 }
+
+TEST_CASE("certify: the pieces of one composed object are not checked against each other", "[scene][certify]") {
+  // Two plus signs, each two crossed bars; the bars of one plus overlap, the pluses are 0.5 apart.
+  const std::vector<phipack::ConvexPolyhedron<double>> shapes{
+      phipack::ConvexPolyhedron<double>::from_points({{-1.5, -0.5, -0.5},
+                                                      {1.5, -0.5, -0.5},
+                                                      {-1.5, 0.5, -0.5},
+                                                      {1.5, 0.5, -0.5},
+                                                      {-1.5, -0.5, 0.5},
+                                                      {1.5, -0.5, 0.5},
+                                                      {-1.5, 0.5, 0.5},
+                                                      {1.5, 0.5, 0.5}}),
+      phipack::ConvexPolyhedron<double>::from_points({{-0.5, -1.5, -0.5},
+                                                      {0.5, -1.5, -0.5},
+                                                      {-0.5, 1.5, -0.5},
+                                                      {0.5, 1.5, -0.5},
+                                                      {-0.5, -1.5, 0.5},
+                                                      {0.5, -1.5, 0.5},
+                                                      {-0.5, 1.5, 0.5},
+                                                      {0.5, 1.5, 0.5}})};
+  const std::vector<Placement<double>> at{
+      Placement<double>::translated({0, 0, 0}), Placement<double>::translated({0, 0, 0}),
+      Placement<double>::translated({3.5, 0, 0}), Placement<double>::translated({3.5, 0, 0})};
+  const std::vector<int> shape_of{0, 1, 0, 1};
+  phipack::CertifyOptions<double> o;
+  o.reach = 1;
+  CHECK(phipack::certify(shapes, shape_of, at, o).min_distance < 0);  // as four objects: overlaps
+  const auto c = phipack::certify(shapes, shape_of, at, o, {0, 0, 1, 1});
+  CHECK(c.min_distance == Approx(0.5).margin(1e-9));
+  CHECK(c.closest == std::pair<int, int>{0, 2});  // the two horizontal bars
+  CHECK_THROWS_AS(phipack::certify(shapes, shape_of, at, o, {0, 1}), phipack::invalid_input);
+}

@@ -54,11 +54,17 @@ auto radius_of(const Shape& shape) {
 }
 }  // namespace detail
 
-/// Certifies object i = shapes[shape_of[i]] at placements[i], for every i.
+/// Certifies object i = shapes[shape_of[i]] at placements[i], for every i. With `owner` (one
+/// entry per placement), the convex pieces of composed objects are certified: pieces with the
+/// same owner belong to one object and are not checked against each other (they may overlap),
+/// and `closest` names the two pieces.
 template <class Shape, class S>
 PackingCertificate<S> certify(const std::vector<Shape>& shapes, const std::vector<int>& shape_of,
-                              const std::vector<Placement<S>>& placements, const CertifyOptions<S>& options = {}) {
+                              const std::vector<Placement<S>>& placements, const CertifyOptions<S>& options = {},
+                              const std::vector<int>& owner = {}) {
   if (shape_of.size() != placements.size()) throw invalid_input("phipack: certify needs one shape index per placement");
+  if (!owner.empty() && owner.size() != placements.size())
+    throw invalid_input("phipack: certify needs one owner per placement (or none)");
   PackingCertificate<S> c;
   std::vector<Vec3<double>> centres(placements.size());
   std::vector<double> radii(placements.size());
@@ -73,6 +79,7 @@ PackingCertificate<S> certify(const std::vector<Shape>& shapes, const std::vecto
       c.worst_outside = std::max(c.worst_outside, -containment_phi(shape, placements[i], *options.container));
   }
   for (const auto& [i, j] : close_pairs(centres, radii, double(options.reach))) {
+    if (!owner.empty() && owner[std::size_t(i)] == owner[std::size_t(j)]) continue;
     const auto d = signed_distance(shapes[std::size_t(shape_of[std::size_t(i)])], placements[std::size_t(i)],
                                    shapes[std::size_t(shape_of[std::size_t(j)])], placements[std::size_t(j)]);
     ++c.pairs;

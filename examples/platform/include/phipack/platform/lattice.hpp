@@ -3,7 +3,8 @@
 // signed distance (an adjusted phi-function: dist ≥ ρ), so inclined parts may overhang one
 // another: the least spacing p along a row, then for every row shift q (step Scene::shift_step)
 // the least row distance s keeping all near lattice neighbours ρ apart; the q with the least
-// cell p·s wins. Each distance along a line is phipack::contact_along (Newton on a convex function).
+// cell p·s wins. Each distance along a line is phipack::contact_along (Newton on a convex function),
+// for a union the first over its members' pairs.
 #pragma once
 
 #include "phipack/platform/scheithauer2023.hpp"
@@ -25,17 +26,41 @@ namespace phipack::platform {
 /// dispatches on the part).
 using Shape = ShapeSet<Cylinder<double>, ObliqueCylinder<double>, ConvexPolyhedron<double>>;
 
-/// A component in one orientation: its shape and rotation, and its exact extents.
+/// A convex piece of a part, placed in the part's frame (a convex part is one piece at the
+/// identity; a union has one per member).
+struct Piece {
+  Shape shape = Cylinder<double>(1, 1);
+  Placement<double> local = Placement<double>::identity();
+};
+
+/// A component in one orientation: its pieces and rotation, and its exact extents.
 struct Oriented {
   int geometry = 0;
   bool across = false;  ///< inclination across the rows (else along them)
-  int orientation = 0;  ///< which of the geometry's allowed orientations (prisms and polyhedra)
-  Shape shape = Cylinder<double>(1, 1);
+  int orientation = 0;  ///< which of the geometry's allowed orientations (prisms, polyhedra, unions)
+  std::vector<Piece> pieces{Piece{}};
   Pose<double> rotation;   ///< translation zero
   Vec3<double> low, high;  ///< support in −e_i and +e_i: the part spans centre − low .. centre + high
 };
 
-/// The shape of a geometry, inclined towards +x (its rotation turns it afterwards).
+/// The placement of a part of `o` whose centre is at `position`.
+inline Placement<double> placement_of(const Oriented& o, const Vec3<double>& position) {
+  auto at = to_placement(o.rotation);
+  at.translation = position;
+  return at;
+}
+
+/// The support function of the part (the greatest over its pieces) at placement `at`.
+inline double support(const Oriented& o, const Placement<double>& at, const Vec3<double>& d) {
+  double h = -std::numeric_limits<double>::infinity();
+  for (const auto& piece : o.pieces)
+    h = std::max(h,
+                 std::visit([&](const auto& s) { return support_value(s, at.compose(piece.local), d); }, piece.shape));
+  return h;
+}
+
+/// The shape of a convex geometry (a cylinder, prism or polyhedron), inclined towards +x (its
+/// rotation turns it afterwards).
 inline Shape make_shape(const Geometry& g) {
   const double a = g.inclination_deg * std::numbers::pi / 180;
   if (g.shape == PartShape::prism) {
@@ -59,6 +84,19 @@ inline Shape make_shape(const Geometry& g) {
   return Cylinder<double>(g.diameter / 2, g.length);
 }
 
+/// The pieces of a geometry: one convex shape, or a union's members at their places.
+inline std::vector<Piece> make_pieces(const Geometry& g) {
+  if (g.shape != PartShape::composed) return {Piece{make_shape(g), Placement<double>::identity()}};
+  std::vector<Piece> out;
+  const double deg = std::numbers::pi / 180;
+  for (const auto& m : g.members) {
+    const Vec3<double> e(m.rotation_deg[0] * deg, m.rotation_deg[1] * deg, m.rotation_deg[2] * deg);
+    out.push_back(
+        {make_shape(m), Placement<double>{Vec3<double>(m.position[0], m.position[1], m.position[2]), euler_zxz(e)}});
+  }
+  return out;
+}
+
 /// Rows run along the lattice's first axis (local x of the section). `across`: the inclination
 /// points across the rows. For a tilted right cylinder the tilt is a rotation about y by the angle.
 /// A prism or polyhedron is first turned by its allowed orientation `orientation` (z-x-z Euler
@@ -69,11 +107,11 @@ inline Oriented orient(const Scene& scene, int geometry, bool across, int orient
   o.geometry = geometry;
   o.across = across;
   o.orientation = orientation;
-  o.shape = make_shape(g);
+  o.pieces = make_pieces(g);
   const double a = g.inclination_deg * std::numbers::pi / 180;
   const double turn = across ? std::numbers::pi / 2 : 0;  // about z
   // z-x-z Euler angles: a tilt about y is Rz(π/2)·Rx(a)·Rz(−π/2); the turn adds to the first angle.
-  const bool tilt = g.shape != PartShape::cylinder || g.model == CylinderModel::tilted;
+  const bool tilt = g.shape != PartShape::cylinder || g.model == CylinderModel::tilted;  // prisms, polyhedra, unions
   o.rotation.euler =
       (tilt && a != 0) ? Vec3<double>(turn + std::numbers::pi / 2, a, -std::numbers::pi / 2) : Vec3<double>(turn, 0, 0);
   if (g.shape != PartShape::cylinder && orientation < int(g.orientations.size())) {
@@ -82,35 +120,50 @@ inline Oriented orient(const Scene& scene, int geometry, bool across, int orient
     const Mat3<double> r = euler_zxz(o.rotation.euler) * euler_zxz(Vec3<double>(e[0] * deg, e[1] * deg, e[2] * deg));
     o.rotation.euler = euler_zxz_from_matrix(r);
   }
-  const auto at = to_placement(o.rotation);
+  const auto at = placement_of(o, Vec3<double>::Zero());
   for (int i = 0; i < 3; ++i) {
     Vec3<double> e = Vec3<double>::Zero();
     e[i] = 1;
-    o.high[i] = std::visit([&](const auto& s) { return support_value(s, at, e); }, o.shape);
-    o.low[i] = std::visit([&](const auto& s) { return support_value(s, at, Vec3<double>(-e)); }, o.shape);
+    o.high[i] = support(o, at, e);
+    o.low[i] = support(o, at, Vec3<double>(-e));
   }
   return o;
 }
 
+/// The signed distance of two parts: the least over their pieces' pairs.
 inline double distance(const Oriented& a, const Vec3<double>& pa, const Oriented& b, const Vec3<double>& pb) {
-  auto A = to_placement(a.rotation), B = to_placement(b.rotation);
-  A.translation = pa;
-  B.translation = pb;
-  return signed_distance(a.shape, A, b.shape, B).value;
+  const auto A = placement_of(a, pa), B = placement_of(b, pb);
+  double d = std::numeric_limits<double>::infinity();
+  for (const auto& x : a.pieces)
+    for (const auto& y : b.pieces)
+      d = std::min(d, signed_distance(x.shape, A.compose(x.local), y.shape, B.compose(y.local)).value);
+  return d;
 }
 
-/// The smallest t ≥ 0 such that b at start − t·u is still ρ from a, start being ρ-feasible: Newton
-/// on the convex t ↦ dist from the feasible side never passes the root. +∞ if never closer than ρ.
-inline double approach(const Oriented& a, const Oriented& b, const Vec3<double>& start, const Vec3<double>& u,
-                       double rho) {
-  auto A = to_placement(a.rotation), B = to_placement(b.rotation);
-  B.translation = start;
+/// The smallest t ≥ 0 such that piece j of b, at start − t·u, is still ρ from piece i of a, start
+/// being ρ-feasible: Newton on the convex t ↦ dist from the feasible side never passes the root.
+/// +∞ if never closer than ρ.
+inline double approach(const Oriented& a, std::size_t i, const Oriented& b, std::size_t j, const Vec3<double>& start,
+                       const Vec3<double>& u, double rho) {
+  const auto A = placement_of(a, Vec3<double>::Zero()), B = placement_of(b, start);
   ContactAlongOptions<double> o;
   o.target = rho;
   o.slack = 1e-12;
   o.max_iterations = 80;
   o.moving = MovingShape::b;
-  return contact_along(a.shape, A, b.shape, B, Vec3<double>(-u), o).travel;
+  return contact_along(a.pieces[i].shape, A.compose(a.pieces[i].local), b.pieces[j].shape, B.compose(b.pieces[j].local),
+                       Vec3<double>(-u), o)
+      .travel;
+}
+
+/// The same for whole parts: the first pair of pieces to come within ρ stops b (for a union, the
+/// least over the pairs; b at any start − t·u with t below it keeps ρ from a).
+inline double approach(const Oriented& a, const Oriented& b, const Vec3<double>& start, const Vec3<double>& u,
+                       double rho) {
+  double t = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < a.pieces.size(); ++i)
+    for (std::size_t j = 0; j < b.pieces.size(); ++j) t = std::min(t, approach(a, i, b, j, start, u, rho));
+  return t;
 }
 
 /// A lattice {i·(p, 0) + j·(q, s)} of one oriented component (rows along local x).

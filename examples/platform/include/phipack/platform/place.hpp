@@ -63,9 +63,7 @@ inline std::vector<Placed> place(const Combiner& c, const Layout& l, std::vector
     // to bring the lowest extent to x = 0 (the certificate checks the rest).
     double shift = 0;
     for (const auto& p : out) {
-      const auto at = to_placement(p.o->rotation);
-      const double low =
-          std::visit([&](const auto& sh) { return support_value(sh, at, Vec3<double>(-1, 0, 0)); }, p.o->shape);
+      const double low = support(*p.o, placement_of(*p.o, Vec3<double>::Zero()), Vec3<double>(-1, 0, 0));
       shift = std::max(shift, low - p.position[0]);
     }
     for (auto& p : out) p.position[0] += shift;
@@ -75,28 +73,32 @@ inline std::vector<Placed> place(const Combiner& c, const Layout& l, std::vector
 
 /// The certificate of one platform (phipack::certify): the least proven 3D distance between two
 /// components over all pairs that could come within ρ, and the worst violation of the building
-/// space.
+/// space. A union is certified by its pieces, each against every piece of the other parts (its
+/// own pieces may overlap).
 inline PackingCertificate<double> certify(const Scene& scene, const std::vector<Placed>& parts) {
   std::vector<Shape> shapes;
-  std::vector<const Oriented*> kinds;
-  std::vector<int> shape_of;
+  std::vector<const Shape*> kinds;
+  std::vector<int> shape_of, part_of;
   std::vector<Placement<double>> at;
-  for (const auto& p : parts) {
-    auto k = std::find(kinds.begin(), kinds.end(), p.o);
-    if (k == kinds.end()) {
-      kinds.push_back(p.o);
-      shapes.push_back(p.o->shape);
-      k = kinds.end() - 1;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const auto& p = parts[i];
+    const auto whole = placement_of(*p.o, p.position);
+    for (const auto& piece : p.o->pieces) {
+      auto k = std::find(kinds.begin(), kinds.end(), &piece.shape);
+      if (k == kinds.end()) {
+        kinds.push_back(&piece.shape);
+        shapes.push_back(piece.shape);
+        k = kinds.end() - 1;
+      }
+      shape_of.push_back(int(k - kinds.begin()));
+      part_of.push_back(int(i));
+      at.push_back(whole.compose(piece.local));
     }
-    shape_of.push_back(int(k - kinds.begin()));
-    auto placement = to_placement(p.o->rotation);
-    placement.translation = p.position;
-    at.push_back(placement);
   }
   CertifyOptions<double> options;
   options.reach = scene.rho;
   options.container = Vec3<double>(scene.x, scene.y, scene.height);
-  return phipack::certify(shapes, shape_of, at, options);
+  return phipack::certify(shapes, shape_of, at, options, part_of);
 }
 
 }  // namespace phipack::platform

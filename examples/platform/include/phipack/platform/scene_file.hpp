@@ -16,6 +16,13 @@
 // and allowed orientations, z-x-z Euler angles in degrees before standing on the platform (each
 // also turned a quarter about z): "orientations": [[0, 0, 0], [0, 90, 0]] (upright, lying).
 //
+// A union of such members (a composed part), each placed in the part's frame by its centre and
+// z-x-z Euler angles in degrees; the union is tilted and oriented as a whole:
+//
+//   {"name": "T", "shape": "union", "members": [
+//       {"shape": "cylinder", "diameter": 3, "length": 10},
+//       {"shape": "prism", "sides": 4, "diameter": 8, "length": 2, "position": [0, 0, 6]}]}
+//
 // Files are found relative to the scene file.
 #pragma once
 
@@ -99,11 +106,13 @@ inline Scene scene_from_json(const nlohmann::json& j, const std::filesystem::pat
   s.shift_step = get(j, "shift_step", s.shift_step);
   if (!j.contains("components") || !j["components"].is_array())
     throw std::invalid_argument("scene: 'components' must be a list");
-  for (const auto& c : j["components"]) {
-    Geometry g;
-    std::string fallback = "G";  // (appended, not "G" + …: GCC 12 warns falsely on that form)
-    fallback += std::to_string(s.geometries.size() + 1);
-    g.name = c.value("name", fallback);
+  const auto triple = [](const nlohmann::json& v, const std::string& what) {
+    if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
+      throw std::invalid_argument("scene: " + what + " must be [a, b, c]");
+    return std::array<double, 3>{v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
+  };
+  // A component, or a union's member (its own shape fields, and its place in the union's frame).
+  const auto read_geometry = [&](const nlohmann::json& c, Geometry& g) {
     g.length = get(c, "length", g.length);
     g.diameter = get(c, "diameter", g.diameter);
     g.inclination_deg = get(c, "inclination_deg", g.inclination_deg);
@@ -121,6 +130,8 @@ inline Scene scene_from_json(const nlohmann::json& j, const std::filesystem::pat
         g.points.push_back({p[0].get<double>(), p[1].get<double>(), p[2].get<double>()});
       }
     }
+    if (c.contains("position")) g.position = triple(c["position"], g.name + ": 'position'");
+    if (c.contains("rotation_deg")) g.rotation_deg = triple(c["rotation_deg"], g.name + ": 'rotation_deg'");
     if (c.contains("orientations")) {
       for (const auto& e : c["orientations"]) {
         if (!e.is_array() || e.size() != 3 || !e[0].is_number() || !e[1].is_number() || !e[2].is_number())
@@ -132,6 +143,22 @@ inline Scene scene_from_json(const nlohmann::json& j, const std::filesystem::pat
     if (c.contains("stl")) g.points = read_stl_points((base / c["stl"].get<std::string>()).string());
     if (g.shape == PartShape::polyhedron && g.points.empty())
       throw std::invalid_argument("scene: " + g.name + ": a polyhedron needs 'points', 'points_file' or 'stl'");
+  };
+  for (const auto& c : j["components"]) {
+    Geometry g;
+    std::string fallback = "G";  // (appended, not "G" + …: GCC 12 warns falsely on that form)
+    fallback += std::to_string(s.geometries.size() + 1);
+    g.name = c.value("name", fallback);
+    read_geometry(c, g);
+    if (c.contains("members")) {
+      if (!c["members"].is_array()) throw std::invalid_argument("scene: " + g.name + ": 'members' must be a list");
+      for (const auto& m : c["members"]) {
+        Geometry member;
+        member.name = g.name + " member " + std::to_string(g.members.size() + 1);
+        read_geometry(m, member);
+        g.members.push_back(std::move(member));
+      }
+    }
     if (c.contains("demand")) {
       const auto& d = c["demand"];
       if (!d.is_number_integer() && !(d.is_number() && d.get<double>() == std::floor(d.get<double>())))

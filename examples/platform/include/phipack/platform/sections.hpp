@@ -18,34 +18,40 @@
 namespace phipack::platform {
 
 /// The least offset along +y (rows along x) at which b's row keeps ρ from a's row whatever their
-/// relative position along x; rows with period `period` (0: one part) in b.
+/// relative position along x. For unions, the greatest such offset over their pieces' pairs.
 inline double row_gap(const Oriented& a, const Oriented& b, double rho) {
   const double far = a.high[1] + b.low[1] + rho + 1;
   const double reach = a.high[0] + a.low[0] + b.high[0] + b.low[0] + rho;
   const double dz = b.low[2] - a.low[2];  // both stand on the platform: their centres differ in height
-  // s(ξ) = the least y offset for the pair at x offset ξ: concave in ξ (a planar section of a
-  // convex set), so a scan and a golden-section refinement find its maximum.
-  const auto s = [&](double xi) {
-    const double t = approach(a, b, {xi, far, dz}, {0, 1, 0}, rho);
-    return std::isfinite(t) ? far - t : -std::numeric_limits<double>::infinity();
-  };
-  int best = 0;
-  const int n = 48;
-  std::vector<double> v(n + 1);
-  for (int k = 0; k <= n; ++k) {
-    v[std::size_t(k)] = s(-reach + 2 * reach * k / n);
-    if (v[std::size_t(k)] > v[std::size_t(best)]) best = k;
-  }
-  double lo = -reach + 2 * reach * std::max(0, best - 1) / n, hi = -reach + 2 * reach * std::min(n, best + 1) / n;
-  const double g = (std::sqrt(5.0) - 1) / 2;
-  for (int it = 0; it < 50; ++it) {
-    const double m1 = hi - g * (hi - lo), m2 = lo + g * (hi - lo);
-    if (s(m1) < s(m2))
-      lo = m1;
-    else
-      hi = m2;
-  }
-  return std::max(v[std::size_t(best)], s((lo + hi) / 2)) + 1e-7;  // head-room for the search's own error
+  double gap = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < a.pieces.size(); ++i)
+    for (std::size_t j = 0; j < b.pieces.size(); ++j) {
+      // s(ξ) = the least y offset for the two pieces at x offset ξ: concave in ξ (a planar
+      // section of a convex set), so a scan and a golden-section refinement find its maximum.
+      // (For a union the maximum over pairs is not concave: hence one search per pair.)
+      const auto s = [&](double xi) {
+        const double t = approach(a, i, b, j, {xi, far, dz}, {0, 1, 0}, rho);
+        return std::isfinite(t) ? far - t : -std::numeric_limits<double>::infinity();
+      };
+      int best = 0;
+      const int n = 48;
+      std::vector<double> v(n + 1);
+      for (int k = 0; k <= n; ++k) {
+        v[std::size_t(k)] = s(-reach + 2 * reach * k / n);
+        if (v[std::size_t(k)] > v[std::size_t(best)]) best = k;
+      }
+      double lo = -reach + 2 * reach * std::max(0, best - 1) / n, hi = -reach + 2 * reach * std::min(n, best + 1) / n;
+      const double g = (std::sqrt(5.0) - 1) / 2;
+      for (int it = 0; it < 50; ++it) {
+        const double m1 = hi - g * (hi - lo), m2 = lo + g * (hi - lo);
+        if (s(m1) < s(m2))
+          lo = m1;
+        else
+          hi = m2;
+      }
+      gap = std::max({gap, v[std::size_t(best)], s((lo + hi) / 2)});
+    }
+  return gap + 1e-7;  // head-room for the search's own error
 }
 
 /// A section kind: one oriented component and its lattice, rows along the platform side `along`.
@@ -118,17 +124,17 @@ struct Layout {
 /// True if b, standing on the platform in a's slot (same x, y), lies inside a (support functions
 /// compared over many directions); the certificate re-checks every layout made with it.
 inline bool contains(const Oriented& a, const Oriented& b) {
-  const auto pa = to_placement(a.rotation);
-  auto pb = to_placement(b.rotation);
-  pb.translation[2] = b.low[2] - a.low[2];  // both stand at z = 0
+  // Support functions see the convex hull: a union's slot is not its hull's.
+  if (a.pieces.size() != 1) return false;
+  const auto pa = placement_of(a, Vec3<double>::Zero());
+  const auto pb = placement_of(b, Vec3<double>(0, 0, b.low[2] - a.low[2]));  // both stand at z = 0
   const int n = 40;
   for (int i = 0; i <= n; ++i) {
     const double z = -1 + 2.0 * i / n, r = std::sqrt(std::max(0.0, 1 - z * z));
     for (int j = 0; j < 2 * n; ++j) {
       const double t = std::numbers::pi * j / n;
       const Vec3<double> d(r * std::cos(t), r * std::sin(t), z);
-      const double ha = std::visit([&](const auto& s) { return support_value(s, pa, d); }, a.shape);
-      const double hb = std::visit([&](const auto& s) { return support_value(s, pb, d); }, b.shape);
+      const double ha = support(a, pa, d), hb = support(b, pb, d);
       if (hb > ha + 1e-12) return false;
     }
   }
