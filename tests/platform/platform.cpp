@@ -161,6 +161,63 @@ platform::Geometry plus_sign(bool hull) {
 }
 }  // namespace
 
+TEST_CASE("platform: a thin section between two of overhanging parts keeps them apart", "[platform]") {
+  // Mushrooms (a 3 mm stem, a 7 mm cap 2 mm thick on top) and 6 mm pins that fit under the caps:
+  // a row of pins is close to a row of mushrooms, but two rows of caps need 8 mm between them.
+  platform::Scene scene;
+  scene.x = 30;
+  scene.y = 30;
+  platform::Geometry mushroom;
+  mushroom.name = "mushroom";
+  mushroom.shape = platform::PartShape::composed;
+  platform::Geometry stem, cap;
+  stem.diameter = 3;
+  stem.length = 10;
+  cap.diameter = 7;
+  cap.length = 2;
+  cap.position = {0, 0, 5};
+  mushroom.members = {stem, cap};
+  platform::Geometry pin;
+  pin.name = "pin";
+  pin.diameter = 2;
+  pin.length = 6;
+  scene.geometries = {mushroom, pin};
+  platform::validate(scene);
+  const platform::Combiner comb(scene, true);
+  const int K = int(comb.kinds().size());
+  for (int a = 0; a < K; ++a)
+    for (int b = 0; b < K; ++b)
+      for (int c = 0; c < K; ++c) CHECK(comb.gap(a, b) + comb.gap(b, c) >= comb.gap(a, c) - 1e-9);
+  // Mushrooms, one row of pins, mushrooms, each at the least gap: certified by brute force.
+  const auto kind_of = [&](int g) {
+    for (int k = 0; k < K; ++k)
+      if (comb.kinds()[std::size_t(k)].o.geometry == g) return k;
+    return -1;
+  };
+  const int m = kind_of(0), p = kind_of(1);
+  REQUIRE(m >= 0);
+  REQUIRE(p >= 0);
+  // The pins do go under the caps: the two transitions alone would leave the caps too close.
+  const auto& mo = comb.kinds()[std::size_t(m)].o;
+  const auto& po = comb.kinds()[std::size_t(p)].o;
+  CHECK(platform::row_gap(mo, po, scene.rho) + platform::row_gap(po, mo, scene.rho) < comb.gap(m, m) - 0.5);
+  platform::Layout l;
+  l.rows_along_x = true;
+  l.counts = {0, 0};
+  const auto counts = comb.counts_for(comb.width());
+  double y = comb.kinds()[std::size_t(m)].o.low[1];
+  int last = -1;
+  for (const int k : {m, p, m}) {
+    if (last >= 0) y += comb.gap(last, k);
+    l.sections.push_back({k, 1, y});
+    l.counts[std::size_t(comb.kinds()[std::size_t(k)].o.geometry)] += counts[std::size_t(k)][1];
+    last = k;
+  }
+  REQUIRE(y + comb.kinds()[std::size_t(m)].o.high[1] <= comb.depth());
+  std::vector<platform::Oriented> turned;
+  check_by_brute_force(scene, platform::Board{l, &comb}, turned);
+}
+
 TEST_CASE("platform: a union packs by its pieces, closer than its convex hull", "[platform]") {
   platform::Scene scene;
   scene.x = 50;

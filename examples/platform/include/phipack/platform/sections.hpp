@@ -179,6 +179,7 @@ class Combiner {
     gap_.assign(kinds_.size(), std::vector<double>(kinds_.size(), 0));
     for (std::size_t a = 0; a < kinds_.size(); ++a)
       for (std::size_t b = 0; b < kinds_.size(); ++b) gap_[a][b] = row_gap(kinds_[a].o, kinds_[b].o, scene.rho);
+    close_gaps(scene.rho);
   }
 
   [[nodiscard]] const std::vector<SectionKind>& kinds() const { return kinds_; }
@@ -207,6 +208,8 @@ class Combiner {
     }
     return out;
   }
+  /// The offset from the last row of a section of kind a to the first row of the next, of kind b.
+  /// Sections further apart keep ρ too: gap(a, b) + gap(b, c) ≥ gap(a, c) for all kinds.
   [[nodiscard]] double gap(int a, int b) const { return gap_[std::size_t(a)][std::size_t(b)]; }
   [[nodiscard]] int max_rows(int k) const {
     const auto& s = kinds_[std::size_t(k)];
@@ -307,6 +310,39 @@ class Combiner {
   double width_, depth_;
   std::vector<SectionKind> kinds_;
   std::vector<std::vector<double>> gap_;
+
+  // Sections two apart must keep ρ as well: a thin section between two of overhanging parts
+  // (pins under the caps of mushrooms, each cap's row 3.5 mm from the pins' but 8 mm needed
+  // from the next caps) would otherwise bring them too close. The gaps are raised until
+  // gap(a, b) + gap(b, c) ≥ gap(a, c) for every a, b, c; then every chain of sections spans at
+  // least the gap between its ends (by induction), whatever lies between. A deficit is shared
+  // between the two transitions in proportion to their head-room below the bounding-box gaps
+  // (high_a + low_b + ρ across the rows, which satisfy the inequality themselves), so no gap
+  // passes its bounding-box gap and the raising ends.
+  void close_gaps(double rho) {
+    const std::size_t K = kinds_.size();
+    std::vector<std::vector<double>> box(K, std::vector<double>(K));
+    for (std::size_t a = 0; a < K; ++a)
+      for (std::size_t b = 0; b < K; ++b)
+        box[a][b] = std::max(gap_[a][b], kinds_[a].o.high[1] + kinds_[b].o.low[1] + rho + 1e-7);
+    for (int pass = 0; pass < 1000; ++pass) {
+      bool raised = false;
+      for (std::size_t a = 0; a < K; ++a)
+        for (std::size_t b = 0; b < K; ++b)
+          for (std::size_t c = 0; c < K; ++c) {
+            const double deficit = gap_[a][c] - gap_[a][b] - gap_[b][c];
+            if (deficit <= 1e-9) continue;
+            const double room_ab = box[a][b] - gap_[a][b], room_bc = box[b][c] - gap_[b][c];
+            const double share = room_ab + room_bc > 0 ? room_ab / (room_ab + room_bc) : 0.5;
+            gap_[a][b] = std::min(box[a][b], gap_[a][b] + deficit * share + 1e-9);
+            gap_[b][c] = std::min(box[b][c], gap_[b][c] + deficit * (1 - share) + 1e-9);
+            raised = true;
+          }
+      if (!raised) return;
+    }
+    // Not settled (it always has in practice): the bounding-box gaps hold without a doubt.
+    gap_ = box;
+  }
   std::vector<std::vector<int>> counts_;    // [kind][rows]
   std::vector<std::pair<int, int>> swaps_;  // (larger kind, smaller kind inside it)
 };
