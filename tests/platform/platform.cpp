@@ -218,6 +218,41 @@ TEST_CASE("platform: a thin section between two of overhanging parts keeps them 
   check_by_brute_force(scene, platform::Board{l, &comb}, turned);
 }
 
+TEST_CASE("platform: every kind's lattice holds by the certificate's proven lower bound", "[platform]") {
+  // A right cylinder beside an oblique one (Scheithauer 2023's CG1 and CG2, 4.1 mm apart) as one
+  // part: the signed distance's lower bound lies under its value there, and the spacings keep
+  // their head-room over it.
+  platform::Geometry pair;
+  pair.name = "pair";
+  pair.shape = platform::PartShape::composed;
+  platform::Geometry upright, oblique;
+  upright.position = {-2.05, 0, 0};
+  oblique.inclination_deg = 15;
+  oblique.position = {2.05, 0, (12.5 * std::cos(15 * std::numbers::pi / 180) - 12.5) / 2};
+  pair.members = {upright, oblique};
+  platform::Scene scene;
+  scene.x = 40;
+  scene.y = 30;
+  scene.geometries = {pair};
+  platform::validate(scene);
+  for (const bool along_x : {true, false}) {
+    const platform::Combiner comb(scene, along_x);
+    const auto counts = comb.counts_for(comb.width());
+    for (int k = 0; k < int(comb.kinds().size()); ++k) {
+      const int rows = comb.max_rows(k);
+      REQUIRE(rows > 1);
+      platform::Layout l;
+      l.rows_along_x = along_x;
+      l.sections.push_back({k, rows, comb.kinds()[std::size_t(k)].o.low[1]});
+      l.counts = {counts[std::size_t(k)][std::size_t(rows)]};
+      std::vector<platform::Oriented> turned;
+      const auto parts = platform::place(comb, l, turned);
+      INFO("kind " << k << (along_x ? ", rows along x" : ", rows along y"));
+      CHECK(platform::certify(scene, parts).holds(scene.rho, 1e-9));
+    }
+  }
+}
+
 TEST_CASE("platform: a union packs by its pieces, closer than its convex hull", "[platform]") {
   platform::Scene scene;
   scene.x = 50;

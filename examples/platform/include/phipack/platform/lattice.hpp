@@ -176,9 +176,13 @@ struct Lattice {
 /// then for every shift q (step `step`) the least row distance s keeping all near lattice
 /// neighbours ρ apart; the q with the least cell area wins.
 inline Lattice best_lattice(const Oriented& o, double rho, double step) {
+  // Spacings are found on the signed distance's value; the certificate takes its proven lower
+  // bound, which lay up to 2e-8 under the value for a cylinder beside an oblique one. Every
+  // spacing keeps this much more than ρ by the value.
+  constexpr double headroom = 1e-7;
   const double far = o.high[0] + o.low[0] + rho + 1;
   Lattice L;
-  L.p = far - approach(o, o, {far, 0, 0}, {1, 0, 0}, rho) + 1e-8;  // head-room for round-off
+  L.p = far - approach(o, o, {far, 0, 0}, {1, 0, 0}, rho) + headroom;
   const double fy = o.high[1] + o.low[1] + rho + 1;
   const auto rows = [&](double q) {
     double s = 0;
@@ -186,7 +190,7 @@ inline Lattice best_lattice(const Oriented& o, double rho, double step) {
       const double t = approach(o, o, {q + m * L.p, fy, 0}, {0, 1, 0}, rho);
       if (std::isfinite(t)) s = std::max(s, fy - t);
     }
-    return s + 1e-8;
+    return s + headroom;
   };
   L.q = 0;
   L.s = rows(0);
@@ -197,7 +201,7 @@ inline Lattice best_lattice(const Oriented& o, double rho, double step) {
   // Rows two apart must be ρ apart as well (they are, unless the parts are very long).
   for (int m = -3; m <= 3; ++m) {
     const double t = approach(o, o, {2 * L.q + m * L.p, 2 * L.s + o.high[1] + o.low[1] + rho + 1, 0}, {0, 1, 0}, rho);
-    if (std::isfinite(t)) L.s = std::max(L.s, (2 * L.s + o.high[1] + o.low[1] + rho + 1 - t) / 2 + 1e-9);
+    if (std::isfinite(t)) L.s = std::max(L.s, (2 * L.s + o.high[1] + o.low[1] + rho + 1 - t) / 2 + headroom);
   }
   return L;
 }
