@@ -112,6 +112,9 @@ assert any(sh["type"] == "union" and len(sh["members"]) == 3 for sh in p["shapes
 print("union scene:", s["platforms"], "platforms, certified")
 PY
 python3 "$tools/check_platform.py" "$dir/union/platform-1.json" --rho 1
+# Random scenes (unions of randomly placed members, prisms, hulls, inclinations, orientations):
+# every run certified, and the checker agrees on the first two platforms of each.
+python3 "$(dirname "$0")/platform_fuzz.py" "$exe" "$tools/check_platform.py" "$dir/fuzz" 0 5 2
 bad() {
   echo "$1" > "$dir/bad.json"
   set +e

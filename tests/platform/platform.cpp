@@ -230,25 +230,44 @@ TEST_CASE("platform: every kind's lattice holds by the certificate's proven lowe
   oblique.inclination_deg = 15;
   oblique.position = {2.05, 0, (12.5 * std::cos(15 * std::numbers::pi / 180) - 12.5) / 2};
   pair.members = {upright, oblique};
-  platform::Scene scene;
-  scene.x = 40;
-  scene.y = 30;
-  scene.geometries = {pair};
-  platform::validate(scene);
-  for (const bool along_x : {true, false}) {
-    const platform::Combiner comb(scene, along_x);
-    const auto counts = comb.counts_for(comb.width());
-    for (int k = 0; k < int(comb.kinds().size()); ++k) {
-      const int rows = comb.max_rows(k);
-      REQUIRE(rows > 1);
-      platform::Layout l;
-      l.rows_along_x = along_x;
-      l.sections.push_back({k, rows, comb.kinds()[std::size_t(k)].o.low[1]});
-      l.counts = {counts[std::size_t(k)][std::size_t(rows)]};
-      std::vector<platform::Oriented> turned;
-      const auto parts = platform::place(comb, l, turned);
-      INFO("kind " << k << (along_x ? ", rows along x" : ", rows along y"));
-      CHECK(platform::certify(scene, parts).holds(scene.rho, 1e-9));
+  // Two thin rods 6 mm apart, one inclined, one turned: copies several places along a row and
+  // several rows on interleave with them (the nearest neighbours alone do not decide the spacing).
+  platform::Geometry rods;
+  rods.name = "rods";
+  rods.shape = platform::PartShape::composed;
+  rods.inclination_deg = 10;
+  platform::Geometry first, second;
+  first.diameter = 1.03;
+  first.length = 6.12;
+  first.inclination_deg = 10;
+  first.position = {1.64, 2.27, -0.73};
+  second.diameter = 1.08;
+  second.length = 7.38;
+  second.position = {-2.44, -2.15, 1.74};
+  second.rotation_deg = {90, 20, 0};
+  rods.members = {first, second};
+  for (const auto& geometry : {pair, rods}) {
+    platform::Scene scene;
+    scene.x = 40;
+    scene.y = 30;
+    scene.rho = 0.5;
+    scene.geometries = {geometry};
+    platform::validate(scene);
+    for (const bool along_x : {true, false}) {
+      const platform::Combiner comb(scene, along_x);
+      const auto counts = comb.counts_for(comb.width());
+      for (int k = 0; k < int(comb.kinds().size()); ++k) {
+        const int rows = comb.max_rows(k);
+        REQUIRE(rows > 1);
+        platform::Layout l;
+        l.rows_along_x = along_x;
+        l.sections.push_back({k, rows, comb.kinds()[std::size_t(k)].o.low[1]});
+        l.counts = {counts[std::size_t(k)][std::size_t(rows)]};
+        std::vector<platform::Oriented> turned;
+        const auto parts = platform::place(comb, l, turned);
+        INFO(geometry.name << " kind " << k << (along_x ? ", rows along x" : ", rows along y"));
+        CHECK(platform::certify(scene, parts).holds(scene.rho, 1e-9));
+      }
     }
   }
 }

@@ -183,13 +183,25 @@ inline Lattice best_lattice(const Oriented& o, double rho, double step) {
   const double far = o.high[0] + o.low[0] + rho + 1;
   Lattice L;
   L.p = far - approach(o, o, {far, 0, 0}, {1, 0, 0}, rho) + headroom;
-  const double fy = o.high[1] + o.low[1] + rho + 1;
+  // Copies further apart along x than this are ρ apart whatever their y; so are copies further
+  // apart along y than `yreach`. A union's members may interleave with those of copies several
+  // places along (thin members far apart), so every lattice neighbour within reach is checked,
+  // not only the nearest ones.
+  const double xreach = o.high[0] + o.low[0] + rho, yreach = o.high[1] + o.low[1] + rho;
+  const double fy = yreach + 1;
+  // The least y offset at which a copy x along keeps ρ from this one, coming from far along y
+  // (for a union, the first contact over its members' pairs: further is free, nearer may not be).
+  const auto least_y = [&](double x) {
+    const double t = approach(o, o, {x, fy, 0}, {0, 1, 0}, rho);
+    return std::isfinite(t) ? fy - t : 0.0;
+  };
+  const auto neighbours = [&](double x0, auto&& f) {
+    for (long m = long(std::floor((-xreach - x0) / L.p)); m <= long(std::ceil((xreach - x0) / L.p)); ++m)
+      f(x0 + double(m) * L.p);
+  };
   const auto rows = [&](double q) {
     double s = 0;
-    for (int m = -3; m <= 3; ++m) {
-      const double t = approach(o, o, {q + m * L.p, fy, 0}, {0, 1, 0}, rho);
-      if (std::isfinite(t)) s = std::max(s, fy - t);
-    }
+    neighbours(q, [&](double x) { s = std::max(s, least_y(x)); });
     return s + headroom;
   };
   L.q = 0;
@@ -198,11 +210,10 @@ inline Lattice best_lattice(const Oriented& o, double rho, double step) {
     const double s = rows(q);
     if (s < L.s - 1e-12) L.s = s, L.q = q;
   }
-  // Rows two apart must be ρ apart as well (they are, unless the parts are very long).
-  for (int m = -3; m <= 3; ++m) {
-    const double t = approach(o, o, {2 * L.q + m * L.p, 2 * L.s + o.high[1] + o.low[1] + rho + 1, 0}, {0, 1, 0}, rho);
-    if (std::isfinite(t)) L.s = std::max(L.s, (2 * L.s + o.high[1] + o.low[1] + rho + 1 - t) / 2 + headroom);
-  }
+  // Rows j apart (j ≥ 2) must be ρ apart as well: they are unless the parts are long across the
+  // rows. s only grows here, so the rows already checked stay checked.
+  for (int j = 2; j * L.s < yreach; ++j)
+    neighbours(j * L.q, [&](double x) { L.s = std::max(L.s, least_y(x) / j + headroom); });
   return L;
 }
 
