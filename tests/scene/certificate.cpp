@@ -53,23 +53,14 @@ TEST_CASE("certify: shape sets and bad input", "[scene][certify]") {
 
 TEST_CASE("certify: the pieces of one composed object are not checked against each other", "[scene][certify]") {
   // Two plus signs, each two crossed bars; the bars of one plus overlap, the pluses are 0.5 apart.
-  const std::vector<phipack::ConvexPolyhedron<double>> shapes{
-      phipack::ConvexPolyhedron<double>::from_points({{-1.5, -0.5, -0.5},
-                                                      {1.5, -0.5, -0.5},
-                                                      {-1.5, 0.5, -0.5},
-                                                      {1.5, 0.5, -0.5},
-                                                      {-1.5, -0.5, 0.5},
-                                                      {1.5, -0.5, 0.5},
-                                                      {-1.5, 0.5, 0.5},
-                                                      {1.5, 0.5, 0.5}}),
-      phipack::ConvexPolyhedron<double>::from_points({{-0.5, -1.5, -0.5},
-                                                      {0.5, -1.5, -0.5},
-                                                      {-0.5, 1.5, -0.5},
-                                                      {0.5, 1.5, -0.5},
-                                                      {-0.5, -1.5, 0.5},
-                                                      {0.5, -1.5, 0.5},
-                                                      {-0.5, 1.5, 0.5},
-                                                      {0.5, 1.5, 0.5}})};
+  const auto bar = [](double a, double b) {  // a × b × 1, centred
+    std::vector<Vec3<double>> v;
+    for (const double x : {-a / 2, a / 2})
+      for (const double y : {-b / 2, b / 2})
+        for (const double z : {-0.5, 0.5}) v.push_back({x, y, z});
+    return phipack::ConvexPolyhedron<double>::from_points(v);
+  };
+  const std::vector<phipack::ConvexPolyhedron<double>> shapes{bar(3, 1), bar(1, 3)};
   const std::vector<Placement<double>> at{
       Placement<double>::translated({0, 0, 0}), Placement<double>::translated({0, 0, 0}),
       Placement<double>::translated({3.5, 0, 0}), Placement<double>::translated({3.5, 0, 0})};
