@@ -2,7 +2,7 @@
 # The density–time curves of the pour's compaction methods (docs/compaction.md): Duriagina 2023's
 # fractions 1–3 in 2000³ µm, seed 1, the pour alone and with lp, mc and both rounds, one run after
 # another; then the table of every stage and an SVG plot per fraction.
-# Usage: scripts/compaction_curves.sh [OUT=out/compaction] [fractions = "1 2 3"]   (about 20 minutes)
+# Usage: scripts/compaction_curves.sh [OUT=out/compaction] [fractions = "1 2 3"]   (about 30 minutes)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/compaction}
@@ -14,8 +14,8 @@ pour="$build/examples/phipack-pour"
 declare -A settings=(
   [none]=""
   [lp]="--compact lp --compact-rounds 4 --compact-steps 15"
-  [mc]="--compact mc --compact-rounds 4"
-  [both]="--compact both --compact-rounds 3 --compact-steps 10"
+  [mc]="--compact mc"
+  [both]="--compact both --compact-sweeps 12000 --compact-steps 8"
 )
 for f in $fractions; do
   for m in none lp mc both; do

@@ -22,5 +22,5 @@ echo
 echo "== Duriagina 2023 searching harder (--thorough: g 100, four starts, four shakes, turn 1 rad, 8 rounds), fractions 1 and 2"
 "$build/examples/phipack-pour" --fraction 1 2 --thorough --out out/pour-thorough --fresh "$@"
 echo
-echo "== Duriagina 2023 with compaction (--compact mc: four rounds of annealed hard-particle Monte Carlo, each refilled under the lid)"
+echo "== Duriagina 2023 with compaction (--compact mc: hard-particle Monte Carlo annealed from T 0.3 to 1e-4 over 14000 sweeps, the refilled top once more)"
 "$build/examples/phipack-pour" --fraction 1 2 3 --compact mc --out out/pour-compact --fresh "$@"

@@ -5,6 +5,7 @@ include(Catch)
 add_executable(phipack-tests
   core/rotation.cpp
   core/placement.cpp
+  core/thread_crew.cpp
   shapes/convex_polyhedron.cpp
   shapes/generators.cpp
   shapes/round_shapes.cpp

@@ -247,6 +247,42 @@ TEST_CASE("pouring: pour() is the whole algorithm in one call, certified", "[pou
   CHECK(r.mean_contacts() > 1);
 }
 
+TEST_CASE("pouring: after the first compaction round a window moves only the top", "[pour]") {
+  auto o = small_scene();
+  o.compact = pour::Compaction::mc;
+  o.compact_rounds = 2;
+  o.compact_sweeps = 100;
+  o.compact_temperature = 0.05;
+  o.compact_final_temperature = 0.002;
+  o.compact_window = 1.5;
+  pour::Pouring p(o);
+  std::vector<pour::Particle> before;  // the pile as the second round found it
+  p.on_compaction_step = [&](const pour::CompactionStepInfo& c) {
+    if (c.round == 2 && before.empty()) before = p.particles();
+  };
+  p.run();
+  REQUIRE(p.stats().compact_rounds == 2);
+  REQUIRE(!before.empty());
+  const double lowest = p.room().H - o.compact_window;
+  int below = 0, moved_below = 0, above = 0, moved_above = 0;
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    const bool moved = p.particles()[i].pose.translation != before[i].pose.translation ||
+                       p.particles()[i].pose.euler != before[i].pose.euler;
+    if (before[i].pose.translation[2] > lowest) {
+      ++above;
+      moved_above += moved;
+    } else {
+      ++below;
+      moved_below += moved;
+    }
+  }
+  CHECK(below > 10);
+  CHECK(moved_below == 0);
+  CHECK(above > 5);
+  CHECK(moved_above > above / 2);
+  CHECK(pour::summarise(p, false).certified());
+}
+
 #if PHIPACK_WITH_CLP
 TEST_CASE("pouring: compaction rounds lower the pile, refill it, stay certified and resume bit for bit", "[pour]") {
   auto o = small_scene();

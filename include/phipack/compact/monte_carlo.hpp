@@ -12,6 +12,7 @@
 #pragma once
 
 #include "phipack/compact/compaction.hpp"
+#include "phipack/core/thread_crew.hpp"
 #include "phipack/distance/separation.hpp"
 #include "phipack/shapes/generators.hpp"
 
@@ -24,7 +25,6 @@
 #include <limits>
 #include <random>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace phipack {
@@ -134,16 +134,23 @@ MonteCarloReport monte_carlo_compact(const std::vector<Shape>& shapes, const std
   std::vector<std::vector<int>> cells(std::size_t(counts[0] * counts[1] * counts[2]));
   // The pair's last separating direction, kept by the particle that moves (so each list is
   // touched by one thread only).
-  std::vector<std::vector<std::pair<int, Vec3<double>>>> axes(n);
+  struct CachedAxis {
+    int other;
+    long used;  ///< the sweep it was last tested in
+    Vec3<double> axis;
+  };
+  std::vector<std::vector<CachedAxis>> axes(n);
+  std::vector<int> blocker(n, -1);  ///< per particle, the neighbour that blocked its last rejected move
 
   // Move sizes per shape and kind (0: translation, 1: turn), tuned as the sweeps go.
   std::vector<std::array<double, 2>> size(std::size_t(kinds), {0.05 * mean_radius, 0.05});
   const std::vector<std::array<long, 2>> zero(std::size_t(kinds), std::array<long, 2>{0, 0});
   std::vector<std::array<long, 2>> tried = zero, kept = zero;
   double temperature = options.temperature;
-  const int threads = std::max(1, options.threads);
+  ThreadCrew crew(std::max(1, options.threads));
 
-  struct CellWork {
+  // One thread's counts, a cache line apart from the next thread's (they are written per move).
+  struct alignas(64) CellWork {
     std::vector<std::array<long, 2>> tried, kept;
     long pair_tests = 0;
   };
@@ -211,25 +218,42 @@ MonteCarloReport monte_carlo_compact(const std::vector<Shape>& shapes, const std
           const double was = detail::wall_slack(shape, placements[i], options.container, options.lid);
           if (was >= 0 || slack < was) continue;
         }
-        bool free = true;
+        // The neighbour that blocked this particle's last rejected move is tested first: it
+        // usually blocks the next one too, and then one test decides instead of a dozen.
+        const auto apart_from = [&](int j) {
+          const auto jj = std::size_t(j);
+          const double reach = radius[i] + radius[jj] + margin;
+          if ((placements[jj].translation - trial.translation).squaredNorm() > reach * reach) return true;
+          ++work.pair_tests;
+          auto& cache = axes[i];
+          auto it = std::find_if(cache.begin(), cache.end(), [&](const auto& e) { return e.other == j; });
+          if (it == cache.end()) {
+            // Forget the directions of pairs not tested for two sweeps (the particle has moved on).
+            if (cache.size() >= 32) std::erase_if(cache, [&](const auto& e) { return e.used + 2 < sweep; });
+            cache.push_back({j, sweep, Vec3<double>::Zero()});
+            it = cache.end() - 1;
+          }
+          it->used = sweep;
+          return detail::pieces_apart(shape, trial, shapes[std::size_t(shape_of[jj])], placements[jj], margin,
+                                      it->axis);
+        };
+        // Only a blocker in the cells around is looked at: any other may be moving on another
+        // thread.
         const auto& h = home[i];
+        const auto around = [&](int j) {
+          for (int a = 0; a < 3; ++a)
+            if (std::abs(home[std::size_t(j)][std::size_t(a)] - h[std::size_t(a)]) > 1) return false;
+          return true;
+        };
+        const int first = blocker[i] >= 0 && around(blocker[i]) ? blocker[i] : -1;
+        bool free = first < 0 || apart_from(first);
         for (long z = std::max(0L, h[2] - 1); free && z <= std::min(counts[2] - 1, h[2] + 1); ++z)
           for (long y = std::max(0L, h[1] - 1); free && y <= std::min(counts[1] - 1, h[1] + 1); ++y)
             for (long x = std::max(0L, h[0] - 1); free && x <= std::min(counts[0] - 1, h[0] + 1); ++x)
               for (int j : cells[cell_index({x, y, z})]) {
-                const auto jj = std::size_t(j);
-                if (jj == i) continue;
-                const double reach = radius[i] + radius[jj] + margin;
-                if ((placements[jj].translation - trial.translation).squaredNorm() > reach * reach) continue;
-                ++work.pair_tests;
-                auto& cache = axes[i];
-                auto it = std::find_if(cache.begin(), cache.end(), [&](const auto& e) { return e.first == j; });
-                if (it == cache.end()) {
-                  cache.push_back({j, Vec3<double>::Zero()});
-                  it = cache.end() - 1;
-                }
-                if (!detail::pieces_apart(shape, trial, shapes[std::size_t(shape_of[jj])], placements[jj], margin,
-                                          it->second)) {
+                if (std::size_t(j) == i || j == first) continue;
+                if (!apart_from(j)) {
+                  blocker[i] = j;
                   free = false;
                   break;
                 }
@@ -246,16 +270,8 @@ MonteCarloReport monte_carlo_compact(const std::vector<Shape>& shapes, const std
         for (long y = (colour >> 1) & 1; y < counts[1]; y += 2)
           for (long x = colour & 1; x < counts[0]; x += 2)
             if (!cells[cell_index({x, y, z})].empty()) mine.push_back({x, y, z});
-      const int t = int(std::min<std::size_t>(std::size_t(threads), mine.size()));
-      std::vector<CellWork> work(std::size_t(std::max(1, t)), CellWork{zero, zero, 0});
-      const auto run = [&](int r) {
-        for (std::size_t m = std::size_t(r); m < mine.size(); m += std::size_t(std::max(1, t)))
-          sweep_cell(mine[m], work[std::size_t(r)]);
-      };
-      std::vector<std::thread> pool;
-      for (int r = 1; r < t; ++r) pool.emplace_back(run, r);
-      run(0);
-      for (auto& th : pool) th.join();
+      std::vector<CellWork> work(std::size_t(crew.size()), CellWork{zero, zero, 0});
+      crew.for_each(mine.size(), [&](std::size_t m, int worker) { sweep_cell(mine[m], work[std::size_t(worker)]); });
       for (const auto& w : work) {
         report.pair_tests += w.pair_tests;
         for (std::size_t k = 0; k < std::size_t(kinds); ++k)

@@ -174,13 +174,14 @@ struct Options {
   double wall_pull = 0.3;
   double far_gap = 0.05;
   Compaction compact = Compaction::none;
-  int compact_rounds = 4;
+  int compact_rounds = 2;
   int compact_steps = 30;
   double compact_step = 0.01;
   double compact_turn = 0.02;
-  long compact_sweeps = 2000;
-  double compact_temperature = 0.02;
-  double compact_cooling = 0.998;
+  long compact_sweeps = 14000;
+  double compact_temperature = 0.3;
+  double compact_final_temperature = 1e-4;
+  double compact_window = 4;
 };
 
 /// The table of Options' scalar fields: v(field, value) for each, in a fixed order. Works on a
@@ -252,8 +253,17 @@ void describe(O& o, Visitor&& v) {
           "bounding radius, for a particle of mean volume",
           non_negative},
     o.compact_temperature);
-  v(Field{"compact_cooling", "the temperature is multiplied by this after every sweep", {0, 1, true, false}},
-    o.compact_cooling);
+  v(Field{"compact_final_temperature",
+          "Monte Carlo temperature at the end of each round, reached by the same factor every sweep (at most "
+          "the start temperature)",
+          positive},
+    o.compact_final_temperature);
+  v(Field{"compact_window",
+          "after the first round, only particles whose centre is this close under the lid move (mean Feret "
+          "diameters; the levelling refills the top, the rest is compacted already); 0: every particle in "
+          "every round",
+          {0, inf, false, true}},
+    o.compact_window);
 }
 
 /// The thorough search: more of everything that finds a lower place (S's drops, D's starts, the

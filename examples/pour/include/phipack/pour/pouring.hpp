@@ -32,6 +32,7 @@
 
 #include <phipack/compact/compaction.hpp>
 #include <phipack/compact/monte_carlo.hpp>
+#include <phipack/core/thread_crew.hpp>
 #include <phipack/phi/containment.hpp>
 #include <phipack/shapes/generators.hpp>
 #if PHIPACK_WITH_CLP
@@ -43,12 +44,12 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace phipack::pour {
@@ -223,6 +224,8 @@ class Pouring {
 #endif
     if (o_.compact != Compaction::none && o_.finish != Finish::level)
       throw std::invalid_argument("compaction needs the levelling finish (it refills the room it opens)");
+    if (o_.compact_temperature > 0 && o_.compact_final_temperature > o_.compact_temperature)
+      throw std::invalid_argument("compact_final_temperature: at most compact_temperature (the anneal cools)");
     r_ = 0;
     for (const auto& c : o_.classes) r_ += c.feret * c.share;
     room_ = {o_.container[0] / r_, o_.container[1] / r_, o_.container[2] / r_, false};
@@ -376,17 +379,12 @@ class Pouring {
   }
 
   /// work(0), …, work(n − 1) on up to Options::shake_threads threads. Each k must touch only its
-  /// own outputs, so the result does not depend on the number of threads.
+  /// own outputs, so the result does not depend on the number of threads. The threads are
+  /// started once (a pour runs three such loops per particle).
   template <class Work>
   void in_parallel(std::size_t n, Work&& work) const {
-    const std::size_t threads = std::min<std::size_t>(std::size_t(std::max(1, o_.shake_threads)), n);
-    std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < threads; ++t)
-      pool.emplace_back([&, t] {
-        for (std::size_t k = t; k < n; k += threads) work(k);
-      });
-    for (std::size_t k = 0; k < n; k += threads) work(k);
-    for (auto& t : pool) t.join();
+    if (!crew_) crew_ = std::make_unique<ThreadCrew>(std::max(1, o_.shake_threads));
+    crew_->for_each(n, [&](std::size_t k, int) { work(k); });
   }
 
   // ---- Compaction
@@ -406,14 +404,23 @@ class Pouring {
     }
     const Vec3<double> box(room_.L, room_.W, room_.H);
     const int round = int(stats_.compact_rounds) + 1;
+    // After the first round only the top moves: the levelling refilled it, the rest has been
+    // compacted once and would cost a sweep per particle for little.
+    std::vector<char> movable;
+    if (round > 1 && o_.compact_window > 0)
+      for (const auto& p : at) movable.push_back(char(p.translation[2] > room_.H - o_.compact_window));
     double before = 0, after = 0;
     if (o_.compact == Compaction::mc || o_.compact == Compaction::both) {
       MonteCarloOptions m;
       m.container = box;
       m.sweeps = o_.compact_sweeps;
       m.temperature = o_.compact_temperature;
-      m.cooling = o_.compact_cooling;
+      // Annealed geometrically from the start to the final temperature over the round.
+      m.cooling = o_.compact_temperature > 0
+                      ? std::pow(o_.compact_final_temperature / o_.compact_temperature, 1.0 / double(o_.compact_sweeps))
+                      : 1.0;
       m.threads = o_.shake_threads;
+      m.movable = movable;
       m.seed = o_.seed + std::uint64_t(round);  // its own stream: the pour's is untouched
       const MonteCarloReport report =
           monte_carlo_compact(pile_.shapes(), shape_of, at, m, [&](const MonteCarloSweep& w) {
@@ -432,6 +439,7 @@ class Pouring {
       c.turn = o_.compact_turn;
       c.max_steps = o_.compact_steps;
       c.threads = o_.shake_threads;
+      c.movable = movable;
       const CompactionReport report =
           compact(pile_.shapes(), shape_of, at, c, lp::ClpSolver{}, [&](const CompactionStep& step) {
             if (on_compaction_step) on_compaction_step({round, "lp", long(step.step), step.potential});
@@ -507,6 +515,7 @@ class Pouring {
   bool done_ = false;
   Stats stats_;
   std::vector<Stage> stages_;
+  mutable std::unique_ptr<ThreadCrew> crew_;  ///< made at the first parallel loop
 };
 
 }  // namespace phipack::pour
