@@ -8,7 +8,10 @@
 //
 // At temperature T (a height, in mean bounding radii), a move that lifts particle i by Δh > 0 is
 // kept with probability exp(−(V_i / V̄) Δh / (T R̄)): T = 0 only ever lowers the pile, T > 0 lets it
-// rearrange (the "tapping" of a vibrated bed), and `cooling` < 1 anneals it.
+// rearrange (the "tapping" of a vibrated bed), and `cooling` < 1 anneals it. T also sets the
+// pressure in the pile: depth D under the free surface carries about φ·D / (T R̄) per mean
+// particle volume in units of T, so at T = 0.02 a pile is jammed a few particles down and hardly
+// sinks, while annealing from T ≈ 0.3 starts from a dense fluid near the top (docs/compaction.md).
 #pragma once
 
 #include "phipack/compact/compaction.hpp"
