@@ -182,6 +182,7 @@ struct Options {
   double compact_temperature = 0.3;
   double compact_final_temperature = 1e-4;
   double compact_window = 4;
+  double compact_margin = 0;
 };
 
 /// The table of Options' scalar fields: v(field, value) for each, in a fixed order. Works on a
@@ -264,6 +265,11 @@ void describe(O& o, Visitor&& v) {
           "every round",
           {0, inf, false, true}},
     o.compact_window);
+  v(Field{"compact_margin",
+          "gap a compaction move never brings a pair under, mean Feret diameters (0: 1e-7 of the mean bounding "
+          "radius for mc, 2e-6 for lp)",
+          {0, 0.1}},
+    o.compact_margin);
 }
 
 /// The thorough search: more of everything that finds a lower place (S's drops, D's starts, the

@@ -421,6 +421,7 @@ class Pouring {
                       : 1.0;
       m.threads = o_.shake_threads;
       m.movable = movable;
+      m.margin = o_.compact_margin;
       m.seed = o_.seed + std::uint64_t(round);  // its own stream: the pour's is untouched
       const MonteCarloReport report =
           monte_carlo_compact(pile_.shapes(), shape_of, at, m, [&](const MonteCarloSweep& w) {
@@ -440,6 +441,7 @@ class Pouring {
       c.max_steps = o_.compact_steps;
       c.threads = o_.shake_threads;
       c.movable = movable;
+      c.margin = o_.compact_margin;
       const CompactionReport report =
           compact(pile_.shapes(), shape_of, at, c, lp::ClpSolver{}, [&](const CompactionStep& step) {
             if (on_compaction_step) on_compaction_step({round, "lp", long(step.step), step.potential});
