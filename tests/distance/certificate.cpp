@@ -155,6 +155,52 @@ TEST_CASE("certificate: shapes from 1e-150 to 1e150 across, built, measured and 
   }
 }
 
+TEST_CASE("certificate: huge and tiny overlaps are proven in a scaled frame; what cannot be held is refused, never NaN",
+          "[distance][certificate]") {
+  // A regression: the certificate squares and cubes lengths. Overlapping cubes 1e150 across came
+  // back `uncertain` with a positive upper bound (the seed's volume overflowed), cylinders of
+  // radius 1e155 with upper = NaN, and cubes at x = ±1e308 with lower = NaN.
+  for (const double edge : {1e-150, 1e-100, 1e100, 1e150}) {
+    INFO("edge " << edge);
+    const auto cube = phipack::platonic_solid<double>(phipack::PlatonicSolid::cube, edge);
+    const auto d =
+        phipack::signed_distance(cube, Placement<double>{}, cube, Placement<double>::translated({0.9 * edge, 0, 0}));
+    CHECK(d.lower / edge <= -0.1 + 1e-15);
+    CHECK(d.upper / edge >= -0.1 - 1e-15);
+    CHECK(d.upper < 0);
+    CHECK(d.status == DistanceStatus::converged);
+    CHECK(d.upper - d.lower <= d.tolerance);
+  }
+  for (const double r : {1e-300, 1e-200, 1e-150, 1e150}) {
+    INFO("radius " << r);
+    const phipack::Cylinder<double> c(r, r);
+    const auto d = phipack::signed_distance(c, Placement<double>{}, c, Placement<double>::translated({1.5 * r, 0, 0}));
+    CHECK(d.lower / r <= -0.5 + 1e-12);
+    CHECK(d.upper / r >= -0.5 - 1e-12);
+    CHECK(d.upper < 0);
+    CHECK(std::isfinite(d.point_a.norm() / r));
+  }
+  const auto cube = phipack::platonic_solid<double>(phipack::PlatonicSolid::cube, 1.0);
+  const auto far = phipack::signed_distance(cube, Placement<double>::translated({-1e300, 0, 0}), cube,
+                                            Placement<double>::translated({1e300, 0, 0}));
+  CHECK(far.lower > 0);
+  CHECK(std::isfinite(far.lower));
+  CHECK(std::isfinite(far.upper));
+  // t_B − t_A overflows: no meaningful answer in double.
+  CHECK_THROWS_AS(phipack::signed_distance(cube, Placement<double>::translated({-1e308, 0, 0}), cube,
+                                           Placement<double>::translated({1e308, 0, 0})),
+                  phipack::invalid_input);
+  Vec3<double> axis = Vec3<double>::Zero();
+  CHECK_THROWS_AS(phipack::proven_apart(cube, Placement<double>::translated({-1e308, 0, 0}), cube,
+                                        Placement<double>::translated({1e308, 0, 0}), 0.0, axis),
+                  phipack::invalid_input);
+  // A bounding radius that overflows.
+  const phipack::Cylinder<double> huge(1e160, 1e160);
+  CHECK_THROWS_AS(
+      phipack::signed_distance(huge, Placement<double>{}, huge, Placement<double>::translated({1e160, 0, 0})),
+      phipack::invalid_input);
+}
+
 TEST_CASE("check_placement: the caller's check for phi-function input", "[distance][certificate]") {
   CHECK_NOTHROW(
       phipack::check_placement(Placement<double>{{1, 2, 3}, phipack::euler_zxz(Vec3<double>(0.3, 0.7, 0.1))}));

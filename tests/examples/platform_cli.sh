@@ -132,4 +132,13 @@ bad '{"components": "none"}' components
 bad '{"components": [{"shape": "prism", "sides": 2, "length": 5, "diameter": 3}]}' sides
 bad '{"components": [{"shape": "union", "members": [{"shape": "union"}]}]}' convex
 bad '{"components": [{"shape": "union"}]}' members
+# Keys the format does not know are named, with the nearest known key, never planned as defaults.
+bad '{"components": [{"name": "c", "shape": "cylinder", "radius": 2, "height": 5, "demand": 5}]}' "'radius' (nearest known"
+bad '{"components": [{"name": "c", "diameter": 2, "lenght": 5}]}' "'lenght' (nearest known: 'length')"
+bad '{"platfrom": {"x": 50}, "components": [{"diameter": 2, "length": 5}]}' "platfrom"
+bad '{"platform": {"x": 50, "z": 9}, "components": [{"diameter": 2, "length": 5}]}' "platform: unknown key 'z'"
+bad '{"components": [{"shape": "union", "members": [{"shape": "cylinder", "diameter": 2, "length": 3, "demand": 4}]}]}' "member 1: unknown key 'demand'"
+bad '{"components": [{"diameter": "3", "length": 5}]}' "number"
+bad '{"components": [{"shape": 7, "diameter": 3, "length": 5}]}' "scene"
+bad '{"components": [' "scene file"
 echo "platform CLI: all good"

@@ -67,12 +67,13 @@ cmp "$dir/compact/packing.json" "$dir/compact-killed/packing.json"
 
 # Bad input: a clear message and exit code 2.
 for bad in "--classes 100:0.5,150:0.4" "--container 100" "--shapes sphere:1" "--solver magic" "--far-gap 0" \
-  "--compact magic" "--compact mc --finish cut" "--compact lp --compact-turn 0.7" "--compact mc --compact-final-temperature 0.5" "--compact mc --compact-margin -1" "--compact mc --compact-window -2"; do
+  "--compact magic" "--compact mc --finish cut" "--compact lp --compact-turn 0.7" "--compact mc --compact-final-temperature 0.5" "--compact mc --compact-margin -1" "--compact mc --compact-window -2" "--container 1e9" "--container 1e300"; do
   set +e
   msg=$("$pour" $bad --out "$dir/bad" 2>&1 > /dev/null)
   rc=$?
   set -e
   test "$rc" -ne 0
   echo "$bad -> $msg"
+  case "$bad" in --container\ 1e*) echo "$msg" | grep -q "too large" ;; esac
 done
 echo "pour CLI: all good"

@@ -50,6 +50,18 @@ TEST_CASE("cell_grid: far-out and non-finite coordinates are clamped, bad shapes
   CHECK_THROWS_AS(CellGrid<double>(Vec3<double>::Zero(), 1.0, {1, 0, 1}), phipack::invalid_input);
 }
 
+TEST_CASE("cell_grid: counts too large are refused before anything is allocated", "[scene][cell_grid]") {
+  // A regression: a 1e9 container with cells of 400 asked std::vector for 1.6e19 cells.
+  CHECK(CellGrid<double>::checked_counts({3, 0.5, 2}) == std::array<int, 3>{3, 1, 2});
+  CHECK_THROWS_WITH(CellGrid<double>::checked_counts({2.5e6, 2.5e6, 2.5e6}), Catch::Contains("too large"));
+  CHECK_THROWS_AS(CellGrid<double>::checked_counts({1e300, 1, 1}), phipack::invalid_input);
+  CHECK_THROWS_AS(CellGrid<double>::checked_counts({std::numeric_limits<double>::infinity(), 1, 1}),
+                  phipack::invalid_input);
+  CHECK_THROWS_AS(CellGrid<double>::checked_counts({std::numeric_limits<double>::quiet_NaN(), 1, 1}),
+                  phipack::invalid_input);
+  CHECK_THROWS_AS(CellGrid<double>(Vec3<double>::Zero(), 1.0, {1 << 20, 1 << 20, 1}), phipack::invalid_input);
+}
+
 TEST_CASE("cell_grid: moved and removed objects are found where they are, and only there", "[scene][cell_grid]") {
   CellGrid<double> grid(Vec3<double>(0, 0, 0), 1.0, {4, 4, 4});
   std::mt19937_64 rng(8);

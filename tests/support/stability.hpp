@@ -31,6 +31,8 @@ struct Tally {
   long bounds_violated = 0;           ///< truth outside [lower, upper] (beyond the truth's own round-off)
   long uncertain = 0;
   long converged = 0;
+  long converged_too_wide = 0;  ///< `converged` with upper − lower above the tolerance it reports
+  long not_a_number = 0;        ///< value, lower or upper NaN
   double largest_error = 0;     ///< |value − truth| / size
   double widest_uncertain = 0;  ///< the largest |truth| / size whose status was `uncertain`
   double slowest_us = 0;        ///< the slowest single call, µs
@@ -62,6 +64,8 @@ void record(Tally& t, Call&& call, double truth, double size, double slack) {
   t.uncertain += uncertain;
   if (uncertain) t.widest_uncertain = std::max(t.widest_uncertain, std::abs(truth) / size);
   t.converged += d.status == phipack::DistanceStatus::converged;
+  t.converged_too_wide += d.status == phipack::DistanceStatus::converged && !(d.upper - d.lower <= d.tolerance);
+  t.not_a_number += std::isnan(double(d.value)) || std::isnan(double(d.lower)) || std::isnan(double(d.upper));
   if (truth != 0 && (double(d.value) > 0) != (truth > 0)) {
     ++t.wrong_sign;
     if (!uncertain) ++t.wrong_sign_not_uncertain;
@@ -182,6 +186,73 @@ inline std::vector<Family> families() {
           }
         }};
   };
+  // Needles and plates of aspect 1e6 (boxes 1 × 1e-6 × 1e-6 and 1 × 1 × 1e-6, and hulls of 20
+  // points on an ellipsoid 1 × 1e-6 × 1e-6) against each other and against unit cubes, turned at
+  // random, moved to a separation along the library's own normal; the truth is the long-double
+  // brute force of the moved pair, in A's frame.
+  const auto thin = [](const char* name, bool hull_needles) {
+    return Family{name, [hull_needles](std::mt19937_64& rng, Tally& t) {
+                    const auto box = [](double x, double y, double z) {
+                      std::vector<Vec3<double>> p;
+                      for (int i = 0; i < 8; ++i)
+                        p.emplace_back(i & 1 ? x / 2 : -x / 2, i & 2 ? y / 2 : -y / 2, i & 4 ? z / 2 : -z / 2);
+                      return phipack::ConvexPolyhedron<double>::from_points(p);
+                    };
+                    static const auto needle_box = box(1, 1e-6, 1e-6), plate = box(1, 1, 1e-6), cube = box(1, 1, 1);
+                    const auto needle = [&] {
+                      if (!hull_needles) return needle_box;
+                      phipack::RandomPolyhedronOptions<double> o;
+                      o.points = 20;
+                      o.aspect = {1.0, 1e-6, 1e-6};
+                      return phipack::random_convex_polyhedron<double>(rng, o);
+                    };
+                    const auto a = needle();
+                    const int partner = int(rng() % 3);
+                    const auto b = partner == 0 ? needle() : partner == 1 ? plate : cube;
+                    const double size = a.bounding_radius() + b.bounding_radius();
+                    Placement<double> pa{Vec3<double>::Zero(), random_rotation(rng)};
+                    Placement<double> pb{
+                        Vec3<double>(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)).normalized() * size,
+                        random_rotation(rng)};
+                    const auto d0 = phipack::signed_distance(a, pa, b, pb);
+                    pb.translation += (separation(rng) * size - d0.value) * d0.normal;
+                    const double truth = double(ref::polyhedron_signed_distance(a, pa, b, pb));
+                    record(
+                        t, [&] { return phipack::signed_distance(a, pa, b, pb); }, truth, size, slack_of(4 * size));
+                  }};
+  };
+  out.push_back(thin("needle and plate boxes, aspect 1e6, with cubes", false));
+  out.push_back(thin("needle hulls of 20 points, aspect 1e6, with plates and cubes", true));
+  // Parallel cylinder needles and discs of aspect 10^U[4, 6], identical and turned together, side
+  // by side or cap on cap, off axis by up to 0.4 of the other extent. Their difference is a
+  // cylinder of radius 2r and length 2l about the offset, so the truth is closed-form: apart, the
+  // distance to that cylinder; overlapping, minus the lesser of the lateral and axial depths.
+  out.push_back({"parallel cylinder needles and discs, aspect 1e4-1e6", [](std::mt19937_64& rng, Tally& t) {
+                   const double aspect = std::pow(10.0, uniform(rng, 4, 6));
+                   const bool disc = rng() % 2 == 0;
+                   const phipack::Cylinder<double> c = disc ? phipack::Cylinder<double>(1.0, 2.0 / aspect)
+                                                            : phipack::Cylinder<double>(1.0 / aspect, 2.0);
+                   const Mat3<double> R = random_rotation(rng);
+                   const double size = 2 * c.bounding_radius();
+                   const double R2 = 2 * c.radius(), L2 = c.length();  // the difference's radius and half length
+                   const bool side = rng() % 2 == 0;
+                   const double s = separation(rng) * size;
+                   const double lateral = side ? R2 + s : uniform(rng, -0.4, 0.4) * R2;
+                   const double axial = side ? uniform(rng, -0.4, 0.4) * L2 : L2 + s;
+                   const Vec3<double> at = R * Vec3<double>(lateral, 0, axial);
+                   const ref::V local = R.cast<ref::L>().transpose() * ref::to_l(at);
+                   const ref::L out_r = std::hypot(local[0], local[1]) - ref::L(R2),
+                                out_a = std::abs(local[2]) - ref::L(L2);
+                   // (Overlapping or beside one face, the larger of the two is the answer.)
+                   const ref::L truth = out_r > 0 && out_a > 0 ? std::hypot(out_r, out_a) : std::max(out_r, out_a);
+                   record(
+                       t,
+                       [&] {
+                         return phipack::signed_distance(c, Placement<double>{Vec3<double>::Zero(), R}, c,
+                                                         Placement<double>{at, R});
+                       },
+                       double(truth), size, slack_of(4 * size));
+                 }});
   out.push_back(hulls(0.7, "hulls of 8-30 points", 0.0, false));
   out.push_back(hulls(0.7, "hulls of 8-30 points, offsets to 1e8", 0.0, true));
   out.push_back(hulls(0.7, "hulls of 8-30 points, float", 0.0f, false));

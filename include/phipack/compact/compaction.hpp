@@ -35,6 +35,7 @@
 // The LP backend is any lp::LinearProgramSolver (lp/clp_backend.hpp): this header never sees it.
 #pragma once
 
+#include "phipack/core/thread_crew.hpp"
 #include "phipack/distance/signed_distance.hpp"
 #include "phipack/lp/linear_program.hpp"
 #include "phipack/scene/close_pairs.hpp"
@@ -48,7 +49,6 @@
 #include <functional>
 #include <limits>
 #include <string>
-#include <thread>
 #include <variant>
 #include <vector>
 
@@ -168,22 +168,6 @@ inline Placement<double> moved(const Placement<double>& p, const Vec3<double>& d
   return q;
 }
 
-template <class F>
-void parallel_for(std::size_t n, int threads, F&& f) {
-  const std::size_t t = std::min<std::size_t>(std::size_t(std::max(1, threads)), std::max<std::size_t>(1, n / 64));
-  if (t <= 1) {
-    for (std::size_t k = 0; k < n; ++k) f(k);
-    return;
-  }
-  std::vector<std::thread> pool;
-  for (std::size_t r = 1; r < t; ++r)
-    pool.emplace_back([&, r] {
-      for (std::size_t k = r; k < n; k += t) f(k);
-    });
-  for (std::size_t k = 0; k < n; k += t) f(k);
-  for (auto& th : pool) th.join();
-}
-
 /// The least proven lower bound of the signed distance over all pairs of convex pieces.
 template <class Shape>
 double pair_lower(const Shape& a, const Placement<double>& pa, const Shape& b, const Placement<double>& pb) {
@@ -295,6 +279,8 @@ CompactionReport compact(const std::vector<Shape>& shapes, const std::vector<int
   const auto potential = [&] { return scene.potential(placements); };
   report.potential_before = report.potential_after = potential();
 
+  // Started once; an exception in a worker (invalid input met in a pair) reaches the caller.
+  ThreadCrew crew(options.threads);
   std::vector<int> column_of(n, -1);  // first of the particle's 12 columns, while its block is solved
   std::vector<char> turns(n, 1);      // 0: the particle only translates in this step
   std::vector<char> active(n, 0);     // in the block being solved
@@ -368,7 +354,7 @@ CompactionReport compact(const std::vector<Shape>& shapes, const std::vector<int
       const auto t_distance = Clock::now();
       std::vector<double> required(near.size());
       std::vector<std::vector<PieceContact>> contacts(near.size());
-      detail::parallel_for(near.size(), options.threads, [&](std::size_t t) {
+      crew.for_each(near.size(), [&](std::size_t t, int) {
         const auto [i, j] = candidates[std::size_t(near[t])];
         const auto& a = shapes[std::size_t(shape_of[std::size_t(i)])];
         const auto& b = shapes[std::size_t(shape_of[std::size_t(j)])];
@@ -560,7 +546,7 @@ CompactionReport compact(const std::vector<Shape>& shapes, const std::vector<int
         todo.clear();
         for (std::size_t t = 0; t < near.size(); ++t)
           if (check_pair[t]) todo.push_back(int(t));
-        detail::parallel_for(todo.size(), options.threads, [&](std::size_t u) {
+        crew.for_each(todo.size(), [&](std::size_t u, int) {
           const auto t = std::size_t(todo[u]);
           const auto i = std::size_t(candidates[std::size_t(near[t])].first);
           const auto j = std::size_t(candidates[std::size_t(near[t])].second);

@@ -24,7 +24,7 @@ namespace detail {
 template <class A, class B, class S>
 bool proven_apart_of_cores(const A& a, const Placement<S>& pa, const B& b, const Placement<S>& pb, S margin, S size,
                            S inflation, Vec3<S>& axis, int max_iterations) {
-  const Vec3<S> tb = pb.translation - pa.translation;
+  const Vec3<S> tb = translation_between(pa, pb);
   const auto [noise, err] = round_off(size, S(tb.norm()), inflation);
   const S needed = margin + inflation + err;  // a gap of the cores beyond this proves it
   const auto proven_gap = [&](const Vec3<S>& n) { return scanned_gap(a, pa.rotation, b, pb.rotation, tb, n); };
@@ -59,6 +59,7 @@ bool proven_apart(const A& a, const Placement<scalar_of<A>>& pa, const B& b, con
   if (!(margin >= S(0)) || !std::isfinite(double(margin)))
     throw invalid_input("phipack: proven_apart needs a finite margin >= 0");
   const S size = S(a.bounding_radius()) + S(b.bounding_radius());
+  detail::require_finite(size, "the sum of the two shapes' bounding radii");
   return detail::proven_apart_of_cores(detail::core_of(a), pa, detail::core_of(b), pb, margin, size,
                                        S(detail::inflation_of(a) + detail::inflation_of(b)), axis, max_iterations);
 }

@@ -16,7 +16,8 @@
 //   upper  = |w| for a point w = a − b of D (a convex combination of support points) when the
 //            origin is not proven inside D, and −(the radius of a ball about the origin proven
 //            inside a closed polytope of support points ⊂ D) when it is.
-// `status` is `converged` only when the sign is proven and upper − lower is within the tolerance;
+// `status` is `converged` only when the sign is proven and upper − lower is within `tolerance`
+// (the result says which tolerance it was judged by);
 // otherwise it says what the proven interval shows: apart (lower > 0), overlapping (upper < 0)
 // or uncertain (0 is inside [lower, upper]: touching, a kissing contact closer than the
 // round-off, or a thin feature that this precision cannot resolve). A certificate must use `lower` and `upper`, never
@@ -85,7 +86,11 @@ struct SignedDistance {
   Vec3<S> point_b;  ///< witness point on B (world frame)
   DistanceStatus status;
   int iterations;
-  S tolerance;  ///< the absolute tolerance on upper − lower that was asked for
+  /// The absolute tolerance on upper − lower that `status` was judged by: `converged` holds only
+  /// when upper − lower ≤ tolerance. It is the tolerance asked for (relative_tolerance × size),
+  /// or ε^(2/3) × size when EPA resolved the pair, if that is larger (round shapes converge
+  /// linearly), plus twice the bound on the round-off of evaluating the bounds.
+  S tolerance;
 
   [[nodiscard]] bool separated() const { return lower > S(0); }
   [[nodiscard]] bool overlapping() const { return upper < S(0); }
@@ -93,6 +98,34 @@ struct SignedDistance {
 };
 
 namespace detail {
+
+/// A result computed in a frame scaled by `scale` (frame_scale) back in world units, with its
+/// witness points moved to A's translation; and never NaN: a bound that could not be evaluated
+/// is left infinite (so the status says at most what the other bound proves).
+template <class S>
+SignedDistance<S> in_world(SignedDistance<S> r, S scale, const Vec3<S>& origin_a) {
+  if (scale != S(1)) {
+    r.value /= scale;
+    r.lower /= scale;
+    r.upper /= scale;
+    r.tolerance /= scale;
+    r.point_a = origin_a + r.point_a / scale;
+    r.point_b = origin_a + r.point_b / scale;
+  }
+  if constexpr (std::is_floating_point_v<S>) {
+    using std::isnan;
+    if (isnan(r.lower) || isnan(r.upper) || isnan(r.value)) {
+      constexpr S inf = std::numeric_limits<S>::infinity();
+      if (isnan(r.lower)) r.lower = -inf;
+      if (isnan(r.upper)) r.upper = inf;
+      if (isnan(r.value)) r.value = std::isfinite(r.lower) ? r.lower : std::isfinite(r.upper) ? r.upper : S(0);
+      r.status = r.lower > S(0)   ? DistanceStatus::proven_apart
+                 : r.upper < S(0) ? DistanceStatus::proven_overlapping
+                                  : DistanceStatus::uncertain;
+    }
+  }
+  return r;
+}
 
 /// The signed distance of the cores of A and B (the shapes themselves unless InflatedShape),
 /// less `inflation` (the sum of their inflation radii): GJK, then the EPA seed and expansion when
@@ -103,9 +136,15 @@ SignedDistance<S> signed_distance_of_cores(const A& a, const Placement<S>& pa, c
                                            const SignedDistanceOptions<S>& options, S size, S inflation_a,
                                            S inflation_b) {
   using U = underlying_t<S>;
-  const Vec3<S> origin_a = pa.translation;
-  const MinkowskiDifference<A, B, S> support{
-      {a}, pa.rotation, {b}, pb.rotation, Vec3<S>(pb.translation - pa.translation)};
+  const Vec3<S> between = translation_between(pa, pb);
+  // Pairs far larger or smaller than 1 are walked in a frame scaled by a power of two (exact),
+  // and every length is scaled back at the end (in_world below).
+  const S scale = frame_scale(size, between);
+  size *= scale;
+  inflation_a *= scale;
+  inflation_b *= scale;
+  const Vec3<S> origin_a = scale == S(1) ? pa.translation : Vec3<S>::Zero();
+  const MinkowskiDifference<A, B, S> support{{a}, pa.rotation, {b}, pb.rotation, Vec3<S>(scale * between), scale};
   const S inflation = inflation_a + inflation_b;
   const S rel = options.relative_tolerance > S(0) ? options.relative_tolerance : default_relative_tolerance<S>();
   const S tol = rel * size;
@@ -114,7 +153,6 @@ SignedDistance<S> signed_distance_of_cores(const A& a, const Placement<S>& pa, c
   const S noise = round.noise, err = round.err;
 
   SignedDistance<S> out{};
-  out.tolerance = tol;
   BestGap<S> gaps;
   // ---- The certificate, a posteriori: whatever GJK and EPA concluded, the bounds returned are
   // re-derived from facts that hold for any convex A and B and are evaluated with a bound on
@@ -128,7 +166,7 @@ SignedDistance<S> signed_distance_of_cores(const A& a, const Placement<S>& pa, c
   // the tolerance; otherwise the status says what the proven interval shows.
   const auto conclude = [&](S upper, S width_tolerance) {
     const Vec3<S>& n = gaps.normal;
-    const S recomputed = scanned_gap(a, pa.rotation, b, pb.rotation, support.tb, n);
+    const S recomputed = scanned_gap(a, pa.rotation, b, pb.rotation, support.tb, n, scale);
     // The value is the gap along the normal found. Only a real disagreement (beyond round-off)
     // with the recomputed gap replaces it: the climb missed a vertex.
     out.value = (recomputed < gaps.gap - err ? recomputed : gaps.gap) - inflation;
@@ -139,7 +177,8 @@ SignedDistance<S> signed_distance_of_cores(const A& a, const Placement<S>& pa, c
     out.point_b -= inflation_b * n;
     // `converged` needs the sign proven as well: a pair whose interval holds 0 is uncertain, however
     // narrow the interval (a contact closer than the round-off, or touching).
-    const bool within = out.upper - out.lower <= width_tolerance + S(2) * err;
+    out.tolerance = width_tolerance + S(2) * err;
+    const bool within = out.upper - out.lower <= out.tolerance;
     if (out.lower > S(0)) {
       out.status = within ? DistanceStatus::converged : DistanceStatus::proven_apart;
     } else if (out.upper < S(0)) {
@@ -147,7 +186,7 @@ SignedDistance<S> signed_distance_of_cores(const A& a, const Placement<S>& pa, c
     } else {
       out.status = DistanceStatus::uncertain;
     }
-    return out;
+    return in_world(out, scale, pa.translation);
   };
 
   // ---- GJK. Start from D's extreme point towards B's centre, a point of D usually close to the
@@ -210,6 +249,7 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
   check_placement(pa, "placement of A");
   check_placement(pb, "placement of B");
   const S size = S(a.bounding_radius()) + S(b.bounding_radius());
+  detail::require_finite(size, "the sum of the two shapes' bounding radii");
   return detail::signed_distance_of_cores(detail::core_of(a), pa, detail::core_of(b), pb, options, size,
                                           detail::inflation_of(a), detail::inflation_of(b));
 }

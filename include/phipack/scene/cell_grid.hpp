@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace phipack {
@@ -27,12 +28,37 @@ class CellGrid {
   /// `counts` cells of side `cell` along each axis from `origin`.
   CellGrid(const Vec3<S>& origin, S cell, const std::array<int, 3>& counts) { reset(origin, cell, counts); }
 
-  /// Empties the grid and gives it a new shape.
+  /// The most cells a grid may have: each is an empty list of 24 bytes before anything is added.
+  static constexpr std::size_t max_cells = std::size_t(1) << 26;
+
+  /// Cell counts given as numbers (ceil of extent over cell, say) as ints, at least 1 each.
+  /// Throws invalid_input, before anything is allocated, when they are not finite or more than
+  /// max_cells in all: the box is too large for the size of its objects.
+  static std::array<int, 3> checked_counts(const std::array<double, 3>& wanted) {
+    std::array<int, 3> counts{};
+    double total = 1;
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (std::isnan(wanted[k])) throw invalid_input("phipack: a cell grid's cell count is not a number");
+      const double n = std::max(1.0, wanted[k]);
+      total *= n;
+      if (!(total <= double(max_cells)))
+        throw invalid_input("phipack: a cell grid of " + std::to_string(wanted[0]) + " x " + std::to_string(wanted[1]) +
+                            " x " + std::to_string(wanted[2]) + " cells is more than the " + std::to_string(max_cells) +
+                            " allowed: the box is too large for the size of its objects");
+      counts[k] = int(n);
+    }
+    return counts;
+  }
+
+  /// Empties the grid and gives it a new shape. Throws invalid_input for a non-finite origin, a
+  /// cell that is not positive, or counts below 1 or above max_cells in all.
   void reset(const Vec3<S>& origin, S cell, const std::array<int, 3>& counts) {
     detail::require_finite(origin, "cell grid origin");
     detail::require_positive(cell, "cell grid cell size");
     for (int n : counts)
       if (n < 1) throw invalid_input("phipack: a cell grid needs at least one cell along each axis");
+    if (double(counts[0]) * double(counts[1]) * double(counts[2]) > double(max_cells))
+      throw invalid_input("phipack: a cell grid of more than " + std::to_string(max_cells) + " cells");
     origin_ = origin;
     cell_ = cell;
     counts_ = counts;

@@ -99,8 +99,9 @@ class ConvexPolyhedron {
     const int face = 2 * axis + (n[axis] < S(0) ? 1 : 0);
     const S u = n[(axis + 1) % 3] / major, v = n[(axis + 2) % 3] / major;  // in [−1, 1]
     const auto cell = [](const S& t) {
-      const int c = static_cast<int>((t + S(1)) * S(cube_cells) / S(2));
-      return c < 0 ? 0 : (c >= cube_cells ? cube_cells - 1 : c);
+      if (!(t > S(-1))) return 0;  // also a NaN direction: never converted to int
+      if (!(t < S(1))) return cube_cells - 1;
+      return std::min(static_cast<int>((t + S(1)) * S(cube_cells) / S(2)), cube_cells - 1);
     };
     return start_table_[static_cast<std::size_t>((face * cube_cells + cell(u)) * cube_cells + cell(v))];
   }

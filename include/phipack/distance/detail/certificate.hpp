@@ -70,11 +70,13 @@ RoundOff<S> round_off(S size, S offset, S inflation) {
 
 /// The gap along a unit direction n from A towards B, −h_A(Raᵀn) − h_B(−Rbᵀn) + n·tb (tb: B's
 /// translation relative to A's), with every vertex of a polytope scanned: a lower bound on the
-/// signed distance once its round-off is subtracted.
+/// signed distance once its round-off is subtracted. In a scaled frame (frame_scale) the support
+/// values are multiplied by `scale` and tb is already scaled.
 template <class A, class B, class S>
-S scanned_gap(const A& a, const Mat3<S>& ra, const B& b, const Mat3<S>& rb, const Vec3<S>& tb, const Vec3<S>& n) {
-  return -(local_support_value(a, Vec3<S>(ra.transpose() * n)) +
-           local_support_value(b, Vec3<S>(-(rb.transpose() * n))) - n.dot(tb));
+S scanned_gap(const A& a, const Mat3<S>& ra, const B& b, const Mat3<S>& rb, const Vec3<S>& tb, const Vec3<S>& n,
+              S scale = S(1)) {
+  return -(scale * local_support_value(a, Vec3<S>(ra.transpose() * n)) +
+           scale * local_support_value(b, Vec3<S>(-(rb.transpose() * n))) - n.dot(tb));
 }
 
 /// The point of triangle (a, b, c) nearest the origin, as a convex combination of its corners

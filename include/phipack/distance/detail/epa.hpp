@@ -7,6 +7,11 @@
 //               depth);
 //   epa_expand  expands it; every face normal tried is recorded as a direction, and the polytope
 //               is left closed and consistently oriented for the certificate (prove_overlap).
+//
+// Round-off can make the faces that see a new point a region whose boundary is not one simple
+// loop (thin differences: needles, discs). Such an expansion is undone before any face is added,
+// and EPA stops there: the polytope stays the closed one of the step before, every adjacency a
+// valid face index.
 #pragma once
 
 #include "phipack/distance/detail/gjk.hpp"
@@ -41,7 +46,8 @@ struct EpaPolytope {
   std::vector<int> stack;
   std::vector<HorizonEdge> horizon;
   std::vector<S> reach;          ///< each face's distance from the origin, the largest value once removed
-  std::vector<int> starting_at;  ///< new face starting at each vertex, within one expansion
+  std::vector<int> starting_at;  ///< new face (or horizon edge) starting at each vertex, within one expansion
+  std::vector<int> removed;      ///< the faces one expansion removes, to undo it
 
   int add_face(int i, int j, int k) {
     using U = underlying_t<S>;
@@ -121,11 +127,45 @@ bool epa_seed(const Support& support, const Simplex<S>& simplex, S noise, S size
   return true;
 }
 
+/// Why the expansion stopped.
+enum class EpaStop {
+  converged,        ///< the depth is bracketed within the tolerance
+  no_progress,      ///< the support along the nearest face's normal is within the noise of the face
+  broken_horizon,   ///< the faces seeing the new point are not bounded by one simple loop (round-off)
+  iteration_limit,  ///< max_expansions reached
+  face_limit,       ///< the polytope reached its largest size
+  no_face,          ///< no face with a finite distance is left
+};
+
 template <class S>
 struct EpaResult {
   S depth_lower = S(0);  ///< distance from the origin to the nearest face (unproven: the certificate proves it)
   int expansions = 0;
+  EpaStop stop = EpaStop::iteration_limit;
 };
+
+/// True when the horizon edges (from → to) form one simple closed loop: every vertex starts at
+/// most one edge, and following the edges from the first visits all of them before returning.
+/// Uses `starting_at` (at least as long as the vertex count) as scratch: afterwards it maps each
+/// horizon vertex to the edge that starts there.
+inline bool horizon_is_simple_loop(const std::vector<HorizonEdge>& horizon, std::vector<int>& starting_at) {
+  if (horizon.size() < 3) return false;
+  for (const auto& h : horizon) {
+    starting_at[static_cast<std::size_t>(h.from)] = -1;
+    starting_at[static_cast<std::size_t>(h.to)] = -1;
+  }
+  for (std::size_t i = 0; i < horizon.size(); ++i) {
+    int& slot = starting_at[static_cast<std::size_t>(horizon[i].from)];
+    if (slot != -1) return false;  // a vertex the region's boundary passes twice
+    slot = static_cast<int>(i);
+  }
+  int at = 0;
+  for (std::size_t step = 1; step < horizon.size(); ++step) {
+    at = starting_at[static_cast<std::size_t>(horizon[static_cast<std::size_t>(at)].to)];
+    if (at <= 0) return false;  // an open chain, or a loop shorter than the horizon
+  }
+  return starting_at[static_cast<std::size_t>(horizon[static_cast<std::size_t>(at)].to)] == 0;
+}
 
 /// Expands the seeded polytope at its nearest face until the depth is known within `tol`, or
 /// within `loose_tol` once the depth is clear of it (round shapes converge linearly; a shallower
@@ -141,7 +181,16 @@ EpaResult<S> epa_expand(const Support& support, EpaPolytope<S>& poly, S noise, S
   auto& reach = poly.reach;
   EpaResult<S> out;
   constexpr std::size_t max_faces = 1 << 14;
-  for (int e = 0; e < max_expansions && faces.size() < max_faces; ++e) {
+  const auto valid = [&](int f) { return f >= 0 && static_cast<std::size_t>(f) < faces.size(); };
+  for (int e = 0;; ++e) {
+    if (e >= max_expansions) {
+      out.stop = EpaStop::iteration_limit;
+      break;
+    }
+    if (faces.size() >= max_faces) {
+      out.stop = EpaStop::face_limit;
+      break;
+    }
     // Nearest live face: a plain scan of every face's distance (a removed face's is the largest
     // value). EPA's polytope has about twice as many faces as vertices, a few dozen for polytopes,
     // and the scan took 8–17 % off the whole signed distance against a binary heap of faces
@@ -154,14 +203,23 @@ EpaResult<S> epa_expand(const Support& support, EpaPolytope<S>& poly, S noise, S
         best = static_cast<int>(f);
       }
     }
-    if (best < 0 || !(faces[static_cast<std::size_t>(best)].distance < std::numeric_limits<U>::max())) break;
+    if (best < 0 || !(faces[static_cast<std::size_t>(best)].distance < std::numeric_limits<U>::max())) {
+      out.stop = EpaStop::no_face;
+      break;
+    }
     const EpaFace<S> face = faces[static_cast<std::size_t>(best)];
     out.depth_lower = std::max<S>(S(0), face.distance);
     const auto w = support(face.normal);
     gaps.record(face.normal, w);  // gap(n) = −h_D(n): minus an upper bound on the depth
     const S width = -gaps.gap - out.depth_lower;
-    if (width <= tol || (width <= loose_tol && out.depth_lower > width)) break;
-    if (face.normal.dot(w.w) - face.distance <= noise) break;  // nothing beyond the face in this precision
+    if (width <= tol || (width <= loose_tol && out.depth_lower > width)) {
+      out.stop = EpaStop::converged;
+      break;
+    }
+    if (face.normal.dot(w.w) - face.distance <= noise) {  // nothing beyond the face in this precision
+      out.stop = EpaStop::no_progress;
+      break;
+    }
     // Flood from the nearest face over the faces that see the new point, so that the removed
     // region stays connected and the surface a closed manifold even where round-off makes it
     // slightly non-convex; its boundary is the horizon, walked in order.
@@ -172,26 +230,46 @@ EpaResult<S> epa_expand(const Support& support, EpaPolytope<S>& poly, S noise, S
     };
     auto& horizon = poly.horizon;
     auto& stack = poly.stack;
+    auto& removed = poly.removed;
     horizon.clear();
+    removed.assign(1, best);
     faces[static_cast<std::size_t>(best)].alive = false;
     reach[static_cast<std::size_t>(best)] = std::numeric_limits<U>::max();
     stack.assign(1, best);
-    while (!stack.empty()) {
+    bool closed = true;
+    while (!stack.empty() && closed) {
       const int fi = stack.back();
       stack.pop_back();
       for (int k = 0; k < 3; ++k) {
         const auto& f = faces[static_cast<std::size_t>(fi)];
         const int gi = f.adj[static_cast<std::size_t>(k)];
+        if (!valid(gi)) {  // cannot happen on a closed polytope; never index with it
+          closed = false;
+          break;
+        }
         auto& g = faces[static_cast<std::size_t>(gi)];
         if (!g.alive) continue;  // removed too: an inner edge of the region
         if (sees(g)) {
           g.alive = false;
           reach[static_cast<std::size_t>(gi)] = std::numeric_limits<U>::max();
           stack.push_back(gi);
+          removed.push_back(gi);
         } else {
           horizon.push_back({f.v[static_cast<std::size_t>(k)], f.v[static_cast<std::size_t>((k + 1) % 3)], gi});
         }
       }
+    }
+    auto& starting_at = poly.starting_at;
+    starting_at.resize(verts.size());
+    if (!closed || !horizon_is_simple_loop(horizon, starting_at)) {
+      // Undo: the polytope of the step before is closed and its faces all valid.
+      for (const int f : removed) {
+        faces[static_cast<std::size_t>(f)].alive = true;
+        reach[static_cast<std::size_t>(f)] = faces[static_cast<std::size_t>(f)].distance;
+      }
+      verts.pop_back();
+      out.stop = EpaStop::broken_horizon;
+      break;
     }
     const std::size_t first_new = faces.size();
     for (const auto& h : horizon) {
@@ -207,9 +285,7 @@ EpaResult<S> epa_expand(const Support& support, EpaPolytope<S>& poly, S noise, S
       }
     }
     // New faces (from, to, w): across (to, w) is the new face starting at `to`, across (w, from)
-    // the one ending at `from`. The horizon is a closed loop, so every `to` starts one new face.
-    auto& starting_at = poly.starting_at;
-    starting_at.resize(verts.size());
+    // the one ending at `from`. The horizon is one simple loop, so every `to` starts one new face.
     for (std::size_t g = first_new; g < faces.size(); ++g)
       starting_at[static_cast<std::size_t>(faces[g].v[0])] = static_cast<int>(g);
     for (std::size_t f = first_new; f < faces.size(); ++f) {

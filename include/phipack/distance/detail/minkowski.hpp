@@ -7,9 +7,12 @@
 
 #include "phipack/shapes/convex_shape.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <concepts>
 #include <cstddef>
 #include <limits>
+#include <type_traits>
 
 namespace phipack::detail {
 
@@ -50,21 +53,49 @@ struct LocalSupport {
   }
 };
 
-/// Minkowski difference of A and B in A's centred frame.
+/// Minkowski difference of A and B in A's centred frame, its points multiplied by `scale`.
 template <class SA, class SB, class S>
 struct MinkowskiDifference {
   LocalSupport<SA, S> a;
   const Mat3<S>& ra;
   LocalSupport<SB, S> b;
   const Mat3<S>& rb;
-  Vec3<S> tb;  ///< B's translation relative to A's
+  Vec3<S> tb;      ///< B's translation relative to A's (already scaled)
+  S scale = S(1);  ///< a power of two (exact): see frame_scale
 
   SupportPair<S> operator()(const Vec3<S>& d) const {
-    const Vec3<S> pa = ra * a(Vec3<S>(ra.transpose() * d));
-    const Vec3<S> pb = tb + rb * b(Vec3<S>(-(rb.transpose() * d)));
+    const Vec3<S> pa = scale * (ra * a(Vec3<S>(ra.transpose() * d)));
+    const Vec3<S> pb = tb + scale * (rb * b(Vec3<S>(-(rb.transpose() * d))));
     return {Vec3<S>(pa - pb), pa, pb};
   }
 };
+
+/// B's translation relative to A's. Throws invalid_input when the difference overflows: the
+/// pair is too far apart for the scalar type to say anything about it.
+template <class S>
+Vec3<S> translation_between(const Placement<S>& pa, const Placement<S>& pb) {
+  const Vec3<S> tb = pb.translation - pa.translation;
+  if (!all_finite(tb))
+    throw invalid_input("phipack: the two placements are too far apart for this scalar type (t_B - t_A overflows)");
+  return tb;
+}
+
+/// The power of two that brings a pair of size `size` at relative translation `tb` to a frame
+/// of size about 1, when it lies outside 2^±64: the certificate squares and cubes lengths, which
+/// overflow beyond 1e102 and lose all digits below 1e-102 in double. Multiplying by a power of
+/// two is exact (but where it underflows, below the round-off of the pair's larger part), so the
+/// scaled pair has the same signed distance times the factor. 1 in between, and for scalars that
+/// are not plain floating point.
+template <class S>
+S frame_scale(S size, const Vec3<S>& tb) {
+  if constexpr (std::is_floating_point_v<S>) {
+    const S extent = std::max(size, tb.cwiseAbs().maxCoeff());
+    if (!(extent > S(0))) return S(1);
+    const int e = std::ilogb(extent);
+    if (e > 64 || e < -64) return std::ldexp(S(1), -e);
+  }
+  return S(1);
+}
 
 /// The best direction seen: any unit n gives gap(n) = −h_D(n) ≤ the signed distance, so the
 /// largest gap is the best lower bound, whichever stage found it.

@@ -23,10 +23,13 @@
 //       {"shape": "cylinder", "diameter": 3, "length": 10},
 //       {"shape": "prism", "sides": 4, "diameter": 8, "length": 2, "position": [0, 0, 6]}]}
 //
-// Files are found relative to the scene file.
+// Files are found relative to the scene file. A key that the format does not know is an error
+// that names it, the object it is in and the nearest known key.
 #pragma once
 
 #include "phipack/platform/scheithauer2023.hpp"
+
+#include <phipack/io/json_keys.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -88,16 +91,30 @@ inline std::vector<std::array<double, 3>> read_stl_points(const std::string& pat
   return out;
 }
 
-/// The scene of a parsed scene file; std::invalid_argument says what is wrong. Files named in it
-/// are found relative to `base`.
+namespace detail {
+inline Scene scene_from_json_unchecked(const nlohmann::json& j, const std::filesystem::path& base);
+}
+
+/// The scene of a parsed scene file; std::invalid_argument says what is wrong (a value of the
+/// wrong JSON type too). Files named in it are found relative to `base`.
 inline Scene scene_from_json(const nlohmann::json& j, const std::filesystem::path& base = {}) {
+  try {
+    return detail::scene_from_json_unchecked(j, base);
+  } catch (const nlohmann::json::exception& e) {
+    throw invalid_input(std::string("scene: ") + e.what());
+  }
+}
+
+inline Scene detail::scene_from_json_unchecked(const nlohmann::json& j, const std::filesystem::path& base) {
   Scene s;
+  require_known_keys(j, {"platform", "rho", "shift_step", "components"}, "scene");
   const auto get = [](const nlohmann::json& o, const char* key, double fallback) {
     if (!o.contains(key)) return fallback;
     if (!o[key].is_number()) throw std::invalid_argument(std::string("scene: '") + key + "' must be a number");
     return o[key].get<double>();
   };
   if (j.contains("platform")) {
+    require_known_keys(j["platform"], {"x", "y", "height"}, "scene: platform");
     s.x = get(j["platform"], "x", s.x);
     s.y = get(j["platform"], "y", s.y);
     s.height = get(j["platform"], "height", s.height);
@@ -148,13 +165,23 @@ inline Scene scene_from_json(const nlohmann::json& j, const std::filesystem::pat
     Geometry g;
     std::string fallback = "G";  // (appended, not "G" + …: GCC 12 warns falsely on that form)
     fallback += std::to_string(s.geometries.size() + 1);
-    g.name = c.value("name", fallback);
+    if (c.is_object() && c.contains("name") && !c["name"].is_string())
+      throw std::invalid_argument("scene: component " + fallback + ": 'name' must be a string");
+    g.name = c.is_object() ? c.value("name", fallback) : fallback;
+    require_known_keys(c,
+                       {"name", "shape", "length", "diameter", "inclination_deg", "model", "sides", "points",
+                        "points_file", "stl", "position", "rotation_deg", "orientations", "members", "demand", "ratio"},
+                       "scene: component " + g.name);
     read_geometry(c, g);
     if (c.contains("members")) {
       if (!c["members"].is_array()) throw std::invalid_argument("scene: " + g.name + ": 'members' must be a list");
       for (const auto& m : c["members"]) {
         Geometry member;
         member.name = g.name + " member " + std::to_string(g.members.size() + 1);
+        require_known_keys(m,
+                           {"shape", "length", "diameter", "inclination_deg", "model", "sides", "points", "points_file",
+                            "stl", "position", "rotation_deg", "orientations"},
+                           "scene: " + member.name);
         read_geometry(m, member);
         g.members.push_back(std::move(member));
       }
@@ -163,6 +190,8 @@ inline Scene scene_from_json(const nlohmann::json& j, const std::filesystem::pat
       const auto& d = c["demand"];
       if (!d.is_number_integer() && !(d.is_number() && d.get<double>() == std::floor(d.get<double>())))
         throw std::invalid_argument("scene: " + g.name + ": the demand must be a whole number");
+      if (!(std::abs(d.get<double>()) <= 1e15))
+        throw std::invalid_argument("scene: " + g.name + ": the demand must be at most 1e15");
       g.demand = d.get<long>();
     }
     g.ratio = get(c, "ratio", g.ratio);
@@ -174,7 +203,13 @@ inline Scene scene_from_json(const nlohmann::json& j, const std::filesystem::pat
 inline Scene read_scene(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("cannot read scene file " + path);
-  return scene_from_json(nlohmann::json::parse(in), std::filesystem::path(path).parent_path());
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw invalid_input("scene file " + path + ": " + e.what());
+  }
+  return scene_from_json(j, std::filesystem::path(path).parent_path());
 }
 
 }  // namespace phipack::platform

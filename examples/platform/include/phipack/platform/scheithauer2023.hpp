@@ -103,8 +103,8 @@ inline void validate(const Scene& s) {
   const auto check_convex = [&](const Geometry& g, const std::string& name) {
     if (g.shape != PartShape::polyhedron && (!finite_positive(g.length) || !finite_positive(g.diameter)))
       throw std::invalid_argument(name + ": length and diameter must be positive");
-    if (g.shape == PartShape::prism && g.sides < 3)
-      throw std::invalid_argument(name + ": a prism needs 3 sides or more");
+    if (g.shape == PartShape::prism && (g.sides < 3 || g.sides > 4096))
+      throw std::invalid_argument(name + ": a prism needs 3 to 4096 sides");
     if (g.shape == PartShape::polyhedron) {
       if (g.points.size() < 4) throw std::invalid_argument(name + ": a polyhedron needs 4 points or more");
       for (const auto& p : g.points)

@@ -13,6 +13,7 @@
 #include <phipack/shapes/convex_polyhedron.hpp>
 
 #include <nlohmann/json.hpp>
+#include <phipack/io/json_keys.hpp>
 
 #include <array>
 #include <cmath>
@@ -293,8 +294,12 @@ inline nlohmann::json options_json(const Options& o, bool result_only = false) {
   return j;
 }
 
-/// Reads the scalar options present in `j` into `o` (absent keys keep their values).
+/// Reads the scalar options present in `j` into `o` (absent keys keep their values). A key that
+/// names no option throws invalid_input naming it and the nearest option.
 inline void read_options(const nlohmann::json& j, Options& o) {
+  std::vector<std::string_view> known;
+  describe(o, [&](const Field& f, const auto&) { known.push_back(f.name); });
+  require_known_keys(j, known, "options");
   describe(o, [&](const Field& f, auto& value) {
     const std::string key(f.name);
     if (j.contains(key)) j.at(key).get_to(value);

@@ -40,8 +40,8 @@ class Pile {
     for (const auto& s : shapes_) max_radius_ = std::max(max_radius_, s.bounding_radius());
     const double cell = 2 * max_radius_;
     grid_ = CellGrid<double>(Vec3<double>::Zero(), cell,
-                             {std::max(1, int(std::ceil(room.L / cell))), std::max(1, int(std::ceil(room.W / cell))),
-                              std::max(1, int(std::ceil((room.H + 4 * max_radius_) / cell)) + 1)});
+                             CellGrid<double>::checked_counts({std::ceil(room.L / cell), std::ceil(room.W / cell),
+                                                               std::ceil((room.H + 4 * max_radius_) / cell) + 1}));
   }
 
   [[nodiscard]] const std::vector<Poly>& shapes() const { return shapes_; }

@@ -42,6 +42,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -76,6 +77,10 @@ void load_checkpoint(Pouring& p, const std::string& text);
 /// The pouring run: construct, then step() until done() (or run()).
 class Pouring {
  public:
+  /// The largest container allowed, in cubed mean Feret diameters (l·w·h / d̄³): about as many
+  /// particles (Duriagina 2023's 2000 µm cube holds 2.8·10³ of fraction 3's).
+  static constexpr double max_room = 1e8;
+
   /// Checks the options (std::invalid_argument says what is wrong) and prepares an empty container.
   explicit Pouring(Options options) : o_(std::move(options)), rng_(o_.seed) {
     validate_and_normalise();
@@ -228,6 +233,17 @@ class Pouring {
       throw std::invalid_argument("compact_final_temperature: at most compact_temperature (the anneal cools)");
     r_ = 0;
     for (const auto& c : o_.classes) r_ += c.feret * c.share;
+    // Checked before anything is allocated: the room in mean Feret diameters cubed bounds the
+    // particle count and the cell grid's size.
+    const double room = (o_.container[0] / r_) * (o_.container[1] / r_) * (o_.container[2] / r_);
+    if (!(room <= max_room)) {
+      char text[300];
+      std::snprintf(text, sizeof text,
+                    "the container %g x %g x %g is too large: %.3g cubed mean Feret diameters (%g), and at most %g "
+                    "(about that many particles) is allowed",
+                    o_.container[0], o_.container[1], o_.container[2], room, r_, max_room);
+      throw std::invalid_argument(text);
+    }
     room_ = {o_.container[0] / r_, o_.container[1] / r_, o_.container[2] / r_, false};
   }
 
