@@ -127,9 +127,21 @@ install(FILES ${PROJECT_BINARY_DIR}/phipackConfig.cmake ${PROJECT_BINARY_DIR}/ph
 add_library(phipack_warnings INTERFACE)
 target_compile_options(phipack_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
+# Memory and undefined-behaviour checks of our own build (tests, examples, benchmarks): any error
+# ends the program. scripts/test.sh builds and runs the tests so with Clang.
+option(PHIPACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(PHIPACK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+option(PHIPACK_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (Clang)" OFF)
+
 if(PHIPACK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(PHIPACK_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 if(PHIPACK_BUILD_EXAMPLES)
   add_subdirectory(examples)

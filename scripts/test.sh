@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Builds everything (library checks, tests, examples, benchmarks), runs the tests with ctest, then
 # installs phipack into a temporary prefix and builds an outside project against it (the library,
-# phipack::pour called as one function, and phipack::platform).
-# Usage: scripts/test.sh            (from the repository root; BUILD_DIR overrides ./build)
+# phipack::pour called as one function, and phipack::platform). Then the tests again, built with
+# Clang under AddressSanitizer and UndefinedBehaviorSanitizer (ctest -LE slow), and each libFuzzer
+# target for FUZZ_SECONDS (default 60) from its seed corpus (scripts/fuzz.sh).
+# Usage: scripts/test.sh            (from the repository root; BUILD_DIR overrides ./build,
+#                                    SANITIZE_BUILD_DIR ./build-sanitize; FUZZ_SECONDS=0 skips the fuzzers)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh   # installs the Debian packages on a fresh machine; a no-op after that
@@ -20,3 +23,11 @@ cmake --build "$build/packaging" > /dev/null
 "$build/packaging/consumer"
 "$build/packaging/consumer-pour"
 "$build/packaging/consumer-platform"
+
+san=${SANITIZE_BUILD_DIR:-build-sanitize}
+cmake -S . -B "$san" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHIPACK_SANITIZE=ON \
+  -DPHIPACK_BUILD_FUZZERS=ON -DPHIPACK_BUILD_EXAMPLES=OFF -DPHIPACK_BUILD_BENCHMARKS=OFF > /dev/null
+cmake --build "$san" -j "$jobs" --target phipack-tests
+ctest --test-dir "$san" --output-on-failure -j "$jobs" -LE slow
+fuzz_seconds=${FUZZ_SECONDS:-60}
+if [ "$fuzz_seconds" -gt 0 ]; then BUILD_DIR="$san" bash scripts/fuzz.sh "$fuzz_seconds"; fi

@@ -57,6 +57,9 @@ target_include_directories(phipack-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phipack-tests PRIVATE PHIPACK_WITH_IPOPT=$<BOOL:${PHIPACK_WITH_IPOPT}>)
 find_package(Threads REQUIRED)
 target_link_libraries(phipack-tests PRIVATE phipack::phipack phipack_warnings Catch2::Catch2WithMain Threads::Threads)
-catch_discover_tests(phipack-tests TEST_SPEC "~[slow]")
-catch_discover_tests(phipack-tests TEST_SPEC "[slow]" TEST_PREFIX "slow:" PROPERTIES LABELS slow)
+if(PHIPACK_SANITIZE)  # leaks inside a dependency, not ours: see the file
+  set(sanitizer_env ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp")
+endif()
+catch_discover_tests(phipack-tests TEST_SPEC "~[slow]" PROPERTIES ${sanitizer_env})
+catch_discover_tests(phipack-tests TEST_SPEC "[slow]" TEST_PREFIX "slow:" PROPERTIES LABELS slow ${sanitizer_env})
 

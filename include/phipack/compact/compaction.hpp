@@ -355,7 +355,8 @@ CompactionReport compact(const std::vector<Shape>& shapes, const std::vector<int
       std::vector<double> required(near.size());
       std::vector<std::vector<PieceContact>> contacts(near.size());
       crew.for_each(near.size(), [&](std::size_t t, int) {
-        const auto [i, j] = candidates[std::size_t(near[t])];
+        // (Not a structured binding: the lambdas below use i and j, which Clang before 16 cannot capture.)
+        const int i = candidates[std::size_t(near[t])].first, j = candidates[std::size_t(near[t])].second;
         const auto& a = shapes[std::size_t(shape_of[std::size_t(i)])];
         const auto& b = shapes[std::size_t(shape_of[std::size_t(j)])];
         double lower = std::numeric_limits<double>::infinity();

@@ -131,11 +131,16 @@ class ConvexPolyhedron {
   /// function on a convex polytope a vertex no worse than its neighbours is a global maximum, so
   /// the climb is exact; from a nearby direction's answer it takes a few steps instead of a scan
   /// of every vertex (what GJK and EPA do, query after query).
+  ///
+  /// A climb that ends beside a neighbour of the same value (an edge perpendicular to n, where
+  /// round-off or a polytope convex only to Qhull's tolerance can hide a higher vertex beyond
+  /// it: found by fuzzing, 3e-5 of the size short) is replaced by a scan of every vertex.
   [[nodiscard]] std::size_t support_index(const Vec3<S>& n, std::size_t start) const {
     std::size_t at = start < vertices_.size() ? start : 0;
     S value = n.dot(vertices_[at]);
     for (bool moved = true; moved;) {
       moved = false;
+      bool tie = false;
       for (std::size_t k = neighbour_start_[at]; k < neighbour_start_[at + 1]; ++k) {
         const std::size_t j = neighbours_[k];
         const S v = n.dot(vertices_[j]);
@@ -145,7 +150,9 @@ class ConvexPolyhedron {
           moved = true;
           break;
         }
+        tie = tie || v == value;
       }
+      if (!moved && tie) return scan_index(n);
     }
     return at;
   }
@@ -264,7 +271,11 @@ void require_solid(const std::vector<Vec3<S>>& points) {
     if (ab.cross(points[i] - a).squaredNorm() > ab.cross(points[ic] - a).squaredNorm()) ic = i;
   }
   const Vec3<S> normal = ab.cross(points[ic] - a);
-  const S tol = S(64) * S(epsilon<S>()) * size;
+  // Thinner than √ε of the size (1.5e-8 in double) along a second or third axis, a hull's facet
+  // normals lose their digits: Qhull then drops points that stand out of it by far more than
+  // round-off (seen at 2e-10). Such a set is refused as collinear or coplanar.
+  using std::sqrt;
+  const S tol = S(sqrt(epsilon<S>())) * size;
   if (!(normal.norm() > tol * ab.norm())) {
     throw invalid_input("phipack: polyhedron points are collinear (no volume)");
   }
@@ -345,6 +356,20 @@ ConvexPolyhedron<S> ConvexPolyhedron<S>::from_points(const std::vector<Vec3<S>>&
     throw invalid_input("phipack: convex hull failed (Qhull " + std::to_string(code) + "): " + text.substr(0, 400));
   }
   out.finish();
+  // Qhull merges facets that are coplanar within its round-off; on a very thin set (a sliver
+  // 1e-9 thick, say) a merge can leave an input point outside the hull by far more than that.
+  // Every input point is checked against every face, so that a hull never misses one.
+  const S tol = S(1024) * S(epsilon<S>()) * detail::extent(points);
+  for (std::size_t f = 0; f < out.faces_.size(); ++f) {
+    const Vec3<S>& n = out.normals_[f];
+    const Vec3<S>& on = out.vertices_[static_cast<std::size_t>(out.faces_[f].front())];
+    for (const auto& p : points) {
+      if (n.dot(p - on) > tol)
+        throw invalid_input(
+            "phipack: the points are too thin for a convex hull in this precision (Qhull's hull "
+            "leaves one outside)");
+    }
+  }
   return out;
 }
 

@@ -1,0 +1,22 @@
+# libFuzzer targets (Clang's -fsanitize=fuzzer, with AddressSanitizer and UndefinedBehaviorSanitizer):
+# each checks a contract on inputs made from bytes, not only "no crash". Seed corpora are in corpus/;
+# scripts/fuzz.sh runs each for a while. Not part of ctest.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "PHIPACK_BUILD_FUZZERS needs Clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+endif()
+set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+function(phipack_fuzzer name)
+  add_executable(phipack-fuzz-${name} ${name}.cpp)
+  target_include_directories(phipack-fuzz-${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_options(phipack-fuzz-${name} PRIVATE ${fuzz_flags})
+  target_link_options(phipack-fuzz-${name} PRIVATE ${fuzz_flags})
+  target_link_libraries(phipack-fuzz-${name} PRIVATE ${ARGN} phipack_warnings)
+endfunction()
+phipack_fuzzer(signed_distance phipack::phipack)
+phipack_fuzzer(from_points phipack::phipack)
+if(TARGET phipack::platform)
+  phipack_fuzzer(scene_file phipack::platform)
+endif()
+if(TARGET phipack::pour)
+  phipack_fuzzer(checkpoint phipack::pour)
+endif()
