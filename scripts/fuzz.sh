@@ -20,8 +20,9 @@ for t in "${targets[@]}"; do
   echo "fuzz: $t for ${seconds} s"
   "$build/tests/fuzz/phipack-fuzz-$t" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 \
     -artifact_prefix="$work/" -print_final_stats=1 "$work/corpus" 2>&1 | grep -E "^#[0-9]+ +(DONE|INITED)|stat::number_of_executed_units|contract failed|ERROR|SUMMARY" || true
-  if ls "$work"/crash-* "$work"/leak-* "$work"/timeout-* "$work"/oom-* > /dev/null 2>&1; then
-    echo "fuzz: $t found an input that breaks its contract: $(ls "$work"/crash-* "$work"/leak-* "$work"/timeout-* "$work"/oom-* 2> /dev/null | head -n 3)"
+  found=$(find "$work" -maxdepth 1 -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | head -n 3)
+  if [ -n "$found" ]; then
+    echo "fuzz: $t found an input that breaks its contract: $found"
     exit 1
   fi
 done

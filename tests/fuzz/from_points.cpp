@@ -2,8 +2,10 @@
 // flat, thin and huge or tiny ellipsoids) → ConvexPolyhedron::from_points. The contract: refused
 // input throws phipack::invalid_input; a polyhedron it returns has a positive, finite volume,
 // mean width and bounding radius, and holds every input point (its support function is at
-// least every point's projection, within round-off).
+// least every point's projection, within Qhull's round-off carried sideways on thin sets).
 #include "fuzz_contract.hpp"
+
+#include <limits>
 
 using fuzz::Vec3;
 
@@ -50,8 +52,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (!(p.bounding_radius() > 0) || !std::isfinite(p.bounding_radius()))
         fuzz::fail("a positive, finite bounding radius", text());
     }
-    const double slack = 1e-7 * extent;  // Qhull's merges on slivers: see from_points
-    for (const Vec3<double> d :
+    // Qhull treats a point as coplanar within its round-off of a facet; on a thin set (width w)
+    // the rim's facets are nearly parallel, so a point may stand out sideways by about
+    // round-off × extent / w (1e-7 of the extent on a set 1e-7 thick): docs/accuracy.md.
+    double width = std::numeric_limits<double>::infinity();
+    for (std::size_t f = 0; f < p.faces().size(); ++f) {
+      const Vec3<double>& n = p.face_normal(f);
+      width = std::min(width, p.support_value(n) + p.support_value(Vec3<double>(-n)));
+    }
+    const double slack = std::max(1e-9 * extent, 1e3 * 2.220446049250313e-16 * extent * extent / width);
+    for (const Vec3<double>& d :
          {Vec3<double>(1, 0, 0), Vec3<double>(0, -1, 0), Vec3<double>(0.6, 0.8, 0), Vec3<double>(-0.48, 0.6, 0.64)}) {
       const double h = p.support_value(d);
       for (const auto& q : points)

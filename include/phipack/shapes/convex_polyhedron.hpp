@@ -132,12 +132,16 @@ class ConvexPolyhedron {
   /// the climb is exact; from a nearby direction's answer it takes a few steps instead of a scan
   /// of every vertex (what GJK and EPA do, query after query).
   ///
-  /// A climb that ends beside a neighbour of the same value (an edge perpendicular to n, where
-  /// round-off or a polytope convex only to Qhull's tolerance can hide a higher vertex beyond
-  /// it: found by fuzzing, 3e-5 of the size short) is replaced by a scan of every vertex.
+  /// A climb that ends beside a neighbour of the same value within round-off (an edge
+  /// perpendicular to n, where round-off or a polytope convex only to Qhull's tolerance can hide a
+  /// higher vertex beyond it: found by fuzzing, 3e-5 of the size short) is replaced by a scan of
+  /// every vertex.
   [[nodiscard]] std::size_t support_index(const Vec3<S>& n, std::size_t start) const {
+    using std::abs;
     std::size_t at = start < vertices_.size() ? start : 0;
     S value = n.dot(vertices_[at]);
+    // Twice the round-off of one n·v (at most 3ε Σ|n_i||v_i|).
+    const S round_off = S(8) * S(epsilon<S>()) * bounding_radius_ * (abs(n[0]) + abs(n[1]) + abs(n[2]));
     for (bool moved = true; moved;) {
       moved = false;
       bool tie = false;
@@ -150,7 +154,7 @@ class ConvexPolyhedron {
           moved = true;
           break;
         }
-        tie = tie || v == value;
+        tie = tie || v >= value - round_off;
       }
       if (!moved && tie) return scan_index(n);
     }

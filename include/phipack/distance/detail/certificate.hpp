@@ -75,8 +75,10 @@ RoundOff<S> round_off(S size, S offset, S inflation) {
 template <class A, class B, class S>
 S scanned_gap(const A& a, const Mat3<S>& ra, const B& b, const Mat3<S>& rb, const Vec3<S>& tb, const Vec3<S>& n,
               S scale = S(1)) {
-  return -(scale * local_support_value(a, Vec3<S>(ra.transpose() * n)) +
-           scale * local_support_value(b, Vec3<S>(-(rb.transpose() * n))) - n.dot(tb));
+  const S ha = local_support_value(a, Vec3<S>(ra.transpose() * n));
+  const S hb = local_support_value(b, Vec3<S>(-(rb.transpose() * n)));
+  if (scale != S(1)) return -(scale * ha + scale * hb - n.dot(tb));
+  return -(ha + hb - n.dot(tb));
 }
 
 /// The point of triangle (a, b, c) nearest the origin, as a convex combination of its corners

@@ -64,8 +64,13 @@ struct MinkowskiDifference {
   S scale = S(1);  ///< a power of two (exact): see frame_scale
 
   SupportPair<S> operator()(const Vec3<S>& d) const {
-    const Vec3<S> pa = scale * (ra * a(Vec3<S>(ra.transpose() * d)));
-    const Vec3<S> pb = tb + scale * (rb * b(Vec3<S>(-(rb.transpose() * d))));
+    Vec3<S> pa = ra * a(Vec3<S>(ra.transpose() * d));
+    Vec3<S> pb = rb * b(Vec3<S>(-(rb.transpose() * d)));
+    if (scale != S(1)) {  // rare: only pairs far from size 1 (a well-predicted branch)
+      pa *= scale;
+      pb *= scale;
+    }
+    pb += tb;
     return {Vec3<S>(pa - pb), pa, pb};
   }
 };
