@@ -6,8 +6,9 @@ container and no two overlapping, by the separating-axis test (face normals and 
 
 Prints the largest penetration found (the smallest overlap over all axes, an upper bound on the
 depth) and the largest containment violation, in the file's units; exits 1 if either exceeds the
-tolerance times the mean object size."""
+tolerance times the mean object size. A key the format does not know is an error naming it."""
 import argparse
+import difflib
 import itertools
 import json
 import math
@@ -50,18 +51,39 @@ def penetration(a, b):
     return depth
 
 
+KNOWN = {
+    "packing": {"format", "version", "units", "container", "shapes", "objects"},
+    "container": {"type", "size"},
+    "object": {"shape", "position", "rotation", "size_class", "geometry"},
+    "convex_polyhedron": {"type", "vertices", "faces"},
+}
+
+
+def require_known(obj, kind, where):
+    """A key the format does not know is an error naming it and the nearest known key."""
+    if not isinstance(obj, dict): sys.exit(f"{where}: not a JSON object")
+    for key in obj:
+        if key not in KNOWN[kind]:
+            near = difflib.get_close_matches(key, sorted(KNOWN[kind]), n=1, cutoff=0)
+            sys.exit(f"{where}: unknown key '{key}' (nearest known: '{near[0] if near else ''}')")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("packing")
     ap.add_argument("--tolerance", type=float, default=1e-6)
     args = ap.parse_args()
     p = json.load(open(args.packing))
-    if p.get("format") != "phipack-packing": sys.exit("not a phipack packing file")
+    if not isinstance(p, dict) or p.get("format") != "phipack-packing": sys.exit("not a phipack packing file")
+    require_known(p, "packing", "packing")
+    require_known(p["container"], "container", "packing: container")
     size = p["container"]["size"]
     bodies = []
-    for o in p["objects"]:
+    for k, o in enumerate(p["objects"]):
+        require_known(o, "object", f"packing: object {k}")
         s = p["shapes"][o["shape"]]
         if s["type"] != "convex_polyhedron": sys.exit("this checker handles convex polyhedra only, not " + s["type"])
+        require_known(s, "convex_polyhedron", f"packing: shape {o['shape']}")
         bodies.append(placed(s, o))
     violation = max((max(-v[i], v[i] - size[i]) for b in bodies for v in b[0] for i in range(3)), default=0.0)
     # A uniform grid on the bounding spheres keeps this linear in the number of objects.

@@ -22,6 +22,15 @@ p["objects"][1]["position"] = p["objects"][0]["position"]
 json.dump(p, open(sys.argv[2], "w"))
 PY
 if python3 "$checker" "$dir/bad.json" > /dev/null; then echo "checker missed a planted overlap"; exit 1; fi
+# A key the packing format does not know is refused, by name.
+python3 - "$dir/whole/packing.json" "$dir/unknown.json" <<'PY'
+import json, sys
+p = json.load(open(sys.argv[1]))
+p["objects"][0]["rotaton"] = p["objects"][0]["rotation"]
+json.dump(p, open(sys.argv[2], "w"))
+PY
+if msg=$(python3 "$checker" "$dir/unknown.json" 2>&1); then echo "checker read an unknown key"; exit 1; fi
+echo "$msg" | grep -q "unknown key 'rotaton' (nearest known: 'rotation')"
 
 # Killed after 30 particles (exit 3), then the same command again: it resumes from the checkpoint.
 set +e
