@@ -154,13 +154,16 @@ TEST_CASE("convex polyhedron: the climb to a support vertex does not stop beside
                                          {-1.5055239082752375e-11, -1.0900747047352893e-13, -1.6800739450901227e-13},
                                          {-1.5055239082752375e-11, -1.0900747047352893e-13, -8.7627386155680897e-14},
                                          {-1.5055239082752375e-11, -5.6852355784407013e-14, -1.1414105018065774e-13}};
-  const auto p = ConvexPolyhedron<double>::from_points(points);
-  REQUIRE(p.vertices().size() > ConvexPolyhedron<double>::scan_limit);
   const Vec3<double> n(0.6, 0.8, 0);
-  double best = -std::numeric_limits<double>::infinity();
-  for (const auto& v : p.vertices()) best = std::max(best, n.dot(v));
-  CHECK(p.support_value(n) == best);
-  CHECK(n.dot(p.support(n)) == best);
+  const auto support_is_exact = [&](const std::vector<Vec3<double>>& set) {
+    const auto p = ConvexPolyhedron<double>::from_points(set);
+    REQUIRE(p.vertices().size() > ConvexPolyhedron<double>::scan_limit);
+    double best = -std::numeric_limits<double>::infinity();
+    for (const auto& v : p.vertices()) best = std::max(best, n.dot(v));
+    CHECK(n.dot(p.support(n)) == best);
+    return p.support_value(n) == best;
+  };
+  CHECK(support_is_exact(points));
   // And a neighbour 2 ulps below the vertex the climb reached, with a higher vertex beyond.
   const std::vector<Vec3<double>> near_tie{{-1.257466317141168e-11, 1.0823901571017588e-13, 1.6800739443047451e-13},
                                            {-1.257466317141168e-11, 1.0823901571017743e-13, 1.6800739443077774e-13},
@@ -206,9 +209,5 @@ TEST_CASE("convex polyhedron: the climb to a support vertex does not stop beside
                                            {-1.5055239082752375e-11, -1.0900747047352893e-13, -1.6800739450901227e-13},
                                            {-1.5055239082752375e-11, -1.0900747047352893e-13, -8.7627386155680897e-14},
                                            {-1.5055239082752375e-11, -5.6852355784407013e-14, -1.1414105018065774e-13}};
-  const auto q = ConvexPolyhedron<double>::from_points(near_tie);
-  REQUIRE(q.vertices().size() > ConvexPolyhedron<double>::scan_limit);
-  best = -std::numeric_limits<double>::infinity();
-  for (const auto& v : q.vertices()) best = std::max(best, n.dot(v));
-  CHECK(q.support_value(n) == best);
+  CHECK(support_is_exact(near_tie));
 }
