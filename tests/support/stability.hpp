@@ -217,8 +217,13 @@ inline std::vector<Family> families() {
                     const auto d0 = phipack::signed_distance(a, pa, b, pb);
                     pb.translation += (separation(rng) * size - d0.value) * d0.normal;
                     const double truth = double(ref::polyhedron_signed_distance(a, pa, b, pb));
+                    // The long-double brute force itself loses about ε_L × aspect on triangles 1e6
+                    // thin: two needle–needle pairs in 1e6 came out 2.2e-14 and 2.5e-14 off (the
+                    // same pairs in __float128 lie inside the library's bounds).
+                    const double reference_error = 1e6 * double(std::numeric_limits<ref::L>::epsilon()) * size;
                     record(
-                        t, [&] { return phipack::signed_distance(a, pa, b, pb); }, truth, size, slack_of(4 * size));
+                        t, [&] { return phipack::signed_distance(a, pa, b, pb); }, truth, size,
+                        slack_of(4 * size) + reference_error);
                   }};
   };
   out.push_back(thin("needle and plate boxes, aspect 1e6, with cubes", false));
