@@ -62,7 +62,8 @@ class ConvexPolyhedron {
 
   [[nodiscard]] Vec3<S> support(const Vec3<S>& n) const { return vertices_[support_index(n)]; }
   [[nodiscard]] std::size_t support_index(const Vec3<S>& n) const {
-    return vertices_.size() <= scan_limit ? scan_index(n) : support_index(n, start_index(n));
+    return vertices_.size() <= scan_limit ? scan_index(n)
+                                          : support_index_past_ties(n, support_index(n, start_index(n)));
   }
   [[nodiscard]] S support_value(const Vec3<S>& n) const {
     if (vertices_.size() > scan_limit) return n.dot(support(n));
@@ -99,9 +100,9 @@ class ConvexPolyhedron {
     const int face = 2 * axis + (n[axis] < S(0) ? 1 : 0);
     const S u = n[(axis + 1) % 3] / major, v = n[(axis + 2) % 3] / major;  // in [−1, 1]
     const auto cell = [](const S& t) {
-      if (!(t > S(-1))) return 0;  // also a NaN direction: never converted to int
-      if (!(t < S(1))) return cube_cells - 1;
-      return std::min(static_cast<int>((t + S(1)) * S(cube_cells) / S(2)), cube_cells - 1);
+      const S x = (t + S(1)) * S(cube_cells) / S(2);
+      // Compared before it is converted: a NaN direction must never be converted to int.
+      return x > S(0) ? (x < S(cube_cells) ? static_cast<int>(x) : cube_cells - 1) : 0;
     };
     return start_table_[static_cast<std::size_t>((face * cube_cells + cell(u)) * cube_cells + cell(v))];
   }
@@ -132,19 +133,15 @@ class ConvexPolyhedron {
   /// the climb is exact; from a nearby direction's answer it takes a few steps instead of a scan
   /// of every vertex (what GJK and EPA do, query after query).
   ///
-  /// A climb that ends beside a neighbour of the same value within round-off (an edge
-  /// perpendicular to n, where round-off or a polytope convex only to Qhull's tolerance can hide a
-  /// higher vertex beyond it: found by fuzzing, 3e-5 of the size short) is replaced by a scan of
-  /// every vertex.
+  /// On an edge perpendicular to n (where round-off, or a polytope convex only to Qhull's
+  /// tolerance, can hide a higher vertex beyond a neighbour of the same value) the climb may stop
+  /// short; GJK and EPA, which start it from the last answer, only lose speed by that, since the
+  /// certificate scans every vertex. support_index(n) looks past such ties.
   [[nodiscard]] std::size_t support_index(const Vec3<S>& n, std::size_t start) const {
-    using std::abs;
     std::size_t at = start < vertices_.size() ? start : 0;
     S value = n.dot(vertices_[at]);
-    // Twice the round-off of one n·v (at most 3ε Σ|n_i||v_i|).
-    const S round_off = S(8) * S(epsilon<S>()) * bounding_radius_ * (abs(n[0]) + abs(n[1]) + abs(n[2]));
     for (bool moved = true; moved;) {
       moved = false;
-      bool tie = false;
       for (std::size_t k = neighbour_start_[at]; k < neighbour_start_[at + 1]; ++k) {
         const std::size_t j = neighbours_[k];
         const S v = n.dot(vertices_[j]);
@@ -154,11 +151,30 @@ class ConvexPolyhedron {
           moved = true;
           break;
         }
-        tie = tie || v >= value - round_off;
       }
-      if (!moved && tie) return scan_index(n);
     }
     return at;
+  }
+  /// The climb from `at` on, looking one step past every neighbour that ties with a local
+  /// maximum within round-off and climbing on from a higher vertex there (a regression found by
+  /// fuzzing: a plain climb stopped 3e-5 of the size short). At a face normal the face's
+  /// vertices tie and nothing beyond them is higher: the look costs a few dot products.
+  [[nodiscard]] std::size_t support_index_past_ties(const Vec3<S>& n, std::size_t at) const {
+    using std::abs;
+    // Twice the round-off of one n·v (at most 3ε Σ|n_i||v_i|).
+    const S round_off = S(8) * S(epsilon<S>()) * bounding_radius_ * (abs(n[0]) + abs(n[1]) + abs(n[2]));
+    while (true) {
+      const S value = n.dot(vertices_[at]);
+      std::size_t next = at;
+      for (std::size_t k = neighbour_start_[at]; k < neighbour_start_[at + 1] && next == at; ++k) {
+        const std::size_t j = neighbours_[k];
+        if (!(n.dot(vertices_[j]) >= value - round_off)) continue;
+        const std::size_t beyond = support_index(n, j);
+        if (n.dot(vertices_[beyond]) > value) next = beyond;
+      }
+      if (next == at) return at;
+      at = next;
+    }
   }
   [[nodiscard]] const Vec3<S>& vertex(std::size_t i) const { return vertices_[i]; }
 
