@@ -37,6 +37,29 @@ struct HorizonEdge {
   int from, to, outside;
 };
 
+/// True when the horizon edges (from → to) form one simple closed loop: every vertex starts at
+/// most one edge, and following the edges from the first visits all of them before returning.
+/// Uses `starting_at` (at least as long as the vertex count) as scratch: afterwards it maps each
+/// horizon vertex to the edge that starts there.
+inline bool horizon_is_simple_loop(const std::vector<HorizonEdge>& horizon, std::vector<int>& starting_at) {
+  if (horizon.size() < 3) return false;
+  for (const auto& h : horizon) {
+    starting_at[static_cast<std::size_t>(h.from)] = -1;
+    starting_at[static_cast<std::size_t>(h.to)] = -1;
+  }
+  for (std::size_t i = 0; i < horizon.size(); ++i) {
+    int& slot = starting_at[static_cast<std::size_t>(horizon[i].from)];
+    if (slot != -1) return false;  // a vertex the region's boundary passes twice
+    slot = static_cast<int>(i);
+  }
+  int at = 0;
+  for (std::size_t step = 1; step < horizon.size(); ++step) {
+    at = starting_at[static_cast<std::size_t>(horizon[static_cast<std::size_t>(at)].to)];
+    if (at <= 0) return false;  // an open chain, or a loop shorter than the horizon
+  }
+  return starting_at[static_cast<std::size_t>(horizon[static_cast<std::size_t>(at)].to)] == 0;
+}
+
 /// The polytope and the scratch of its expansion. Kept per thread by the caller, so that
 /// repeated calls allocate nothing.
 template <class S>
@@ -62,6 +85,84 @@ struct EpaPolytope {
     faces.push_back(f);
     reach.push_back(f.distance);
     return static_cast<int>(faces.size()) - 1;
+  }
+
+  /// Adds support point `w` and removes the faces that see it: a flood from face `best` (which
+  /// sees it), so that the removed region stays connected and the surface a closed manifold even
+  /// where round-off makes it slightly non-convex; its boundary is left in `horizon`, walked in
+  /// order. Returns false, with nothing changed, when that boundary is not one simple loop.
+  template <class Point>
+  bool remove_visible(int best, const Point& w, S noise) {
+    using U = underlying_t<S>;
+    const auto valid = [&](int f) { return f >= 0 && static_cast<std::size_t>(f) < faces.size(); };
+    const auto sees = [&](const EpaFace<S>& f) {
+      return f.normal.dot(w.w - verts[static_cast<std::size_t>(f.v[0])].w) > noise;
+    };
+    verts.push_back(w);
+    horizon.clear();
+    removed.assign(1, best);
+    faces[static_cast<std::size_t>(best)].alive = false;
+    reach[static_cast<std::size_t>(best)] = std::numeric_limits<U>::max();
+    stack.assign(1, best);
+    bool closed = true;
+    while (!stack.empty() && closed) {
+      const int fi = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k) {
+        const auto& f = faces[static_cast<std::size_t>(fi)];
+        const int gi = f.adj[static_cast<std::size_t>(k)];
+        if (!valid(gi)) {  // cannot happen on a closed polytope; never index with it
+          closed = false;
+          break;
+        }
+        auto& g = faces[static_cast<std::size_t>(gi)];
+        if (!g.alive) continue;  // removed too: an inner edge of the region
+        if (sees(g)) {
+          g.alive = false;
+          reach[static_cast<std::size_t>(gi)] = std::numeric_limits<U>::max();
+          stack.push_back(gi);
+          removed.push_back(gi);
+        } else {
+          horizon.push_back({f.v[static_cast<std::size_t>(k)], f.v[static_cast<std::size_t>((k + 1) % 3)], gi});
+        }
+      }
+    }
+    starting_at.resize(verts.size());
+    if (closed && horizon_is_simple_loop(horizon, starting_at)) return true;
+    // Undo: the polytope of the step before is closed and its faces all valid.
+    for (const int f : removed) {
+      faces[static_cast<std::size_t>(f)].alive = true;
+      reach[static_cast<std::size_t>(f)] = faces[static_cast<std::size_t>(f)].distance;
+    }
+    verts.pop_back();
+    return false;
+  }
+
+  /// Closes the hole that remove_visible left with a fan of new faces (from, to, w) about the
+  /// last vertex w, one per horizon edge, and their adjacency: across (from, to) the face outside
+  /// the horizon, across (to, w) the new face starting at `to`, across (w, from) the one ending at
+  /// `from` (the horizon is one simple loop, so every `to` starts one new face).
+  void stitch_horizon() {
+    const int wi = static_cast<int>(verts.size()) - 1;
+    const std::size_t first_new = faces.size();
+    for (const auto& h : horizon) {
+      const int nf = add_face(h.from, h.to, wi);
+      faces[static_cast<std::size_t>(nf)].adj[0] = h.outside;
+      auto& outside = faces[static_cast<std::size_t>(h.outside)];
+      for (int l = 0; l < 3; ++l) {
+        if (outside.v[static_cast<std::size_t>(l)] == h.to &&
+            outside.v[static_cast<std::size_t>((l + 1) % 3)] == h.from) {
+          outside.adj[static_cast<std::size_t>(l)] = nf;
+        }
+      }
+    }
+    for (std::size_t g = first_new; g < faces.size(); ++g)
+      starting_at[static_cast<std::size_t>(faces[g].v[0])] = static_cast<int>(g);
+    for (std::size_t f = first_new; f < faces.size(); ++f) {
+      const int g = starting_at[static_cast<std::size_t>(faces[f].v[1])];
+      faces[f].adj[1] = g;
+      faces[static_cast<std::size_t>(g)].adj[2] = static_cast<int>(f);
+    }
   }
 };
 
@@ -144,29 +245,6 @@ struct EpaResult {
   EpaStop stop = EpaStop::iteration_limit;
 };
 
-/// True when the horizon edges (from → to) form one simple closed loop: every vertex starts at
-/// most one edge, and following the edges from the first visits all of them before returning.
-/// Uses `starting_at` (at least as long as the vertex count) as scratch: afterwards it maps each
-/// horizon vertex to the edge that starts there.
-inline bool horizon_is_simple_loop(const std::vector<HorizonEdge>& horizon, std::vector<int>& starting_at) {
-  if (horizon.size() < 3) return false;
-  for (const auto& h : horizon) {
-    starting_at[static_cast<std::size_t>(h.from)] = -1;
-    starting_at[static_cast<std::size_t>(h.to)] = -1;
-  }
-  for (std::size_t i = 0; i < horizon.size(); ++i) {
-    int& slot = starting_at[static_cast<std::size_t>(horizon[i].from)];
-    if (slot != -1) return false;  // a vertex the region's boundary passes twice
-    slot = static_cast<int>(i);
-  }
-  int at = 0;
-  for (std::size_t step = 1; step < horizon.size(); ++step) {
-    at = starting_at[static_cast<std::size_t>(horizon[static_cast<std::size_t>(at)].to)];
-    if (at <= 0) return false;  // an open chain, or a loop shorter than the horizon
-  }
-  return starting_at[static_cast<std::size_t>(horizon[static_cast<std::size_t>(at)].to)] == 0;
-}
-
 /// Expands the seeded polytope at its nearest face until the depth is known within `tol`, or
 /// within `loose_tol` once the depth is clear of it (round shapes converge linearly; a shallower
 /// overlap goes on to `tol`, or its sign would be left to the certificate's round-off: an
@@ -176,12 +254,10 @@ template <class Support, class S>
 EpaResult<S> epa_expand(const Support& support, EpaPolytope<S>& poly, S noise, S tol, S loose_tol, int max_expansions,
                         BestGap<S>& gaps) {
   using U = underlying_t<S>;
-  auto& verts = poly.verts;
   auto& faces = poly.faces;
   auto& reach = poly.reach;
   EpaResult<S> out;
   constexpr std::size_t max_faces = 1 << 14;
-  const auto valid = [&](int f) { return f >= 0 && static_cast<std::size_t>(f) < faces.size(); };
   for (int e = 0;; ++e) {
     if (e >= max_expansions) {
       out.stop = EpaStop::iteration_limit;
@@ -220,79 +296,11 @@ EpaResult<S> epa_expand(const Support& support, EpaPolytope<S>& poly, S noise, S
       out.stop = EpaStop::no_progress;
       break;
     }
-    // Flood from the nearest face over the faces that see the new point, so that the removed
-    // region stays connected and the surface a closed manifold even where round-off makes it
-    // slightly non-convex; its boundary is the horizon, walked in order.
-    const int wi = static_cast<int>(verts.size());
-    verts.push_back(w);
-    const auto sees = [&](const EpaFace<S>& f) {
-      return f.normal.dot(w.w - verts[static_cast<std::size_t>(f.v[0])].w) > noise;
-    };
-    auto& horizon = poly.horizon;
-    auto& stack = poly.stack;
-    auto& removed = poly.removed;
-    horizon.clear();
-    removed.assign(1, best);
-    faces[static_cast<std::size_t>(best)].alive = false;
-    reach[static_cast<std::size_t>(best)] = std::numeric_limits<U>::max();
-    stack.assign(1, best);
-    bool closed = true;
-    while (!stack.empty() && closed) {
-      const int fi = stack.back();
-      stack.pop_back();
-      for (int k = 0; k < 3; ++k) {
-        const auto& f = faces[static_cast<std::size_t>(fi)];
-        const int gi = f.adj[static_cast<std::size_t>(k)];
-        if (!valid(gi)) {  // cannot happen on a closed polytope; never index with it
-          closed = false;
-          break;
-        }
-        auto& g = faces[static_cast<std::size_t>(gi)];
-        if (!g.alive) continue;  // removed too: an inner edge of the region
-        if (sees(g)) {
-          g.alive = false;
-          reach[static_cast<std::size_t>(gi)] = std::numeric_limits<U>::max();
-          stack.push_back(gi);
-          removed.push_back(gi);
-        } else {
-          horizon.push_back({f.v[static_cast<std::size_t>(k)], f.v[static_cast<std::size_t>((k + 1) % 3)], gi});
-        }
-      }
-    }
-    auto& starting_at = poly.starting_at;
-    starting_at.resize(verts.size());
-    if (!closed || !horizon_is_simple_loop(horizon, starting_at)) {
-      // Undo: the polytope of the step before is closed and its faces all valid.
-      for (const int f : removed) {
-        faces[static_cast<std::size_t>(f)].alive = true;
-        reach[static_cast<std::size_t>(f)] = faces[static_cast<std::size_t>(f)].distance;
-      }
-      verts.pop_back();
+    if (!poly.remove_visible(best, w, noise)) {
       out.stop = EpaStop::broken_horizon;
       break;
     }
-    const std::size_t first_new = faces.size();
-    for (const auto& h : horizon) {
-      const int nf = poly.add_face(h.from, h.to, wi);
-      auto& created = faces[static_cast<std::size_t>(nf)];
-      created.adj[0] = h.outside;
-      auto& outside = faces[static_cast<std::size_t>(h.outside)];
-      for (int l = 0; l < 3; ++l) {
-        if (outside.v[static_cast<std::size_t>(l)] == h.to &&
-            outside.v[static_cast<std::size_t>((l + 1) % 3)] == h.from) {
-          outside.adj[static_cast<std::size_t>(l)] = nf;
-        }
-      }
-    }
-    // New faces (from, to, w): across (to, w) is the new face starting at `to`, across (w, from)
-    // the one ending at `from`. The horizon is one simple loop, so every `to` starts one new face.
-    for (std::size_t g = first_new; g < faces.size(); ++g)
-      starting_at[static_cast<std::size_t>(faces[g].v[0])] = static_cast<int>(g);
-    for (std::size_t f = first_new; f < faces.size(); ++f) {
-      const int g = starting_at[static_cast<std::size_t>(faces[f].v[1])];
-      faces[f].adj[1] = g;
-      faces[static_cast<std::size_t>(g)].adj[2] = static_cast<int>(f);
-    }
+    poly.stitch_horizon();
     ++out.expansions;
   }
   return out;
