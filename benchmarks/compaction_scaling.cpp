@@ -23,32 +23,26 @@ using namespace phipack;
 
 namespace {
 
-struct Packing {
+phipack::Packing<ConvexPolyhedron<double>> lattice(long count, std::uint64_t seed) {
   std::vector<ConvexPolyhedron<double>> shapes;
   std::vector<int> shape_of;
   std::vector<Placement<double>> at;
-  Vec3<double> box;
-};
-
-Packing lattice(long count, std::uint64_t seed) {
-  Packing p;
   std::mt19937_64 rng(seed);
   double largest = 0;
   for (int k = 0; k < 8; ++k) {
-    p.shapes.push_back(random_convex_polyhedron<double>(rng).scaled_to_mean_width(1.0));
-    largest = std::max(largest, p.shapes.back().bounding_radius());
+    shapes.push_back(random_convex_polyhedron<double>(rng).scaled_to_mean_width(1.0));
+    largest = std::max(largest, shapes.back().bounding_radius());
   }
   const long side = long(std::ceil(std::cbrt(double(count))));
   const double pitch = 2 * largest + 0.02;
-  p.box = Vec3<double>(double(side) * pitch, double(side) * pitch, double(side) * pitch);
   std::normal_distribution<double> g;
   for (long k = 0; k < count; ++k) {
     const long x = k % side, y = (k / side) % side, z = k / (side * side);
     const Vec3<double> c((double(x) + 0.5) * pitch, (double(y) + 0.5) * pitch, (double(z) + 0.5) * pitch);
-    p.at.push_back({c, Eigen::Quaterniond(g(rng), g(rng), g(rng), g(rng)).normalized().toRotationMatrix()});
-    p.shape_of.push_back(int(rng() % p.shapes.size()));
+    at.push_back({c, Eigen::Quaterniond(g(rng), g(rng), g(rng), g(rng)).normalized().toRotationMatrix()});
+    shape_of.push_back(int(rng() % shapes.size()));
   }
-  return p;
+  return {shapes, shape_of, at, Container{Vec3<double>::Constant(double(side) * pitch)}};
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
@@ -65,9 +59,8 @@ int main(int argc, char** argv) {
   std::printf("|---:|---:|---:|---:|---:|---:|---:|\n");
   std::fflush(stdout);
   for (long n = 1000; n <= largest; n *= 10) {
-    Packing lp_packing = lattice(n, 1), mc_packing = lp_packing;
+    auto lp_packing = lattice(n, 1), mc_packing = lp_packing;
     CompactionOptions c;
-    c.container = lp_packing.box;
     c.max_steps = 1;
     c.step = 0.05;
     c.turn = 0.05;
@@ -75,15 +68,14 @@ int main(int argc, char** argv) {
     auto t0 = std::chrono::steady_clock::now();
     lp::ClpSolver solver;
     if (const char* m = std::getenv("PHIPACK_CLP_METHOD")) solver.method = lp::ClpSolver::Method(std::atoi(m));
-    const auto report = compact(lp_packing.shapes, lp_packing.shape_of, lp_packing.at, c, solver);
+    const auto report = compact(lp_packing, c, solver);
     const double lp_seconds = seconds_since(t0);
     MonteCarloOptions m;
-    m.container = mc_packing.box;
     m.sweeps = 3;
     m.temperature = 0;
     m.threads = threads;
     t0 = std::chrono::steady_clock::now();
-    const auto mc = monte_carlo_compact(mc_packing.shapes, mc_packing.shape_of, mc_packing.at, m);
+    const auto mc = monte_carlo_compact(mc_packing, m);
     const double mc_seconds = seconds_since(t0) / 3;
     std::printf("| %ld | %.2f | %.1f | %d | %.3f | %.2f | %.2f |\n", n, lp_seconds, 1e6 * lp_seconds / double(n),
                 report.steps.empty() ? 0 : report.steps.front().blocks, mc_seconds, 1e6 * mc_seconds / double(n),

@@ -15,16 +15,16 @@
 
 namespace {
 using namespace phipack;
-using Packing = nlp::PackingProblem<ConvexPolyhedron<double>, Sphere<double>>;
+using ProblemOf = nlp::PackingProblem<ConvexPolyhedron<double>, Sphere<double>>;
 
 struct Instance {
   std::string name;
-  std::function<Packing()> make;
+  std::function<ProblemOf()> make;
   double optimum;  // NaN when unknown
 };
 
-Packing spheres(int n) {
-  Packing pk;
+ProblemOf spheres(int n) {
+  ProblemOf pk;
   for (int i = 0; i < n; ++i)
     pk.add_object(Sphere<double>(1.0), {{1.1 + 2.2 * (i % 2), 1.1 + 2.2 * (i / 2), 1.1 + 0.05 * i}, {0, 0.3, 0}});
   pk.add_pairs_within(1e9);
@@ -33,8 +33,8 @@ Packing spheres(int n) {
   return pk;
 }
 
-Packing cubes8() {
-  Packing pk;
+ProblemOf cubes8() {
+  ProblemOf pk;
   const auto cube = platonic_solid<double>(PlatonicSolid::cube, 1.0);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> jitter(-0.05, 0.05);
@@ -50,8 +50,8 @@ Packing cubes8() {
 
 /// n random polyhedra (mean width 1) in a row, pressed down one after the other: the pairs grow
 /// with n while every local problem stays alike.
-Packing polyhedra(int n, bool all_pairs = true) {
-  Packing pk;
+ProblemOf polyhedra(int n, bool all_pairs = true) {
+  ProblemOf pk;
   std::mt19937_64 rng(7);
   const int side = static_cast<int>(std::ceil(std::cbrt(double(n))));
   for (int i = 0; i < n; ++i) {
@@ -69,7 +69,7 @@ Packing polyhedra(int n, bool all_pairs = true) {
   return pk;
 }
 
-double overlap(const Packing& pk, std::span<const double> x) {
+double overlap(const ProblemOf& pk, std::span<const double> x) {
   double closest = 1e300;
   for (int i = 0; i < pk.object_count(); ++i)
     for (int j = i + 1; j < pk.object_count(); ++j) {
@@ -126,7 +126,7 @@ int main() {
   for (const auto& inst : instances) {
     for (double tol : {1e-6, 1e-9}) {
       for (const auto& b : backends(tol)) {
-        const Packing pk = inst.make();
+        const ProblemOf pk = inst.make();
         const nlp::Problem p = pk.build();
         const nlp::Result r = b.solve(p);
         const std::string gap =
@@ -143,7 +143,7 @@ int main() {
       "| polyhedra | pairs | variables | constraints | status | seconds | evaluations "
       "|\n|---|---|---|---|---|---|---|\n");
   for (int n : {2, 4, 8, 12, 16}) {
-    const Packing pk = polyhedra(n);
+    const ProblemOf pk = polyhedra(n);
     const nlp::Problem p = pk.build();
     const auto rows = backends(1e-6);
     const nlp::Result r = rows.back().solve(p);

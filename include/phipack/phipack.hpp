@@ -13,6 +13,7 @@
 #pragma once
 
 #include "phipack/core/placement.hpp"
+#include "phipack/core/random.hpp"
 #include "phipack/core/rotation.hpp"
 #include "phipack/core/types.hpp"
 #include "phipack/distance/contact_along.hpp"
@@ -26,6 +27,8 @@
 #include "phipack/scene/cell_grid.hpp"
 #include "phipack/scene/certificate.hpp"
 #include "phipack/scene/close_pairs.hpp"
+#include "phipack/scene/objects.hpp"
+#include "phipack/scene/packing.hpp"
 #include "phipack/scene/shape_set.hpp"
 #include "phipack/shapes/convex_polyhedron.hpp"
 #include "phipack/shapes/convex_shape.hpp"

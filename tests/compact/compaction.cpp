@@ -2,6 +2,7 @@
 #include <phipack/compact/compaction.hpp>
 #include <phipack/lp/clp_backend.hpp>
 #include <phipack/phipack.hpp>
+#include <phipack/scene/certificate.hpp>
 #include <phipack/scene/shape_set.hpp>
 
 #include <random>
@@ -22,6 +23,16 @@ void require_certified(const std::vector<Shape>& shapes, const std::vector<int>&
   }
 }
 
+// Compacts the packing of `at` in the box and writes the result back to `at`.
+template <class Shape>
+CompactionReport compacted(const std::vector<Shape>& shapes, const std::vector<int>& shape_of,
+                           std::vector<Placement<double>>& at, const Vec3<double>& box, const CompactionOptions& o) {
+  Packing<Shape> packing(shapes, shape_of, at, Container{box});
+  const auto report = compact(packing, o, lp::ClpSolver{});
+  at = packing.placements();
+  return report;
+}
+
 Mat3<double> random_rotation(std::mt19937_64& rng) {
   std::normal_distribution<double> g;
   return Eigen::Quaterniond(g(rng), g(rng), g(rng), g(rng)).normalized().toRotationMatrix();
@@ -36,10 +47,9 @@ TEST_CASE("cubes stacked apart in a column fall to the floor and onto each other
   for (int k = 0; k < 4; ++k) at.push_back(Placement<double>::translated({0.75, 0.75, 1.0 + 2.0 * k}));
   const std::vector<int> shape_of(at.size(), 0);
   CompactionOptions o;
-  o.container = box;
   o.step = 0.25;
   o.max_steps = 200;
-  const auto report = compact(shapes, shape_of, at, o, lp::ClpSolver{});
+  const auto report = compacted(shapes, shape_of, at, box, o);
   require_certified(shapes, shape_of, at, box);
   CHECK(report.potential_before == Approx(4.0));
   CHECK(report.potential_after == Approx(2.0).margin(1e-3));
@@ -69,12 +79,11 @@ TEST_CASE("random polyhedra compact under gravity, certified, and fixed ones sta
   }
   REQUIRE(at.size() == 24);
   CompactionOptions o;
-  o.container = box;
   o.threads = 2;
   o.movable.assign(at.size(), 1);
   o.movable[0] = 0;
   const auto fixed = at[0];
-  const auto report = compact(shapes, shape_of, at, o, lp::ClpSolver{});
+  const auto report = compacted(shapes, shape_of, at, box, o);
   require_certified(shapes, shape_of, at, box);
   CHECK(report.potential_after < report.potential_before - 1.0);
   CHECK(at[0].translation == fixed.translation);
@@ -90,9 +99,8 @@ TEST_CASE("a scene of cylinders and spheres compacts through its shape set, and 
                                     Placement<double>::translated({1.1, 0.9, 5})};
   const std::vector<int> shape_of{0, 1, 0};
   CompactionOptions o;
-  o.container = box;
   o.step = 0.2;
-  const auto report = compact(shapes, shape_of, at, o, lp::ClpSolver{});
+  const auto report = compacted(shapes, shape_of, at, box, o);
   for (std::size_t i = 0; i < at.size(); ++i)
     for (std::size_t j = i + 1; j < at.size(); ++j)
       REQUIRE(signed_distance(shapes[std::size_t(shape_of[i])], at[i], shapes[std::size_t(shape_of[j])], at[j]).lower >=
@@ -109,28 +117,42 @@ TEST_CASE("a scene of cylinders and spheres compacts through its shape set, and 
   std::vector<Placement<double>> b{Placement<double>::translated({1, 1, 1.2}),
                                    Placement<double>::translated({1, 1, 4})};
   const std::vector<int> bell_of{0, 0};
-  const auto r2 = compact(bells, bell_of, b, o, lp::ClpSolver{});
+  const auto r2 = compacted(bells, bell_of, b, box, o);
   CHECK(detail::pair_lower(bells[0], b[0], bells[0], b[1]) >= 0);
   CHECK(detail::wall_slack(bells[0], b[1], box, true) >= 0);
   CHECK(r2.potential_after == Approx(1.9).margin(1e-3));  // standing on end, one on the other
 }
 
-TEST_CASE("compaction rejects bad input with a clear error", "[compact]") {
+TEST_CASE("compaction rejects bad input with a clear error, naming the field", "[compact]") {
   const std::vector<ConvexPolyhedron<double>> shapes{platonic_solid(PlatonicSolid::cube, 1.0)};
-  std::vector<Placement<double>> at{Placement<double>::translated({1, 1, 1})};
-  CompactionOptions o;
-  o.container = {2, 2, 2};
-  CHECK_THROWS_AS(compact(shapes, std::vector<int>{}, at, o, lp::ClpSolver{}), invalid_input);
-  CHECK_THROWS_AS(compact(shapes, std::vector<int>{1}, at, o, lp::ClpSolver{}), invalid_input);
+  Packing<ConvexPolyhedron<double>> p(shapes, {0}, {Placement<double>::translated({1, 1, 1})}, Container{{2, 2, 2}});
+  const CompactionOptions o;
+  const auto refuses = [&](const CompactionOptions& bad, const std::string& field) {
+    try {
+      compact(p, bad, lp::ClpSolver{});
+      FAIL("accepted bad " << field);
+    } catch (const invalid_input& e) {
+      CHECK_THAT(e.what(), Catch::Matchers::Contains(field));
+    }
+  };
   auto bad = o;
-  bad.container[0] = std::numeric_limits<double>::quiet_NaN();
-  CHECK_THROWS_AS(compact(shapes, std::vector<int>{0}, at, bad, lp::ClpSolver{}), invalid_input);
-  bad = o;
   bad.gravity = Vec3<double>::Zero();
-  CHECK_THROWS_AS(compact(shapes, std::vector<int>{0}, at, bad, lp::ClpSolver{}), invalid_input);
+  refuses(bad, "gravity");
   bad = o;
   bad.movable = {1, 1};
-  CHECK_THROWS_AS(compact(shapes, std::vector<int>{0}, at, bad, lp::ClpSolver{}), invalid_input);
-  at[0].translation[2] = std::numeric_limits<double>::infinity();
-  CHECK_THROWS_AS(compact(shapes, std::vector<int>{0}, at, o, lp::ClpSolver{}), invalid_input);
+  refuses(bad, "movable");
+  bad = o;
+  bad.step = -1;
+  refuses(bad, "step");
+  bad = o;
+  bad.floor = 0;
+  refuses(bad, "floor");
+  bad = o;
+  bad.margin = std::numeric_limits<double>::infinity();
+  refuses(bad, "margin");
+  Packing<ConvexPolyhedron<double>> loose(shapes, {0}, p.placements());  // no container
+  CHECK_THROWS_AS(compact(loose, o, lp::ClpSolver{}), invalid_input);
+  bad = o;
+  bad.max_steps = 1;
+  CHECK(compact(p, bad, lp::ClpSolver{}).stopped == CompactionStop::max_steps);
 }

@@ -9,10 +9,10 @@ using namespace phipack;
 using namespace phipack::nlp;
 
 namespace {
-using Packing = PackingProblem<ConvexPolyhedron<double>, Sphere<double>, Cylinder<double>>;
+using ThreeShapes = PackingProblem<ConvexPolyhedron<double>, Sphere<double>, Cylinder<double>>;
 
 /// Certifies a solution with the signed distance: smallest pair distance and containment slack.
-std::pair<double, double> certify(const Packing& pk, std::span<const double> x) {
+std::pair<double, double> certify(const ThreeShapes& pk, std::span<const double> x) {
   double closest = 1e300, slack = 1e300;
   for (int k = 0; k < pk.pair_count(); ++k) {
     const auto [a, b] = pk.pair(k);
@@ -28,7 +28,7 @@ std::pair<double, double> certify(const Packing& pk, std::span<const double> x) 
 }  // namespace
 
 TEST_CASE("assembled packing problem: Jacobian matches central differences", "[nlp][packing][gradient]") {
-  Packing pk;
+  ThreeShapes pk;
   pk.add_object(platonic_solid<double>(PlatonicSolid::cube, 1.0), {{1, 1, 1}, {0.3, 0.5, 0.2}});
   pk.add_object(Sphere<double>(0.6), {{2.3, 1.2, 1.1}, {0, 0.4, 0}});
   pk.add_object(Cylinder<double>(0.4, 1.2), {{1.2, 2.5, 1.3}, {0.2, 1.1, 0.3}});
@@ -67,7 +67,7 @@ TEST_CASE("assembled packing problem: Jacobian matches central differences", "[n
 
 TEST_CASE("two and four unit spheres into a box of least volume: 16 and 32", "[nlp][packing]") {
   for (int n : {2, 4}) {
-    Packing pk;
+    ThreeShapes pk;
     const std::vector<Vec3<double>> starts = {{1.1, 1.2, 1.1}, {3.3, 1.0, 1.2}, {1.2, 3.2, 1.1}, {3.4, 3.3, 1.3}};
     for (int i = 0; i < n; ++i) pk.add_object(Sphere<double>(1.0), {starts[static_cast<std::size_t>(i)], {0, 0.3, 0}});
     pk.add_pairs_within(10);
@@ -86,7 +86,7 @@ TEST_CASE("two and four unit spheres into a box of least volume: 16 and 32", "[n
 }
 
 TEST_CASE("a cube pressed down onto two others comes to rest on top", "[nlp][packing]") {
-  Packing pk;
+  ThreeShapes pk;
   const auto cube = platonic_solid<double>(PlatonicSolid::cube, 1.0);
   pk.add_object(cube, {{0.5, 0.6, 0.5}, {0, 0, 0}}, true);
   pk.add_object(cube, {{1.5, 0.6, 0.5}, {0, 0, 0}}, true);
@@ -106,7 +106,7 @@ TEST_CASE("a cube pressed down onto two others comes to rest on top", "[nlp][pac
 }
 
 TEST_CASE("eight unit cubes into a box of least volume: 8", "[nlp][packing]") {
-  Packing pk;
+  ThreeShapes pk;
   const auto cube = platonic_solid<double>(PlatonicSolid::cube, 1.0);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> jitter(-0.05, 0.05);
@@ -130,7 +130,7 @@ TEST_CASE("eight unit cubes into a box of least volume: 8", "[nlp][packing]") {
 }
 
 TEST_CASE("packing problems reject what they cannot model", "[nlp][packing][errors]") {
-  Packing pk;
+  ThreeShapes pk;
   REQUIRE_THROWS_AS(pk.add_object(Sphere<double>(1.0), {{std::nan(""), 0, 0}, {0, 0, 0}}), invalid_input);
   pk.add_object(Sphere<double>(1.0), {{1, 1, 1}, {0, 0, 0}});
   REQUIRE_THROWS_AS(pk.add_pair(0, 0), invalid_input);
@@ -145,7 +145,7 @@ TEST_CASE("packing problems reject what they cannot model", "[nlp][packing][erro
 TEST_CASE("walls left out of the NLP are not constraints, the rest still bind", "[nlp][packing]") {
   const auto cube = platonic_solid<double>(PlatonicSolid::cube, 1.0);
   const auto rows = [&](unsigned walls) {
-    Packing pk;
+    ThreeShapes pk;
     pk.add_object(cube, {{1, 1, 1}, {0.1, 0.2, 0.3}});
     pk.set_container({2, 2, 2});
     if (walls != all_walls) pk.set_walls(walls);
@@ -155,10 +155,10 @@ TEST_CASE("walls left out of the NLP are not constraints, the rest still bind", 
   CHECK(rows(all_walls) == 6 * 8);
   CHECK(rows(1u << 4) == 8);  // the floor only
   CHECK(rows(0) == 0);
-  Packing bad;
+  ThreeShapes bad;
   CHECK_THROWS(bad.set_walls(1u << 6));
   // Only the floor: a cube minimising z rests on it (z = 1/2) though it starts far from the walls.
-  Packing pk;
+  ThreeShapes pk;
   const int c = pk.add_object(cube, {{5, 5, 3}, {0, 0, 0}});
   pk.set_container({2, 2, 10});
   pk.set_walls(1u << 4);

@@ -8,16 +8,19 @@
 //
 // At temperature T (a height, in mean bounding radii), a move that lifts particle i by Δh > 0 is
 // kept with probability exp(−(V_i / V̄) Δh / (T R̄)): T = 0 only ever lowers the pile, T > 0 lets it
-// rearrange (the "tapping" of a vibrated bed), and `cooling` < 1 anneals it. T also sets the
+// rearrange (the "tapping" of a vibrated bed), and a final temperature below the start anneals it. T also sets the
 // pressure in the pile: depth D under the free surface carries about φ·D / (T R̄) per mean
 // particle volume in units of T, so at T = 0.02 a pile is jammed a few particles down and hardly
 // sinks, while annealing from T ≈ 0.3 starts from a dense fluid near the top (docs/compaction.md).
+// The stages are the members of detail::MonteCarloRun: a trial move (trial_move), its acceptance
+// (metropolis, stays_home, inside_walls, free_of_neighbours), a cell's moves (sweep_cell), a sweep
+// colour by colour (sweep), and the tuning of the move sizes (tune).
 #pragma once
 
-#include "phipack/compact/compaction.hpp"
+#include "phipack/compact/compaction_scene.hpp"
+#include "phipack/core/random.hpp"
 #include "phipack/core/thread_crew.hpp"
 #include "phipack/distance/separation.hpp"
-#include "phipack/shapes/generators.hpp"
 
 #include <algorithm>
 #include <array>
@@ -32,19 +35,35 @@
 
 namespace phipack {
 
-struct MonteCarloOptions {
-  Vec3<double> container = Vec3<double>::Zero();  ///< the cuboid [0, l] × [0, w] × [0, h]
-  bool lid = true;
-  Vec3<double> gravity{0, 0, -1};
-  double temperature = 0.01;  ///< in mean bounding radii of height per mean particle volume
-  double cooling = 1;         ///< the temperature is multiplied by this after every sweep
-  long sweeps = 100;          ///< a sweep is one trial move per movable particle
-  double seconds = std::numeric_limits<double>::infinity();
-  double acceptance = 0.3;  ///< the acceptance the move sizes are tuned to, per shape and move kind
-  double margin = 0;        ///< gap every pair keeps; 0: 1e-7 × the mean bounding radius
-  std::vector<char> movable;
-  std::uint64_t seed = 1;
-  int threads = 1;  ///< cells of one colour are swept side by side (the result does not depend on it)
+/// Hard-particle Monte Carlo's options (the container is the packing's; the rest of what both
+/// compactions share is in CompactionSettings). The defaults anneal a pour's pile as
+/// docs/compaction.md measures it: from a dense fluid at the top to nearly frozen.
+struct MonteCarloOptions : CompactionSettings {
+  /// The temperature of the first sweep, in mean bounding radii of height per mean particle
+  /// volume (default 0.3).
+  double temperature = 0.3;
+  /// The temperature of the last sweep, reached by the same factor every sweep: below
+  /// `temperature` anneals, equal keeps it (a start of 0 stays 0). Default 1e-4.
+  double final_temperature = 1e-4;
+  long sweeps = 14000;      ///< a sweep is one trial move per movable particle (default 14 000)
+  double acceptance = 0.3;  ///< the acceptance the move sizes are tuned to, per shape and move kind (default 0.3)
+  std::uint64_t seed = 1;   ///< the result is a function of the seed (and not of the threads)
+
+  /// Throws invalid_input naming the first bad field.
+  void validate(std::size_t objects) const {
+    validate_settings(objects, "monte_carlo_compact");
+    const std::string who = "phipack: monte_carlo_compact: ";
+    if (!(temperature >= 0) || !std::isfinite(temperature))
+      throw invalid_input(who + "temperature must be finite and ≥ 0");
+    if (!(final_temperature >= 0) || !std::isfinite(final_temperature))
+      throw invalid_input(who + "final_temperature must be finite and ≥ 0");
+    if (sweeps < 0) throw invalid_input(who + "sweeps must be ≥ 0");
+    if (!(acceptance > 0 && acceptance < 1)) throw invalid_input(who + "acceptance must lie in (0, 1)");
+  }
+  /// The factor the temperature is multiplied by after every sweep.
+  [[nodiscard]] double cooling() const {
+    return temperature > 0 ? std::pow(final_temperature / temperature, 1.0 / double(sweeps)) : 1.0;
+  }
 };
 
 struct MonteCarloSweep {
@@ -56,13 +75,19 @@ struct MonteCarloSweep {
   double seconds = 0;  ///< since the compaction began
 };
 
+/// Why a Monte Carlo compaction ended.
+enum class MonteCarloStop {
+  sweeps,  ///< every sweep was run
+  time,    ///< the time limit was reached
+};
+
 struct MonteCarloReport {
   double potential_before = 0, potential_after = 0;
   std::vector<MonteCarloSweep> sweeps;
   long tried = 0, kept = 0;
   long pair_tests = 0;
   double seconds = 0;
-  std::string stopped;  ///< "sweeps" or "time"
+  MonteCarloStop stopped = MonteCarloStop::sweeps;
 };
 
 namespace detail {
@@ -86,235 +111,295 @@ bool pieces_apart(const Shape& a, const Placement<double>& pa, const Shape& b, c
   return apart;
 }
 
-}  // namespace detail
+/// Trials and kept moves per shape and move kind (0: translation, 1: turn).
+using MoveCounts = std::vector<std::array<long, 2>>;
 
-/// Compacts particle i = shapes[shape_of[i]] at placements[i] (changed in place) by hard-particle
-/// Monte Carlo under gravity. Pairs given closer than the margin may stay so; a move never
-/// brings a pair closer than the margin. `progress` is called after each sweep.
+/// One thread's counts, a cache line apart from the next thread's (they are written per move).
+struct alignas(64) CellWork {
+  MoveCounts tried, kept;
+  long pair_tests = 0;
+};
+
+/// One Monte Carlo compaction over `at` (the packing's placements, changed in place).
+///
+/// Checkerboard cells: of side at least 2·(largest radius) + margin, so the neighbours of a
+/// particle are in its own cell and the 26 around it, and particles in two different cells of the
+/// same colour (cell coordinates of the same parities) never interact. The cells of one colour
+/// are swept side by side on threads; a move that would take a centre out of its cell is not
+/// tried. Each cell draws from its own random stream (from the seed, the sweep and the cell), so
+/// the result does not depend on the number of threads. The grid is shifted at random every
+/// sweep, so no cell boundary stays where it was.
 template <class Shape>
-MonteCarloReport monte_carlo_compact(const std::vector<Shape>& shapes, const std::vector<int>& shape_of,
-                                     std::vector<Placement<double>>& placements, const MonteCarloOptions& options,
-                                     const std::function<void(const MonteCarloSweep&)>& progress = {}) {
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  const auto since = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  const std::size_t n = placements.size();
-  const detail::CompactionScene scene = detail::compaction_scene(
-      shapes, shape_of, placements, options.container, options.gravity, options.movable, "monte_carlo_compact");
-  if (!(options.temperature >= 0) || !std::isfinite(options.temperature) || !(options.cooling > 0) ||
-      !(options.cooling <= 1) || !(options.acceptance > 0 && options.acceptance < 1) || !(options.margin >= 0) ||
-      !std::isfinite(options.margin) || options.sweeps < 0)
-    throw invalid_input(
-        "phipack: monte_carlo_compact needs temperature ≥ 0, cooling in (0, 1], acceptance in (0, 1), a finite "
-        "margin ≥ 0 and sweeps ≥ 0");
-  const std::vector<double>& radius = scene.radius;
-  const std::vector<double>& volume = scene.volume;
-  const double mean_radius = scene.mean_radius, largest = scene.largest_radius;
-  const int kinds = scene.shape_count;
-  MonteCarloReport report;
-  report.stopped = "sweeps";
-  if (n == 0) return report;
-  const double mean_volume = scene.total_volume / double(n);
-  const Vec3<double>& up = scene.up;
-  const double margin = options.margin > 0 ? options.margin : 1e-7 * mean_radius;
-  const auto movable = [&](std::size_t i) { return options.movable.empty() || options.movable[i] != 0; };
-  const auto potential = [&] { return scene.potential(placements); };
-  report.potential_before = report.potential_after = potential();
+class MonteCarloRun {
+ public:
+  MonteCarloRun(const Packing<Shape>& packing, std::vector<Placement<double>>& at, const MonteCarloOptions& options,
+                const CompactionScene& scene, ThreadCrew& crew)
+      : packing_(packing),
+        at_(at),
+        options_(options),
+        scene_(scene),
+        crew_(crew),
+        n_(at.size()),
+        margin_(options.margin > 0 ? options.margin : 1e-7 * scene.mean_radius),
+        mean_volume_(scene.total_volume / double(at.size())),
+        side_(2 * scene.largest_radius + margin_),
+        axes_(n_),
+        blocker_(n_, -1),
+        size_(std::size_t(scene.shape_count), {0.05 * scene.mean_radius, 0.05}),
+        zero_(std::size_t(scene.shape_count), std::array<long, 2>{0, 0}),
+        tried_(zero_),
+        kept_(zero_),
+        temperature_(options.temperature) {
+    for (int a = 0; a < 3; ++a) counts_[std::size_t(a)] = std::max(1L, long(std::ceil(scene.box.size[a] / side_)) + 1);
+    cells_.resize(std::size_t(counts_[0] * counts_[1] * counts_[2]));
+  }
 
-  // Checkerboard cells: of side at least 2·(largest radius) + margin, so the neighbours of a
-  // particle are in its own cell and the 26 around it, and particles in two different cells of
-  // the same colour (cell coordinates of the same parities) never interact. The cells of one colour
-  // are swept side by side on threads; a move that would take a centre out of its cell is not
-  // tried. Each cell draws from its own random stream (from the seed, the sweep and the cell), so
-  // the result does not depend on the number of threads. The grid is shifted at random every
-  // sweep, so no cell boundary stays where it was.
-  const double side = 2 * largest + margin;
-  std::array<long, 3> counts{};
-  for (int a = 0; a < 3; ++a) counts[std::size_t(a)] = std::max(1L, long(std::ceil(options.container[a] / side)) + 1);
-  const auto cell_index = [&](const std::array<long, 3>& c) {
-    return std::size_t((c[2] * counts[1] + c[1]) * counts[0] + c[0]);
-  };
-  std::vector<std::vector<int>> cells(std::size_t(counts[0] * counts[1] * counts[2]));
-  // The pair's last separating direction, kept by the particle that moves (so each list is
-  // touched by one thread only).
+  [[nodiscard]] double temperature() const { return temperature_; }
+
+  /// One sweep: every movable particle tried once, cell by cell, colour by colour. Returns the
+  /// moves tried and kept.
+  std::pair<long, long> sweep(long index, MonteCarloReport& report) {
+    sweep_ = index;
+    std::mt19937_64 master(options_.seed ^ (0x9e3779b97f4a7c15ULL * std::uint64_t(index + 1)));
+    for (int a = 0; a < 3; ++a) shift_[a] = side_ * unit_uniform(master);
+    for (auto& c : cells_) c.clear();
+    home_.resize(n_);
+    for (std::size_t i = 0; i < n_; ++i) {
+      for (int a = 0; a < 3; ++a)
+        home_[i][std::size_t(a)] =
+            std::clamp(long(std::floor((at_[i].translation[a] + shift_[a]) / side_)), 0L, counts_[std::size_t(a)] - 1);
+      cells_[cell_index(home_[i])].push_back(int(i));
+    }
+    sweep_seed_ = master();
+    long tried = 0, kept = 0;
+    for (int colour = 0; colour < 8; ++colour) {
+      std::vector<std::array<long, 3>> mine;
+      for (long z = (colour >> 2) & 1; z < counts_[2]; z += 2)
+        for (long y = (colour >> 1) & 1; y < counts_[1]; y += 2)
+          for (long x = colour & 1; x < counts_[0]; x += 2)
+            if (!cells_[cell_index({x, y, z})].empty()) mine.push_back({x, y, z});
+      std::vector<CellWork> work(std::size_t(crew_.size()), CellWork{zero_, zero_, 0});
+      crew_.for_each(mine.size(), [&](std::size_t m, int worker) { sweep_cell(mine[m], work[std::size_t(worker)]); });
+      for (const auto& w : work) {
+        report.pair_tests += w.pair_tests;
+        for (std::size_t k = 0; k < size_.size(); ++k)
+          for (std::size_t kind = 0; kind < 2; ++kind) {
+            tried_[k][kind] += w.tried[k][kind];
+            kept_[k][kind] += w.kept[k][kind];
+            tried += w.tried[k][kind];
+            kept += w.kept[k][kind];
+          }
+      }
+    }
+    return {tried, kept};
+  }
+
+  /// Larger moves when too many are kept, smaller when too few, once a shape and kind has been
+  /// tried 50 times since it was last tuned (a rare shape waits several sweeps); then the
+  /// temperature cools. Returns the mean translation and turn sizes.
+  std::pair<double, double> tune() {
+    const auto kinds = double(size_.size());
+    double mean_move = 0, mean_turn = 0;
+    for (std::size_t k = 0; k < size_.size(); ++k) {
+      for (std::size_t kind = 0; kind < 2; ++kind) {
+        if (tried_[k][kind] < 50) continue;
+        const double rate = double(kept_[k][kind]) / double(tried_[k][kind]);
+        const double factor = std::clamp(rate / options_.acceptance, 0.5, 1.5);
+        size_[k][kind] *= factor;
+        size_[k][kind] = std::min(size_[k][kind], kind == 0 ? 0.5 * scene_.mean_radius : 0.5);
+        tried_[k][kind] = kept_[k][kind] = 0;
+      }
+      mean_move += size_[k][0] / kinds;
+      mean_turn += size_[k][1] / kinds;
+    }
+    temperature_ *= cooling_;
+    return {mean_move, mean_turn};
+  }
+
+  /// One cell's moves, in an order drawn from the cell's own stream.
+  void sweep_cell(const std::array<long, 3>& c, CellWork& work) {
+    auto& members = cells_[cell_index(c)];
+    if (members.empty()) return;
+    std::mt19937_64 rng(sweep_seed_ ^ (0xbf58476d1ce4e5b9ULL * std::uint64_t(cell_index(c) + 1)));
+    std::normal_distribution<double> gauss;
+    std::vector<int> order;
+    for (int id : members)
+      if (options_.is_movable(std::size_t(id))) order.push_back(id);
+    std::shuffle(order.begin(), order.end(), rng);
+    for (int id : order) {
+      const auto i = std::size_t(id);
+      const auto k = std::size_t(packing_.shape_index(i));
+      const int kind = unit_uniform(rng) < 0.5 ? 0 : 1;
+      const Placement<double> trial = trial_move(i, kind, rng, gauss);
+      ++work.tried[k][std::size_t(kind)];
+      const double draw = unit_uniform(rng);  // drawn for every move, so the stream does not depend on the outcome
+      if (!metropolis(i, up_lift(i, trial), draw) || !stays_home(i, trial) || !inside_walls(i, trial) ||
+          !free_of_neighbours(i, trial, work))
+        continue;
+      at_[i] = trial;
+      ++work.kept[k][std::size_t(kind)];
+    }
+  }
+
+  /// A translation uniform in the cube of the shape's move size, or a turn about a uniform axis
+  /// by an angle uniform up to its turn size.
+  Placement<double> trial_move(std::size_t i, int kind, std::mt19937_64& rng,
+                               std::normal_distribution<double>& gauss) const {
+    const auto k = std::size_t(packing_.shape_index(i));
+    Placement<double> trial = at_[i];
+    if (kind == 0) {
+      for (int a = 0; a < 3; ++a) trial.translation[a] += size_[k][0] * (2 * unit_uniform(rng) - 1);
+    } else {
+      Vec3<double> w(gauss(rng), gauss(rng), gauss(rng));
+      w *= size_[k][1] * unit_uniform(rng) / std::max(w.norm(), 1e-300);
+      trial = moved(at_[i], Vec3<double>::Zero(), w, 1.0);
+    }
+    return trial;
+  }
+
+  /// The Metropolis test of a lift under gravity, with a uniform draw in [0, 1).
+  [[nodiscard]] bool metropolis(std::size_t i, double lift, double draw) const {
+    return lift <= 0 || (temperature_ > 0 && draw < std::exp(-(scene_.volume[i] / mean_volume_) * lift /
+                                                             (temperature_ * scene_.mean_radius)));
+  }
+
+  /// Whether the trial keeps the centre in its cell (cells at the boundary reach past the
+  /// container, whose walls inside_walls tests).
+  [[nodiscard]] bool stays_home(std::size_t i, const Placement<double>& trial) const {
+    for (int a = 0; a < 3; ++a) {
+      const double u = (trial.translation[a] + shift_[a]) / side_;
+      const long along = home_[i][std::size_t(a)];
+      if ((along > 0 && u < double(along)) || (along < counts_[std::size_t(a)] - 1 && u >= double(along + 1)))
+        return false;
+    }
+    return true;
+  }
+
+  /// Inside by half the margin (round-off head-room for whoever stores the placement), or no
+  /// further out than before for a particle given outside.
+  [[nodiscard]] bool inside_walls(std::size_t i, const Placement<double>& trial) const {
+    const auto& shape = packing_.shape(i);
+    const double slack = wall_slack(shape, trial, scene_.box.size, scene_.box.lid);
+    if (slack >= 0.5 * margin_) return true;
+    const double was = wall_slack(shape, at_[i], scene_.box.size, scene_.box.lid);
+    return was < 0 && slack >= was;
+  }
+
+  /// Whether the trial is proven apart from every neighbour in the cells around. The neighbour
+  /// that blocked this particle's last rejected move is tested first: it usually blocks the next
+  /// one too, and then one test decides instead of a dozen. Only a blocker in the cells around is
+  /// looked at: any other may be moving on another thread.
+  bool free_of_neighbours(std::size_t i, const Placement<double>& trial, CellWork& work) {
+    const auto& h = home_[i];
+    const auto around = [&](int j) {
+      for (int a = 0; a < 3; ++a)
+        if (std::abs(home_[std::size_t(j)][std::size_t(a)] - h[std::size_t(a)]) > 1) return false;
+      return true;
+    };
+    const int first = blocker_[i] >= 0 && around(blocker_[i]) ? blocker_[i] : -1;
+    if (first >= 0 && !apart_from(i, trial, first, work)) return false;
+    for (long z = std::max(0L, h[2] - 1); z <= std::min(counts_[2] - 1, h[2] + 1); ++z)
+      for (long y = std::max(0L, h[1] - 1); y <= std::min(counts_[1] - 1, h[1] + 1); ++y)
+        for (long x = std::max(0L, h[0] - 1); x <= std::min(counts_[0] - 1, h[0] + 1); ++x)
+          for (int j : cells_[cell_index({x, y, z})]) {
+            if (std::size_t(j) == i || j == first) continue;
+            if (!apart_from(i, trial, j, work)) {
+              blocker_[i] = j;
+              return false;
+            }
+          }
+    return true;
+  }
+
+ private:
+  /// The pair's last separating direction, kept by the particle that moves (so each list is
+  /// touched by one thread only).
   struct CachedAxis {
     int other;
     long used;  ///< the sweep it was last tested in
     Vec3<double> axis;
   };
-  std::vector<std::vector<CachedAxis>> axes(n);
-  std::vector<int> blocker(n, -1);  ///< per particle, the neighbour that blocked its last rejected move
 
-  // Move sizes per shape and kind (0: translation, 1: turn), tuned as the sweeps go.
-  std::vector<std::array<double, 2>> size(std::size_t(kinds), {0.05 * mean_radius, 0.05});
-  const std::vector<std::array<long, 2>> zero(std::size_t(kinds), std::array<long, 2>{0, 0});
-  std::vector<std::array<long, 2>> tried = zero, kept = zero;
-  double temperature = options.temperature;
-  ThreadCrew crew(std::max(1, options.threads));
+  [[nodiscard]] std::size_t cell_index(const std::array<long, 3>& c) const {
+    return std::size_t((c[2] * counts_[1] + c[1]) * counts_[0] + c[0]);
+  }
+  [[nodiscard]] double up_lift(std::size_t i, const Placement<double>& trial) const {
+    return scene_.up.dot(trial.translation - at_[i].translation);
+  }
+  bool apart_from(std::size_t i, const Placement<double>& trial, int j, CellWork& work) {
+    const auto jj = std::size_t(j);
+    const double reach = scene_.radius[i] + scene_.radius[jj] + margin_;
+    if ((at_[jj].translation - trial.translation).squaredNorm() > reach * reach) return true;
+    ++work.pair_tests;
+    auto& cache = axes_[i];
+    auto it = std::find_if(cache.begin(), cache.end(), [&](const auto& e) { return e.other == j; });
+    if (it == cache.end()) {
+      // Forget the directions of pairs not tested for two sweeps (the particle has moved on).
+      if (cache.size() >= 32) std::erase_if(cache, [&](const auto& e) { return e.used + 2 < sweep_; });
+      cache.push_back({j, sweep_, Vec3<double>::Zero()});
+      it = cache.end() - 1;
+    }
+    it->used = sweep_;
+    return pieces_apart(packing_.shape(i), trial, packing_.shape(jj), at_[jj], margin_, it->axis);
+  }
 
-  // One thread's counts, a cache line apart from the next thread's (they are written per move).
-  struct alignas(64) CellWork {
-    std::vector<std::array<long, 2>> tried, kept;
-    long pair_tests = 0;
-  };
+  const Packing<Shape>& packing_;
+  std::vector<Placement<double>>& at_;
+  const MonteCarloOptions& options_;
+  const CompactionScene& scene_;
+  ThreadCrew& crew_;
+  std::size_t n_;
+  double margin_, mean_volume_, side_;
+  std::array<long, 3> counts_{};
+  std::vector<std::vector<int>> cells_;
+  std::vector<std::vector<CachedAxis>> axes_;
+  std::vector<int> blocker_;                 ///< per particle, the neighbour that blocked its last rejected move
+  std::vector<std::array<double, 2>> size_;  ///< move sizes per shape and kind, tuned as the sweeps go
+  MoveCounts zero_, tried_, kept_;
+  double temperature_;
+  double cooling_ = options_.cooling();
+  long sweep_ = 0;
+  Vec3<double> shift_ = Vec3<double>::Zero();
+  std::vector<std::array<long, 3>> home_;
+  std::uint64_t sweep_seed_ = 0;
+};
+
+}  // namespace detail
+
+/// Compacts the packing (its placements change) by hard-particle Monte Carlo under gravity inside
+/// its container. Pairs given closer than the margin may stay so; a move never brings a pair
+/// closer than the margin. `progress` is called after each sweep.
+template <class Shape>
+MonteCarloReport monte_carlo_compact(Packing<Shape>& packing, const MonteCarloOptions& options,
+                                     const std::function<void(const MonteCarloSweep&)>& progress = {}) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  const auto since = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  const detail::CompactionScene scene = detail::compaction_scene(packing, options, "monte_carlo_compact");
+  options.validate(packing.size());
+  MonteCarloReport report;
+  if (packing.empty()) return report;
+  std::vector<Placement<double>> at = packing.placements();
+  report.potential_before = report.potential_after = scene.potential(at);
+  ThreadCrew crew(options.threads);
+  detail::MonteCarloRun<Shape> run(packing, at, options, scene, crew);
   for (long sweep = 0; sweep < options.sweeps; ++sweep) {
     if (since() > options.seconds) {
-      report.stopped = "time";
+      report.stopped = MonteCarloStop::time;
       break;
     }
-    std::mt19937_64 master(options.seed ^ (0x9e3779b97f4a7c15ULL * std::uint64_t(sweep + 1)));
-    Vec3<double> shift;
-    for (int a = 0; a < 3; ++a) shift[a] = side * unit_uniform(master);
-    for (auto& c : cells) c.clear();
-    std::vector<std::array<long, 3>> home(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      for (int a = 0; a < 3; ++a)
-        home[i][std::size_t(a)] = std::clamp(long(std::floor((placements[i].translation[a] + shift[a]) / side)), 0L,
-                                             counts[std::size_t(a)] - 1);
-      cells[cell_index(home[i])].push_back(int(i));
-    }
-    const std::uint64_t sweep_seed = master();
-    long sweep_tried = 0, sweep_kept = 0;
-
-    // One cell's moves, in an order drawn from the cell's own stream.
-    const auto sweep_cell = [&](const std::array<long, 3>& c, CellWork& work) {
-      auto& members = cells[cell_index(c)];
-      if (members.empty()) return;
-      std::mt19937_64 rng(sweep_seed ^ (0xbf58476d1ce4e5b9ULL * std::uint64_t(cell_index(c) + 1)));
-      std::normal_distribution<double> gauss;
-      std::vector<int> order;
-      for (int id : members)
-        if (movable(std::size_t(id))) order.push_back(id);
-      std::shuffle(order.begin(), order.end(), rng);
-      for (int id : order) {
-        const auto i = std::size_t(id);
-        const auto k = std::size_t(shape_of[i]);
-        const int kind = unit_uniform(rng) < 0.5 ? 0 : 1;
-        Placement<double> trial = placements[i];
-        if (kind == 0) {
-          for (int a = 0; a < 3; ++a) trial.translation[a] += size[k][0] * (2 * unit_uniform(rng) - 1);
-        } else {
-          Vec3<double> w(gauss(rng), gauss(rng), gauss(rng));
-          w *= size[k][1] * unit_uniform(rng) / std::max(w.norm(), 1e-300);
-          trial = detail::moved(placements[i], Vec3<double>::Zero(), w, 1.0);
-        }
-        ++work.tried[k][std::size_t(kind)];
-        const double lift = up.dot(trial.translation - placements[i].translation);
-        const double draw = unit_uniform(rng);  // drawn for every move, so the stream does not depend on the outcome
-        if (lift > 0 &&
-            !(temperature > 0 && draw < std::exp(-(volume[i] / mean_volume) * lift / (temperature * mean_radius))))
-          continue;
-        bool inside_cell = true;
-        for (int a = 0; a < 3; ++a) {
-          const double u = (trial.translation[a] + shift[a]) / side;
-          const long along = home[i][std::size_t(a)];
-          // Boundary cells reach past the container, whose walls are tested below.
-          if ((along > 0 && u < double(along)) || (along < counts[std::size_t(a)] - 1 && u >= double(along + 1)))
-            inside_cell = false;
-        }
-        if (!inside_cell) continue;
-        const auto& shape = shapes[k];
-        // Inside by half the margin (round-off head-room for whoever stores the placement), or no
-        // further out than before for a particle given outside.
-        const double slack = detail::wall_slack(shape, trial, options.container, options.lid);
-        if (slack < 0.5 * margin) {
-          const double was = detail::wall_slack(shape, placements[i], options.container, options.lid);
-          if (was >= 0 || slack < was) continue;
-        }
-        // The neighbour that blocked this particle's last rejected move is tested first: it
-        // usually blocks the next one too, and then one test decides instead of a dozen.
-        const auto apart_from = [&](int j) {
-          const auto jj = std::size_t(j);
-          const double reach = radius[i] + radius[jj] + margin;
-          if ((placements[jj].translation - trial.translation).squaredNorm() > reach * reach) return true;
-          ++work.pair_tests;
-          auto& cache = axes[i];
-          auto it = std::find_if(cache.begin(), cache.end(), [&](const auto& e) { return e.other == j; });
-          if (it == cache.end()) {
-            // Forget the directions of pairs not tested for two sweeps (the particle has moved on).
-            if (cache.size() >= 32) std::erase_if(cache, [&](const auto& e) { return e.used + 2 < sweep; });
-            cache.push_back({j, sweep, Vec3<double>::Zero()});
-            it = cache.end() - 1;
-          }
-          it->used = sweep;
-          return detail::pieces_apart(shape, trial, shapes[std::size_t(shape_of[jj])], placements[jj], margin,
-                                      it->axis);
-        };
-        // Only a blocker in the cells around is looked at: any other may be moving on another
-        // thread.
-        const auto& h = home[i];
-        const auto around = [&](int j) {
-          for (int a = 0; a < 3; ++a)
-            if (std::abs(home[std::size_t(j)][std::size_t(a)] - h[std::size_t(a)]) > 1) return false;
-          return true;
-        };
-        const int first = blocker[i] >= 0 && around(blocker[i]) ? blocker[i] : -1;
-        bool free = first < 0 || apart_from(first);
-        for (long z = std::max(0L, h[2] - 1); free && z <= std::min(counts[2] - 1, h[2] + 1); ++z)
-          for (long y = std::max(0L, h[1] - 1); free && y <= std::min(counts[1] - 1, h[1] + 1); ++y)
-            for (long x = std::max(0L, h[0] - 1); free && x <= std::min(counts[0] - 1, h[0] + 1); ++x)
-              for (int j : cells[cell_index({x, y, z})]) {
-                if (std::size_t(j) == i || j == first) continue;
-                if (!apart_from(j)) {
-                  blocker[i] = j;
-                  free = false;
-                  break;
-                }
-              }
-        if (!free) continue;
-        placements[i] = trial;
-        ++work.kept[k][std::size_t(kind)];
-      }
-    };
-
-    for (int colour = 0; colour < 8; ++colour) {
-      std::vector<std::array<long, 3>> mine;
-      for (long z = (colour >> 2) & 1; z < counts[2]; z += 2)
-        for (long y = (colour >> 1) & 1; y < counts[1]; y += 2)
-          for (long x = colour & 1; x < counts[0]; x += 2)
-            if (!cells[cell_index({x, y, z})].empty()) mine.push_back({x, y, z});
-      std::vector<CellWork> work(std::size_t(crew.size()), CellWork{zero, zero, 0});
-      crew.for_each(mine.size(), [&](std::size_t m, int worker) { sweep_cell(mine[m], work[std::size_t(worker)]); });
-      for (const auto& w : work) {
-        report.pair_tests += w.pair_tests;
-        for (std::size_t k = 0; k < std::size_t(kinds); ++k)
-          for (std::size_t kind = 0; kind < 2; ++kind) {
-            tried[k][kind] += w.tried[k][kind];
-            kept[k][kind] += w.kept[k][kind];
-            sweep_tried += w.tried[k][kind];
-            sweep_kept += w.kept[k][kind];
-          }
-      }
-    }
-    report.tried += sweep_tried;
-    report.kept += sweep_kept;
-    // Tune: larger moves when too many are kept, smaller when too few, once a shape and kind has
-    // been tried 50 times since it was last tuned (a rare shape waits several sweeps).
-    double mean_move = 0, mean_turn = 0;
-    for (std::size_t k = 0; k < std::size_t(kinds); ++k) {
-      for (std::size_t kind = 0; kind < 2; ++kind) {
-        if (tried[k][kind] < 50) continue;
-        const double rate = double(kept[k][kind]) / double(tried[k][kind]);
-        const double factor = std::clamp(rate / options.acceptance, 0.5, 1.5);
-        size[k][kind] *= factor;
-        size[k][kind] = std::min(size[k][kind], kind == 0 ? 0.5 * mean_radius : 0.5);
-        tried[k][kind] = kept[k][kind] = 0;
-      }
-      mean_move += size[k][0] / kinds;
-      mean_turn += size[k][1] / kinds;
-    }
-    temperature *= options.cooling;
-    report.potential_after = potential();
-    MonteCarloSweep info{sweep + 1,
-                         sweep_tried ? double(sweep_kept) / double(sweep_tried) : 0.0,
-                         report.potential_after,
-                         mean_move,
-                         mean_turn,
-                         temperature,
-                         since()};
+    const auto [tried, kept] = run.sweep(sweep, report);
+    report.tried += tried;
+    report.kept += kept;
+    const auto [move, turn] = run.tune();
+    report.potential_after = scene.potential(at);
+    const MonteCarloSweep info{
+        sweep + 1, tried ? double(kept) / double(tried) : 0.0, report.potential_after, move, turn, run.temperature(),
+        since()};
     report.sweeps.push_back(info);
     if (progress) progress(info);
   }
+  packing.set_placements(std::move(at));
   report.seconds = since();
   return report;
 }

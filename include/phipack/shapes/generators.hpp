@@ -6,6 +6,7 @@
 // the same particle with every compiler and standard library.
 #pragma once
 
+#include "phipack/core/random.hpp"
 #include "phipack/shapes/convex_polyhedron.hpp"
 
 #include <cstdint>
@@ -64,11 +65,6 @@ struct RandomPolyhedronOptions {
   Vec3<S> aspect = Vec3<S>(1, 1, 1);  ///< ellipsoid semi-axes, up to scale
   S mean_width = S(1);                ///< exact mean width of the result
 };
-
-/// A uniform number in [0, 1) from the top 53 bits of one draw. Unlike
-/// std::uniform_real_distribution, whose algorithm the standard leaves open, it gives the same
-/// number on every platform and standard library, so seeded runs reproduce everywhere.
-inline double unit_uniform(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53; }
 
 /// Convex hull of random points on an ellipsoid (directions uniform on the sphere, then scaled by
 /// the semi-axes), centred on its centroid and scaled to exactly the requested mean width.

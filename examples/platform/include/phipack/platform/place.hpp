@@ -97,8 +97,9 @@ inline PackingCertificate<double> certify(const Scene& scene, const std::vector<
   }
   CertifyOptions<double> options;
   options.reach = scene.rho;
-  options.container = Vec3<double>(scene.x, scene.y, scene.height);
-  return phipack::certify(shapes, shape_of, at, options, part_of);
+  return phipack::certify(Packing(std::move(shapes), std::move(shape_of), std::move(at),
+                                  Container{{scene.x, scene.y, scene.height}, true}, std::move(part_of)),
+                          options);
 }
 
 }  // namespace phipack::platform

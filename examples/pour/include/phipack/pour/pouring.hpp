@@ -425,24 +425,20 @@ class Pouring {
     std::vector<char> movable;
     if (round > 1 && o_.compact_window > 0)
       for (const auto& p : at) movable.push_back(char(p.translation[2] > room_.H - o_.compact_window));
+    Packing<Poly> packing(pile_.shapes(), shape_of, at, Container{box, true});
     double before = 0, after = 0;
     if (o_.compact == Compaction::mc || o_.compact == Compaction::both) {
       MonteCarloOptions m;
-      m.container = box;
       m.sweeps = o_.compact_sweeps;
       m.temperature = o_.compact_temperature;
-      // Annealed geometrically from the start to the final temperature over the round.
-      m.cooling = o_.compact_temperature > 0
-                      ? std::pow(o_.compact_final_temperature / o_.compact_temperature, 1.0 / double(o_.compact_sweeps))
-                      : 1.0;
+      m.final_temperature = o_.compact_final_temperature;
       m.threads = o_.shake_threads;
       m.movable = movable;
       m.margin = o_.compact_margin;
       m.seed = o_.seed + std::uint64_t(round);  // its own stream: the pour's is untouched
-      const MonteCarloReport report =
-          monte_carlo_compact(pile_.shapes(), shape_of, at, m, [&](const MonteCarloSweep& w) {
-            if (on_compaction_step && w.sweep % 50 == 0) on_compaction_step({round, "mc", long(w.sweep), w.potential});
-          });
+      const MonteCarloReport report = monte_carlo_compact(packing, m, [&](const MonteCarloSweep& w) {
+        if (on_compaction_step && w.sweep % 50 == 0) on_compaction_step({round, "mc", long(w.sweep), w.potential});
+      });
       before = report.potential_before;
       after = report.potential_after;
       stats_.compact_sweeps += long(report.sweeps.size());
@@ -450,23 +446,21 @@ class Pouring {
 #if PHIPACK_WITH_CLP
     if (o_.compact == Compaction::lp || o_.compact == Compaction::both) {
       CompactionOptions c;
-      c.container = box;
-      c.lid = true;
       c.step = o_.compact_step;
       c.turn = o_.compact_turn;
       c.max_steps = o_.compact_steps;
       c.threads = o_.shake_threads;
       c.movable = movable;
       c.margin = o_.compact_margin;
-      const CompactionReport report =
-          compact(pile_.shapes(), shape_of, at, c, lp::ClpSolver{}, [&](const CompactionStep& step) {
-            if (on_compaction_step) on_compaction_step({round, "lp", long(step.step), step.potential});
-          });
+      const CompactionReport report = compact(packing, c, lp::ClpSolver{}, [&](const CompactionStep& step) {
+        if (on_compaction_step) on_compaction_step({round, "lp", long(step.step), step.potential});
+      });
       if (o_.compact == Compaction::lp) before = report.potential_before;
       after = report.potential_after;
       stats_.compact_steps += long(report.steps.size());
     }
 #endif
+    at = packing.placements();
     std::vector<Particle> moved;
     for (std::size_t i = 0; i < at.size(); ++i) {
       const auto& q = particles()[i];

@@ -61,13 +61,12 @@ inline PourResult summarise(const Pouring& p, bool measure_interior = true) {
   const Vec3<double> box = o.container;
   r.filling_factor = volume / box.prod();
   CertifyOptions<double> c;
-  c.container = box;
   c.contact = 1e-5 * unit;
   // Packings that Monte Carlo moved last rest a little apart (no force holds them together): the
   // near contacts, closer than 1 % of the mean size, are their coordination number.
   c.near = 1e-2 * unit;
   c.reach = c.near;
-  r.certificate = certify(r.shapes, r.shape_of, r.placements, c);
+  r.certificate = certify(Packing(r.shapes, r.shape_of, r.placements, Container{box, true}), c);
   double largest = 0;
   for (int s : r.shape_of) largest = std::max(largest, r.shapes[std::size_t(s)].bounding_radius());
   r.interior_margin = 2 * largest;
