@@ -1,12 +1,18 @@
-// Uses the installed phipack::platform: the densest CG1 lattice of Scheithauer 2023 (hexagonal, 4 mm).
+// Uses the installed phipack::platform: plans Scheithauer 2023's print farm (1000 each of CG1–CG3)
+// by one call and checks that every platform is certified and the demand met.
 #include <phipack/platform.hpp>
 
-#include <cmath>
 #include <cstdio>
 
 int main() {
   const auto scene = phipack::platform::scheithauer2023_scene();
-  const auto lattice = phipack::platform::best_lattice(phipack::platform::orient(scene, 0, false), scene.rho, 0.05);
-  std::printf("installed phipack::platform: CG1 lattice %.6f x %.6f mm\n", lattice.p, lattice.s);
-  return std::abs(lattice.p - 4) < 1e-6 && std::abs(lattice.s - 2 * std::sqrt(3.0)) < 1e-6 ? 0 : 1;
+  phipack::platform::PlanOptions options;
+  options.cutting_stock = false;  // the greedy plan of stage 3 alone: a fraction of a second
+  const phipack::platform::PlanResult r = phipack::platform::plan(scene, options);
+  bool met = true;
+  for (std::size_t g = 0; g < scene.geometries.size(); ++g)
+    met = met && r.plan.produced[g] >= scene.geometries[g].demand;
+  std::printf("installed phipack::platform: %d platforms, %zu distinct, certified %s\n", r.plan.platforms,
+              r.boards.size(), r.certified(scene.rho) ? "yes" : "no");
+  return r.certified(scene.rho) && met && r.plan.platforms > 0 ? 0 : 1;
 }

@@ -462,7 +462,7 @@ TEST_CASE("platform: the cutting-stock LP bounds every plan from below and its p
   const platform::Combiners comb(scene);
   std::vector<platform::Board> singles;
   for (int g = 0; g < 3; ++g) singles.push_back(platform::single_type(comb, scene, g));
-  const auto greedy = platform::plan(comb, scene, singles);
+  const auto greedy = platform::greedy_plan(comb, scene, singles);
 #if PHIPACK_WITH_CBC
   const auto cs = platform::cutting_stock(comb, scene, singles, phipack::lp::ClpSolver{}, {}, phipack::lp::CbcSolver{});
   CHECK(cs.integer_platforms >= cs.lower_bound);
@@ -512,3 +512,41 @@ TEST_CASE("platform: the cutting-stock LP bounds every plan from below and its p
   CHECK(copies == cs.plan.platforms);
 }
 #endif
+
+TEST_CASE("platform: plan() is the planner in one call, every platform certified", "[platform]") {
+  auto scene = platform::scheithauer2023_scene();
+  scene.x = 50;
+  scene.y = 40;
+  for (auto& g : scene.geometries) g.demand = 120;
+  platform::PlanOptions options;
+  options.cutting_stock = false;
+  std::vector<platform::PlanStage> stages;
+  const auto r =
+      platform::plan(scene, options, [&](platform::PlanStage s, const platform::PlanResult&) { stages.push_back(s); });
+  CHECK(stages == std::vector<platform::PlanStage>{platform::PlanStage::lattices, platform::PlanStage::plans,
+                                                   platform::PlanStage::certified});
+  CHECK(r.certified(scene.rho));
+  REQUIRE(r.exhaustive);
+  REQUIRE(r.mix);
+  CHECK(r.plan.platforms <= r.one_type.platforms);
+  for (std::size_t g = 0; g < 3; ++g) CHECK(r.plan.produced[g] >= scene.geometries[g].demand);
+  // Boards: the three singles, the mix, then one per job of the plan, each as certify() finds it.
+  REQUIRE(r.boards.size() == 4 + r.plan.jobs.size());
+  CHECK(r.first_plan_board == 4);
+  CHECK(r.boards[0].name == "single CG1");
+  CHECK(r.boards[3].name == "mix");
+  for (const auto& b : r.boards) {
+    CHECK(b.certificate.min_distance == platform::certify(scene, b.parts).min_distance);
+    int parts = 0;
+    for (int c : b.board.layout.counts) parts += c;
+    CHECK(int(b.parts.size()) == parts);
+  }
+  CHECK(r.baseline.platforms > 0);
+  CHECK(r.baseline.single[0] > 0);
+  // Bad input: a part larger than the building space, a bad option.
+  auto big = scene;
+  big.geometries[1].diameter = 60;
+  CHECK_THROWS_WITH(platform::plan(big, options), Catch::Contains("CG2") && Catch::Contains("larger"));
+  options.max_sections = 0;
+  CHECK_THROWS_WITH(platform::plan(scene, options), Catch::Contains("max_sections"));
+}

@@ -147,6 +147,15 @@ class PackingProblem {
     Objective custom_fn;
   };
 
+  /// The variables: six per free object, the container's three if it varies, three per pair's
+  /// plane (warm-started at the signed distance's plane of the start poses).
+  void add_variables(Problem& p) const;
+  void set_goal(Problem& p, const std::shared_ptr<const Model>& m) const;
+  /// One block per pair: the split quasi-phi, rows of A's pieces then B's.
+  static void add_pair_blocks(Problem& p, const std::shared_ptr<const Model>& m);
+  /// One block per free object: containment, one row per piece and wall.
+  static void add_containment_blocks(Problem& p, const std::shared_ptr<const Model>& m);
+
   void check_object(int i) const {
     if (i < 0 || i >= object_count()) throw invalid_input("phipack: no such object");
   }
@@ -158,6 +167,17 @@ class PackingProblem {
 template <ConvexShape... Shapes>
 Problem PackingProblem<Shapes...>::build() const {
   Problem p;
+  add_variables(p);
+  // Freeze a copy of the model: the Problem's callbacks own it.
+  const auto m = std::make_shared<const Model>(*model_);
+  set_goal(p, m);
+  add_pair_blocks(p, m);
+  add_containment_blocks(p, m);
+  return p;
+}
+
+template <ConvexShape... Shapes>
+void PackingProblem<Shapes...>::add_variables(Problem& p) const {
   // The layout of the variables is recorded in the builder too, so that pose(x, i) and the index
   // queries answer for the problem last built.
   Model& layout = *model_;
@@ -177,22 +197,23 @@ Problem PackingProblem<Shapes...>::build() const {
       p.add_variable(layout.container[k], layout.container_lower[k], layout.container_upper[k]);
   }
   layout.planes_at = p.variable_count();
-  // Freeze a copy of the model: the Problem's callbacks own it.
-  auto m = std::make_shared<const Model>(layout);
-  for (const auto& pr : m->pairs) {
+  for (const auto& pr : layout.pairs) {
     // Warm start: the plane of the signed distance at the start poses.
-    const auto pa = to_placement(m->objects[static_cast<std::size_t>(pr.a)].start);
-    const auto pb = to_placement(m->objects[static_cast<std::size_t>(pr.b)].start);
-    const auto plane =
-        std::visit([&](const auto& sa,
-                       const auto& sb) { return separating_plane(sa, pa, sb, pb, signed_distance(sa, pa, sb, pb)); },
-                   m->objects[static_cast<std::size_t>(pr.a)].shape, m->objects[static_cast<std::size_t>(pr.b)].shape);
+    const auto pa = to_placement(layout.objects[static_cast<std::size_t>(pr.a)].start);
+    const auto pb = to_placement(layout.objects[static_cast<std::size_t>(pr.b)].start);
+    const auto plane = std::visit(
+        [&](const auto& sa, const auto& sb) {
+          return separating_plane(sa, pa, sb, pb, signed_distance(sa, pa, sb, pb));
+        },
+        layout.objects[static_cast<std::size_t>(pr.a)].shape, layout.objects[static_cast<std::size_t>(pr.b)].shape);
     p.add_variable(plane.theta1);
     p.add_variable(plane.theta2);
     p.add_variable(plane.mu);
   }
+}
 
-  // Objective.
+template <ConvexShape... Shapes>
+void PackingProblem<Shapes...>::set_goal(Problem& p, const std::shared_ptr<const Model>& m) const {
   switch (objective_.kind) {
     case Goal::coordinate: {
       const int var = m->object_offset(objective_.object) + objective_.axis;
@@ -226,8 +247,10 @@ Problem PackingProblem<Shapes...>::build() const {
     case Goal::none:
       throw invalid_input("phipack: a packing problem needs an objective");
   }
+}
 
-  // One block per pair: the split quasi-phi, rows of A's pieces then B's.
+template <ConvexShape... Shapes>
+void PackingProblem<Shapes...>::add_pair_blocks(Problem& p, const std::shared_ptr<const Model>& m) {
   for (std::size_t k = 0; k < m->pairs.size(); ++k) {
     const auto pr = m->pairs[k];
     const auto& oa = m->objects[static_cast<std::size_t>(pr.a)];
@@ -265,8 +288,10 @@ Problem PackingProblem<Shapes...>::build() const {
     };
     p.add_constraints(std::move(block));
   }
+}
 
-  // One block per free object: containment, one row per piece and wall.
+template <ConvexShape... Shapes>
+void PackingProblem<Shapes...>::add_containment_blocks(Problem& p, const std::shared_ptr<const Model>& m) {
   std::vector<int> wall_axes;
   for (int face = 0; face < 6; ++face) {
     if (m->walls & (1u << face)) wall_axes.push_back(face / 2);
@@ -304,7 +329,6 @@ Problem PackingProblem<Shapes...>::build() const {
     };
     p.add_constraints(std::move(block));
   }
-  return p;
 }
 
 }  // namespace phipack::nlp

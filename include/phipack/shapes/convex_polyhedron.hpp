@@ -210,6 +210,12 @@ class ConvexPolyhedron {
   ConvexPolyhedron() = default;
   void finish();           // normals, edges, volume, centroid, mean width; validates
   void finish_in_range();  // finish() for coordinates whose extent is within 2^±60
+  // The steps of finish_in_range:
+  void orient_faces(const Vec3<S>& mid, S tol);  // outward normals; planar and convex faces
+  void link_edges();                             // each edge with its two faces; a closed sphere-like surface
+  void measure(const Vec3<S>& mid);              // volume, centroid and mean width
+  void link_neighbours();                        // the vertex adjacency the support climb walks
+  void build_tables();                           // the padded coordinates, the start table, the radius
   [[nodiscard]] ConvexPolyhedron transformed(S factor, const Vec3<S>& shift) const {
     ConvexPolyhedron out = *this;
     for (auto& v : out.vertices_) {
@@ -444,8 +450,6 @@ void ConvexPolyhedron<S>::finish() {
 
 template <class S>
 void ConvexPolyhedron<S>::finish_in_range() {
-  using std::abs;
-  using std::atan2;
   const S size = detail::extent(vertices_);
   // Qhull merges facets that are coplanar to its own round-off, so allow a little more than ours.
   const S tol = size * std::max<S>(S(1024) * S(epsilon<S>()), S(1e-11));
@@ -453,6 +457,16 @@ void ConvexPolyhedron<S>::finish_in_range() {
   for (const auto& v : vertices_) mid += v;
   mid /= S(vertices_.size());
 
+  orient_faces(mid, tol);
+  link_edges();
+  measure(mid);
+  link_neighbours();
+  build_tables();
+}
+
+template <class S>
+void ConvexPolyhedron<S>::orient_faces(const Vec3<S>& mid, S tol) {
+  using std::abs;
   normals_.clear();
   for (auto& face : faces_) {
     // Newell's normal is robust for polygons that are slightly non-planar.
@@ -481,7 +495,10 @@ void ConvexPolyhedron<S>::finish_in_range() {
     }
     normals_.push_back(n);
   }
+}
 
+template <class S>
+void ConvexPolyhedron<S>::link_edges() {
   // Edges: each directed edge of an outward face appears once, its reverse once in the neighbour.
   std::map<std::pair<int, int>, int> directed;
   for (std::size_t f = 0; f < faces_.size(); ++f) {
@@ -502,7 +519,11 @@ void ConvexPolyhedron<S>::finish_in_range() {
   if (static_cast<long>(vertices_.size()) - static_cast<long>(edges_.size()) + static_cast<long>(faces_.size()) != 2) {
     throw invalid_input("phipack: the polyhedron's faces do not form a sphere-like surface");
   }
+}
 
+template <class S>
+void ConvexPolyhedron<S>::measure(const Vec3<S>& mid) {
+  using std::atan2;
   // Volume and centroid from a fan of tetrahedra about the vertex mean (small numbers, few losses).
   volume_ = S(0);
   Vec3<S> moment = Vec3<S>::Zero();
@@ -527,7 +548,10 @@ void ConvexPolyhedron<S>::finish_in_range() {
     sum += length * atan2(n1.cross(n2).norm(), n1.dot(n2));
   }
   mean_width_ = sum / (S(4) * S(std::numbers::pi_v<detail::underlying_t<S>>));
+}
 
+template <class S>
+void ConvexPolyhedron<S>::link_neighbours() {
   neighbour_start_.assign(vertices_.size() + 1, 0);
   for (const auto& e : edges_) {
     ++neighbour_start_[static_cast<std::size_t>(e.a) + 1];
@@ -542,7 +566,10 @@ void ConvexPolyhedron<S>::finish_in_range() {
       neighbours_[fill[static_cast<std::size_t>(e.b)]++] = static_cast<std::size_t>(e.a);
     }
   }
+}
 
+template <class S>
+void ConvexPolyhedron<S>::build_tables() {
   padded_ = (vertices_.size() + 3) / 4 * 4;
   soa_.assign(3 * padded_, S(0));
   for (std::size_t i = 0; i < padded_; ++i) {

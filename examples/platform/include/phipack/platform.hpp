@@ -12,6 +12,7 @@
 #include "phipack/platform/lattice.hpp"
 #include "phipack/platform/place.hpp"
 #include "phipack/platform/plan.hpp"
+#include "phipack/platform/planner.hpp"
 #include "phipack/platform/pricing.hpp"
 #include "phipack/platform/scene_file.hpp"
 #include "phipack/platform/scheithauer2023.hpp"
