@@ -1,23 +1,24 @@
-# Benchmarks (not tests): Google Benchmark, with FCL and libccd as peers in the same binary.
+# Benchmarks (not tests). phipack-bench needs Google Benchmark; FCL and libccd join it as peers of
+# the signed distance (peers/…) when they are installed.
 find_package(benchmark QUIET)
 find_package(fcl QUIET)
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
   pkg_check_modules(CCD QUIET IMPORTED_TARGET ccd)
 endif()
-if(NOT benchmark_FOUND OR NOT fcl_FOUND OR NOT CCD_FOUND)
-  message(STATUS "phipack: benchmarks skipped (need Google Benchmark, FCL and libccd: scripts/setup.sh installs them)")
-  return()
+if(benchmark_FOUND)
+  add_executable(phipack-bench close_pairs.cpp phi_functions.cpp separation.cpp trade_offs.cpp)
+  target_include_directories(phipack-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(phipack-bench PRIVATE phipack::phipack phipack_warnings benchmark::benchmark_main)
+  if(fcl_FOUND AND CCD_FOUND)
+    target_sources(phipack-bench PRIVATE signed_distance_peers.cpp)
+    target_link_libraries(phipack-bench PRIVATE fcl PkgConfig::CCD)
+  else()
+    message(STATUS "phipack: phipack-bench without its peers (FCL and libccd: scripts/setup.sh installs them)")
+  endif()
+else()
+  message(STATUS "phipack: phipack-bench skipped (needs Google Benchmark: scripts/setup.sh installs it)")
 endif()
-
-add_executable(phipack-bench
-  close_pairs.cpp
-  phi_functions.cpp
-  separation.cpp
-  signed_distance_peers.cpp
-  trade_offs.cpp)
-target_include_directories(phipack-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(phipack-bench PRIVATE phipack::phipack phipack_warnings benchmark::benchmark_main fcl PkgConfig::CCD)
 
 if(PHIPACK_WITH_NLOPT)
   find_package(fmt REQUIRED)

@@ -1,5 +1,5 @@
 // Time per evaluation of each phi-function, value only and value with gradient, for each shape.
-//   ./build/benchmarks/phipack-bench --benchmark_filter='QuasiPhi|Containment|Phi'
+//   ./build/benchmarks/phipack-bench --benchmark_filter='quasi_phi|containment|phi_'
 #include <benchmark/benchmark.h>
 
 #include "scenes.hpp"

@@ -21,8 +21,16 @@ def fmt(t):
     return f"{t:.1f}" if t < 100 else f"{t:.0f}"
 
 
+SI = {'a': 1e-18, 'f': 1e-15, 'p': 1e-12, 'n': 1e-9, 'u': 1e-6, 'm': 1e-3, 'k': 1e3, 'M': 1e6, 'G': 1e9}
+
+
+def number(text):
+    """A counter as Google Benchmark prints it (55.5112a, 0.37) as a float."""
+    return float(text[:-1]) * SI[text[-1]] if text[-1] in SI else float(text)
+
+
 def err(c):
-    return f"{c['median_err']} / {c['max_err']}"
+    return f"{number(c['median_err']):.2g} / {number(c['max_err']):.2g}"
 
 
 out = ["**Phi-functions** (ns per evaluation; `value` takes the plane as normal + offset, `angles` "
@@ -53,8 +61,7 @@ for shape, sn in [(0, 'cubes'), (1, '20-vertex polyhedra')]:
         else:
             cells += ["—", "—"]
         out.append(f"| {sn}, {on} ({p[1]['pairs']}) | " + " | ".join(cells) + " |")
-out += ["", "(Counters use SI prefixes: a = 1e-18, n = 1e-9, u = 1e-6, m = 1e-3. libccd has no distance for "
-        "separated pairs.)", "", "**Speed against accuracy** (error median / max):", "",
+out += ["", "(libccd has no distance for separated pairs.)", "", "**Speed against accuracy** (error median / max):", "",
         "| what | float | double |", "|---|---|---|"]
 for k, label in [('signed_distance_poly20', 'signed distance, 20-vertex polyhedra (vs reference)'),
                  ('signed_distance_cylinder', 'signed distance, cylinders (float vs double)')]:

@@ -19,8 +19,8 @@ add_executable(phipack-tests
   phi/containment.cpp
   phi/phi.cpp
   phi/union.cpp
-  distance/certificate.cpp
-  distance/detail_certificate.cpp
+  distance/proven_bounds.cpp
+  distance/detail_proven_bounds.cpp
   distance/detail_gjk.cpp
   distance/detail_epa.cpp
   distance/contact_along.cpp
@@ -63,3 +63,8 @@ endif()
 catch_discover_tests(phipack-tests TEST_SPEC "~[slow]" PROPERTIES ${sanitizer_env})
 catch_discover_tests(phipack-tests TEST_SPEC "[slow]" TEST_PREFIX "slow:" PROPERTIES LABELS slow ${sanitizer_env})
 
+
+# The users' guide's programs (docs/guide/): not in the sanitized build, which builds phipack-tests alone.
+if(NOT PHIPACK_SANITIZE)
+  add_subdirectory(guide)
+endif()

@@ -26,23 +26,23 @@ inline std::string counts_text(const std::vector<int>& c) {
 /// A part in the packing file: its shape, or for a union {"type": "union", "members": [{"shape",
 /// "position", "rotation"}, …]} in the part's frame.
 inline nlohmann::json part_json(const platform::Oriented& o) {
-  const auto convex = [](const platform::Piece& p) {
+  const auto convex = [](const platform::Member& p) {
     return std::visit([](const auto& s) { return phipack_examples::shape_json(s); }, p.shape);
   };
-  if (o.pieces.size() == 1) return convex(o.pieces.front());
+  if (o.members.size() == 1) return convex(o.members.front());
   nlohmann::json members = nlohmann::json::array();
-  for (const auto& p : o.pieces)
+  for (const auto& p : o.members)
     members.push_back({{"shape", convex(p)},
                        {"position", phipack_examples::to_json(p.local.translation)},
                        {"rotation", phipack_examples::to_json(p.local.rotation)}});
   return {{"type", "union"}, {"members", members}};
 }
 
-/// The mesh of a part placed at `at` (the identity: in its own frame), its pieces' meshes together.
+/// The mesh of a part placed at `at` (the identity: in its own frame), its members' meshes together.
 inline phipack_examples::Mesh part_mesh(const platform::Oriented& o, const phipack::Placement<double>& at,
                                         int segments) {
   phipack_examples::Mesh m;
-  for (const auto& p : o.pieces)
+  for (const auto& p : o.members)
     phipack_examples::append(
         m, std::visit([&](const auto& s) { return phipack_examples::world_mesh(s, at.compose(p.local), segments); },
                       p.shape));

@@ -38,15 +38,15 @@ inline nlohmann::json finish(const Run& run, const pour::Pouring& p, double seco
   nlohmann::json shapes = nlohmann::json::array(), objects = nlohmann::json::array();
   std::map<int, int> shape_index;
   for (std::size_t k = 0; k < r.kept.size(); ++k) {
-    const int s = r.shape_of[k];
-    const auto& at = r.placements[k];
+    const int s = r.packing.shape_index(k);
+    const auto& at = r.packing.placement(k);
     auto [it, fresh] = shape_index.try_emplace(s, int(shapes.size()));
-    if (fresh) shapes.push_back(phipack_examples::shape_json(r.shapes[std::size_t(s)]));
+    if (fresh) shapes.push_back(phipack_examples::shape_json(r.packing.shapes()[std::size_t(s)]));
     objects.push_back({{"shape", it->second},
                        {"position", to_json(at.translation)},
                        {"rotation", to_json(at.rotation)},
                        {"size_class", p.shape_class(s)}});
-    meshes.push_back(phipack_examples::world_mesh(r.shapes[std::size_t(s)], at));
+    meshes.push_back(phipack_examples::world_mesh(r.packing.shapes()[std::size_t(s)], at));
     colours.push_back(phipack_examples::palette(std::size_t(p.shape_class(s))));
   }
   nlohmann::json packing{{"format", "phipack-packing"},

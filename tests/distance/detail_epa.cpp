@@ -2,7 +2,7 @@
 // simplex, a flat difference refused, and the expansion to the depth of boxes and of a ball at
 // shallow and deep overlaps, whose polytope the certificate then proves; an expansion that
 // round-off would leave open is undone.
-#include <phipack/distance/detail/certificate.hpp>
+#include <phipack/distance/detail/proven_bounds.hpp>
 #include <phipack/distance/detail/epa.hpp>
 #include <phipack/distance/signed_distance.hpp>
 #include <phipack/shapes/cylinder.hpp>
@@ -151,7 +151,7 @@ TEST_CASE("EPA stage: a horizon that round-off breaks is undone, the polytope st
   REQUIRE(phipack::detail::epa_seed(support, g.simplex, round.noise, size, poly));
   const auto r = phipack::detail::epa_expand(support, poly, round.noise, 1e-13 * size, 3.7e-11 * size, 512, gaps);
   CHECK(closed_and_consistent(poly));
-  CHECK(r.stop != phipack::detail::EpaStop::iteration_limit);
+  CHECK(r.stop != phipack::EpaStop::iteration_limit);
   // And the whole signed distance brackets the truth: the axes' distance less both radii (the
   // lateral depth is far below the axial one).
   const auto d = phipack::signed_distance(needle, pa, needle, pb);

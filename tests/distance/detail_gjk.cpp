@@ -37,7 +37,7 @@ TEST_CASE("GJK stage: the closest point of a triangle, an edge and a vertex", "[
   Vec3<double> closest;
   // Triangle above the origin: the closest point is the foot of the perpendicular.
   auto s = simplex_of({{-1, -1, 2}, {2, -1, 2}, {-1, 2, 2}});
-  REQUIRE(phipack::detail::reduce_to_closest(s, closest));
+  phipack::detail::reduce_to_closest(s, closest);
   CHECK(s.size == 3);
   CHECK((closest - Vec3<double>(0, 0, 2)).norm() < 1e-15);
   double sum = 0;
@@ -51,12 +51,12 @@ TEST_CASE("GJK stage: the closest point of a triangle, an edge and a vertex", "[
   CHECK((combined - closest).norm() < 1e-15);
   // The origin beyond an edge: the triangle shrinks to that edge.
   s = simplex_of({{1, 1, 0}, {3, 0, 0}, {1, -1, 0}});
-  REQUIRE(phipack::detail::reduce_to_closest(s, closest));
+  phipack::detail::reduce_to_closest(s, closest);
   CHECK(s.size == 2);
   CHECK((closest - Vec3<double>(1, 0, 0)).norm() < 1e-15);
   // ... beyond a vertex: to the vertex (the last point added, which carries it).
   s = simplex_of({{3, 1, 0}, {3, -1, 0}, {1, 0, 0}});
-  REQUIRE(phipack::detail::reduce_to_closest(s, closest));
+  phipack::detail::reduce_to_closest(s, closest);
   CHECK(s.size == 1);
   CHECK((closest - Vec3<double>(1, 0, 0)).norm() < 1e-15);
 }
@@ -68,12 +68,12 @@ TEST_CASE("GJK stage: a thin tetrahedron round the origin encloses it", "[distan
   Vec3<double> closest;
   for (const double above : {1e-12, 1e-9, 1e-6}) {
     auto s = simplex_of({{-1, 0, above}, {1, 1e-6, above}, {1, -1e-6, above}, {0, 0, -1e-5}});
-    REQUIRE(phipack::detail::reduce_to_closest(s, closest));
+    phipack::detail::reduce_to_closest(s, closest);
     CHECK(s.size == 4);
   }
   // Moved sideways out of the sliver, the origin is outside: a face with the new point is kept.
   auto s = simplex_of({{-1, 1e-5, 1e-12}, {1, 1e-5 + 1e-6, 1e-12}, {1, 1e-5 - 1e-6, 1e-12}, {0, 1e-5, -1e-5}});
-  REQUIRE(phipack::detail::reduce_to_closest(s, closest));
+  phipack::detail::reduce_to_closest(s, closest);
   CHECK(s.size < 4);
   CHECK(closest.norm() > 0);
 }

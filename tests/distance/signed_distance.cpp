@@ -137,3 +137,27 @@ TEST_CASE("signed distance: a warm-start hint changes nothing but the start", "[
     CHECK(plain.lower <= hinted.upper + 1e-12);
   }
 }
+
+TEST_CASE("signed distance: each stage says why it stopped and after how many steps", "[distance]") {
+  const auto cube = phipack::platonic_solid<double>(phipack::PlatonicSolid::cube, 1.0);
+  using P = phipack::Placement<double>;
+  const auto apart = phipack::signed_distance(cube, P{}, cube, P::translated({1.5, 0.2, 0.1}));
+  CHECK(apart.epa_stop == phipack::EpaStop::not_run);
+  CHECK(apart.epa_expansions == 0);
+  CHECK(apart.gjk_iterations == apart.iterations);
+  CHECK(apart.gjk_stop != phipack::GjkStop::enclosed);
+  CHECK(apart.gjk_stop != phipack::GjkStop::iteration_limit);
+  const auto deep = phipack::signed_distance(cube, P{}, cube, P::translated({0.7, 0.2, 0.1}));
+  CHECK(deep.gjk_stop == phipack::GjkStop::enclosed);
+  CHECK(deep.epa_stop == phipack::EpaStop::converged);
+  CHECK(deep.epa_expansions > 0);
+  CHECK(deep.iterations == deep.gjk_iterations + deep.epa_expansions);
+  // A limit of one iteration is reported as such.
+  phipack::SignedDistanceOptions<double> one;
+  one.max_iterations = 1;
+  const auto cut =
+      phipack::signed_distance(cube, P{}, phipack::Cylinder<double>(0.5, 2.0), P::translated({2, 0.3, 0.2}), one);
+  CHECK((cut.gjk_stop == phipack::GjkStop::iteration_limit || cut.gjk_stop == phipack::GjkStop::converged));
+  CHECK(cut.gjk_iterations <= 2);
+  CHECK(cut.lower <= cut.upper);
+}

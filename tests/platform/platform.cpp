@@ -21,11 +21,11 @@ BruteForce brute_force(const platform::Scene& scene, const std::vector<platform:
   const phipack::Vec3<double> box(scene.x, scene.y, scene.height);
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const auto at = platform::placement_of(*parts[i].o, parts[i].position);
-    for (const auto& piece : parts[i].o->pieces)
-      b.outside =
-          std::max(b.outside,
-                   -std::visit([&](const auto& s) { return phipack::containment_phi(s, at.compose(piece.local), box); },
-                               piece.shape));
+    for (const auto& member : parts[i].o->members)
+      b.outside = std::max(
+          b.outside,
+          -std::visit([&](const auto& s) { return phipack::containment_phi(s, at.compose(member.local), box); },
+                      member.shape));
     b.standing = b.standing && std::abs(platform::support(*parts[i].o, at, {0, 0, -1})) < 1e-9;
     for (std::size_t j = i + 1; j < parts.size(); ++j)
       b.closest =
@@ -272,14 +272,14 @@ TEST_CASE("platform: every kind's lattice holds by the certificate's proven lowe
   }
 }
 
-TEST_CASE("platform: a union packs by its pieces, closer than its convex hull", "[platform]") {
+TEST_CASE("platform: a union packs by its members, closer than its convex hull", "[platform]") {
   platform::Scene scene;
   scene.x = 50;
   scene.y = 40;
   scene.geometries = {plus_sign(false), plus_sign(true)};
   platform::validate(scene);
   const auto plus = platform::orient(scene, 0, false), hull = platform::orient(scene, 1, false);
-  CHECK(plus.pieces.size() == 2);
+  CHECK(plus.members.size() == 2);
   CHECK(plus.low[2] == Approx(2));
   // Rows of pluses nest: 13 mm apart in a row, the next row shifted by half that and 9 mm on
   // (its lower arm between this row's upper arms, ρ from both); the hull's octagons cannot.

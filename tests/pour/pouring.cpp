@@ -243,7 +243,8 @@ TEST_CASE("pouring: pour() is the whole algorithm in one call, certified", "[pou
   CHECK(r.certificate.pairs > 0);
   CHECK(r.filling_factor > 0.3);
   CHECK(r.filling_factor < 0.75);
-  CHECK(r.placements.size() == r.kept.size());
+  CHECK(r.packing.size() == r.kept.size());
+  CHECK(phipack::certify(r.packing).worst_outside <= r.tolerance);  // the packing is the certified one
   CHECK(r.mean_contacts() > 1);
 }
 

@@ -113,7 +113,7 @@ struct CompactionReport {
 
 namespace detail {
 
-/// The world points of a convex piece with n·p ≥ h(n) − depth: every such vertex of a
+/// The world points of a convex part with n·p ≥ h(n) − depth: every such vertex of a
 /// polyhedron; for other shapes the support point along n and along eight directions tilted
 /// 0.3 rad about it (round shapes have no finite set of contact points, and the certificate after
 /// the step catches what the sample misses).
@@ -142,7 +142,7 @@ void near_points(const C& c, const Placement<double>& at, const Vec3<double>& n,
   }
 }
 
-/// The least proven lower bound of the signed distance over all pairs of convex pieces.
+/// The least proven lower bound of the signed distance over all pairs of convex parts.
 template <class Shape>
 double pair_lower(const Shape& a, const Placement<double>& pa, const Shape& b, const Placement<double>& pb) {
   double lower = std::numeric_limits<double>::infinity();

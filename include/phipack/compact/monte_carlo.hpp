@@ -92,20 +92,20 @@ struct MonteCarloReport {
 
 namespace detail {
 
-/// Whether every pair of convex pieces of a and b is proven apart by more than `margin`; `axis`
+/// Whether every pair of convex parts of a and b is proven apart by more than `margin`; `axis`
 /// caches the pair's direction (for a convex pair; unions try each pair of parts cold).
 template <class Shape>
-bool pieces_apart(const Shape& a, const Placement<double>& pa, const Shape& b, const Placement<double>& pb,
-                  double margin, Vec3<double>& axis) {
-  int pieces = 0;
-  for_each_convex(a, pa, [&](const auto&, const Placement<double>&) { ++pieces; });
-  for_each_convex(b, pb, [&](const auto&, const Placement<double>&) { ++pieces; });
+bool parts_apart(const Shape& a, const Placement<double>& pa, const Shape& b, const Placement<double>& pb,
+                 double margin, Vec3<double>& axis) {
+  int parts = 0;
+  for_each_convex(a, pa, [&](const auto&, const Placement<double>&) { ++parts; });
+  for_each_convex(b, pb, [&](const auto&, const Placement<double>&) { ++parts; });
   bool apart = true;
   for_each_convex(a, pa, [&](const auto& ca, const Placement<double>& wa) {
     for_each_convex(b, pb, [&](const auto& cb, const Placement<double>& wb) {
       if (!apart) return;
       Vec3<double> cold = Vec3<double>::Zero();
-      apart = proven_apart(ca, wa, cb, wb, margin, pieces == 2 ? axis : cold);
+      apart = proven_apart(ca, wa, cb, wb, margin, parts == 2 ? axis : cold);
     });
   });
   return apart;
@@ -340,7 +340,7 @@ class MonteCarloRun {
       it = cache.end() - 1;
     }
     it->used = sweep_;
-    return pieces_apart(packing_.shape(i), trial, packing_.shape(jj), at_[jj], margin_, it->axis);
+    return parts_apart(packing_.shape(i), trial, packing_.shape(jj), at_[jj], margin_, it->axis);
   }
 
   const Packing<Shape>& packing_;

@@ -36,9 +36,8 @@
 // determinant +1 (checked: phipack::invalid_input otherwise).
 #pragma once
 
-#include "phipack/distance/detail/certificate.hpp"
+#include "phipack/distance/detail/proven_bounds.hpp"
 #include "phipack/distance/detail/epa.hpp"
-#include "phipack/phi/separating_plane.hpp"
 #include "phipack/shapes/convex_shape.hpp"
 
 #include <algorithm>
@@ -85,7 +84,11 @@ struct SignedDistance {
   Vec3<S> point_a;  ///< witness point on A (world frame)
   Vec3<S> point_b;  ///< witness point on B (world frame)
   DistanceStatus status;
-  int iterations;
+  int iterations;  ///< GJK's iterations and EPA's expansions together
+  GjkStop gjk_stop;
+  int gjk_iterations;
+  EpaStop epa_stop;  ///< not_run when GJK did not enclose the origin
+  int epa_expansions;
   /// The absolute tolerance on upper − lower that `status` was judged by: `converged` holds only
   /// when upper − lower ≤ tolerance. It is the tolerance asked for (relative_tolerance × size),
   /// or ε^(2/3) × size when EPA resolved the pair, if that is larger (round shapes converge
@@ -193,7 +196,9 @@ SignedDistance<S> signed_distance_of_cores(const A& a, const Placement<S>& pa, c
   // origin; with a hint n (the last normal), D's support along n is the last closest point.
   const auto g = gjk(support, options.hint.squaredNorm() > S(0) ? options.hint : support.tb, noise, tol,
                      options.max_iterations, gaps);
-  out.iterations = g.iterations;
+  out.iterations = out.gjk_iterations = g.iterations;
+  out.gjk_stop = g.stop;
+  out.epa_stop = EpaStop::not_run;
   if (!g.enclosed) {
     if (!g.converged) complete_face(support, g, noise, gaps);
     Vec3<S> wa = Vec3<S>::Zero(), wb = Vec3<S>::Zero();
@@ -214,9 +219,13 @@ SignedDistance<S> signed_distance_of_cores(const A& a, const Placement<S>& pa, c
   // threads share nothing.
   thread_local EpaPolytope<S> poly;
   if (epa_seed(support, g.simplex, noise, size, poly)) {
-    out.iterations += epa_expand(support, poly, noise, tol, loose_tol, options.max_iterations * 4, gaps).expansions;
+    const auto e = epa_expand(support, poly, noise, tol, loose_tol, options.max_iterations * 4, gaps);
+    out.epa_expansions = e.expansions;
+    out.iterations += e.expansions;
+    out.epa_stop = e.stop;
   } else {
     // D is flat in this precision around the origin: a contact with no measurable depth.
+    out.epa_stop = EpaStop::flat;
     for (const auto& d : axis_directions<S>()) gaps.record(d, support(d));
   }
   // The upper bound of the overlap: the depth of a ball about the origin proven inside EPA's
@@ -254,16 +263,5 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
                                           detail::inflation_of(a), detail::inflation_of(b));
 }
 
-/// The separating plane of a signed-distance result in quasi-phi convention (A on ψ ≥ 0), with
-/// μ midway between the bodies: quasi_phi with it equals the signed distance / 2.
-template <ConvexShape A, ConvexShape B>
-SeparatingPlane<scalar_of<A>> separating_plane(const A& a, const Placement<scalar_of<A>>& pa, const B& b,
-                                               const Placement<scalar_of<A>>& pb,
-                                               const SignedDistance<scalar_of<A>>& d) {
-  using S = scalar_of<A>;
-  const Vec3<S> n = -d.normal;  // from B towards A
-  const S mu = (support_value(a, pa, Vec3<S>(-n)) - support_value(b, pb, n)) / S(2);
-  return SeparatingPlane<S>::from_normal(n, mu);
-}
 
 }  // namespace phipack

@@ -13,6 +13,7 @@
 #pragma once
 
 #include "phipack/distance/signed_distance.hpp"
+#include "phipack/phi/separating_plane.hpp"
 #include "phipack/phi/union.hpp"
 #include "phipack/shapes/sphere.hpp"
 
@@ -62,6 +63,18 @@ typename A::scalar_type phi(const A& a, const Placement<typename A::scalar_type>
     });
   });
   return result;
+}
+
+/// The separating plane of a signed-distance result in quasi-phi convention (A on ψ ≥ 0), with
+/// μ midway between the bodies: quasi_phi with it equals the signed distance / 2.
+template <ConvexShape A, ConvexShape B>
+SeparatingPlane<scalar_of<A>> separating_plane(const A& a, const Placement<scalar_of<A>>& pa, const B& b,
+                                               const Placement<scalar_of<A>>& pb,
+                                               const SignedDistance<scalar_of<A>>& d) {
+  using S = scalar_of<A>;
+  const Vec3<S> n = -d.normal;  // from B towards A
+  const S mu = (support_value(a, pa, Vec3<S>(-n)) - support_value(b, pb, n)) / S(2);
+  return SeparatingPlane<S>::from_normal(n, mu);
 }
 
 }  // namespace phipack

@@ -228,16 +228,6 @@ bool epa_seed(const Support& support, const Simplex<S>& simplex, S noise, S size
   return true;
 }
 
-/// Why the expansion stopped.
-enum class EpaStop {
-  converged,        ///< the depth is bracketed within the tolerance
-  no_progress,      ///< the support along the nearest face's normal is within the noise of the face
-  broken_horizon,   ///< the faces seeing the new point are not bounded by one simple loop (round-off)
-  iteration_limit,  ///< max_expansions reached
-  face_limit,       ///< the polytope reached its largest size
-  no_face,          ///< no face with a finite distance is left
-};
-
 template <class S>
 struct EpaResult {
   S depth_lower = S(0);  ///< distance from the origin to the nearest face (unproven: the certificate proves it)

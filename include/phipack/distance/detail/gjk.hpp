@@ -10,9 +10,11 @@
 #pragma once
 
 #include "phipack/distance/detail/minkowski.hpp"
+#include "phipack/distance/stages.hpp"
 
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 namespace phipack::detail {
@@ -32,25 +34,21 @@ struct Simplex {
 /// d_j = p_j − w (differences, not raw dot products, so nothing cancels when the simplex is far
 /// from the origin). The nearest projection that falls inside its face wins; {w} always does.
 template <class S>
-bool reduce_to_closest(Simplex<S>& s, Vec3<S>& closest) {
+void reduce_to_closest(Simplex<S>& s, Vec3<S>& closest) {
   using std::abs;
   using std::sqrt;
-  const int others = s.size - 1;
-  const Vec3<S> w = s.p[static_cast<std::size_t>(others)].w;
+  using Index = std::size_t;
+  const Index others = Index(s.size - 1);
+  const Vec3<S> w = s.p[others].w;
   std::array<Vec3<S>, 3> d;
   std::array<S, 3> b{};
   std::array<std::array<S, 3>, 3> g{};
-  for (int j = 0; j < others; ++j) {
-    d[static_cast<std::size_t>(j)] = s.p[static_cast<std::size_t>(j)].w - w;
-    b[static_cast<std::size_t>(j)] = w.dot(d[static_cast<std::size_t>(j)]);
+  for (Index j = 0; j < others; ++j) {
+    d[j] = s.p[j].w - w;
+    b[j] = w.dot(d[j]);
   }
-  for (int j = 0; j < others; ++j) {
-    for (int k = j; k < others; ++k) {
-      g[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)] =
-          g[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)] =
-              d[static_cast<std::size_t>(j)].dot(d[static_cast<std::size_t>(k)]);
-    }
-  }
+  for (Index j = 0; j < others; ++j)
+    for (Index k = j; k < others; ++k) g[j][k] = g[k][j] = d[j].dot(d[k]);
   const S tiny = S(64) * S(epsilon<S>());
   S best = w.squaredNorm();
   unsigned best_mask = 0;  // subset of the other points, with w always in
@@ -61,23 +59,16 @@ bool reduce_to_closest(Simplex<S>& s, Vec3<S>& closest) {
   for (unsigned step = 0; step <= full; ++step) {
     const unsigned mask = step == 0 ? full : step;
     if (mask == 0 || (step != 0 && mask == full)) continue;
-    std::array<int, 3> idx{};
-    int m = 0;
-    for (int j = 0; j < others; ++j) {
-      if (mask & (1u << j)) idx[static_cast<std::size_t>(m++)] = j;
-    }
-    const auto G = [&](int r, int c) {
-      return g[static_cast<std::size_t>(idx[static_cast<std::size_t>(r)])]
-              [static_cast<std::size_t>(idx[static_cast<std::size_t>(c)])];
-    };
-    const auto B = [&](int r) { return -b[static_cast<std::size_t>(idx[static_cast<std::size_t>(r)])]; };
-    const auto D = [&](int r) -> const Vec3<S>& {
-      return d[static_cast<std::size_t>(idx[static_cast<std::size_t>(r)])];
-    };
+    std::array<Index, 3> idx{};
+    Index m = 0;
+    for (Index j = 0; j < others; ++j)
+      if (mask & (1u << j)) idx[m++] = j;
+    const auto G = [&](Index r, Index c) { return g[idx[r]][idx[c]]; };
+    const auto D = [&](Index r) -> const Vec3<S>& { return d[idx[r]]; };
     std::array<S, 3> mu{};
     if (m == 1) {
       if (!(G(0, 0) > S(0))) continue;
-      mu[0] = B(0) / G(0, 0);
+      mu[0] = -b[idx[0]] / G(0, 0);
     } else if (m == 2) {
       // The origin's projection onto the triangle's plane, by cross products rather than normal
       // equations: those square the conditioning, and a sliver (two close support points of a
@@ -106,10 +97,10 @@ bool reduce_to_closest(Simplex<S>& s, Vec3<S>& closest) {
     S sum = S(0);
     bool inside = true;
     Vec3<S> point = w;
-    for (int r = 0; r < m; ++r) {
-      inside = inside && mu[static_cast<std::size_t>(r)] > S(0);
-      sum += mu[static_cast<std::size_t>(r)];
-      point += mu[static_cast<std::size_t>(r)] * d[static_cast<std::size_t>(idx[static_cast<std::size_t>(r)])];
+    for (Index r = 0; r < m; ++r) {
+      inside = inside && mu[r] > S(0);
+      sum += mu[r];
+      point += mu[r] * d[idx[r]];
     }
     if (!inside || !(sum < S(1))) continue;
     const S norm2 = point.squaredNorm();
@@ -117,26 +108,24 @@ bool reduce_to_closest(Simplex<S>& s, Vec3<S>& closest) {
       best = norm2;
       best_mask = mask;
       closest = point;
-      for (int r = 0; r < 3; ++r) best_mu[static_cast<std::size_t>(r)] = S(0);
-      for (int r = 0; r < m; ++r)
-        best_mu[static_cast<std::size_t>(idx[static_cast<std::size_t>(r)])] = mu[static_cast<std::size_t>(r)];
+      best_mu = {};
+      for (Index r = 0; r < m; ++r) best_mu[idx[r]] = mu[r];
       if (step == 0) break;
     }
   }
   // Compact in place: kept points only move down; w goes last.
-  int kept = 0;
+  Index kept = 0;
   S sum = S(0);
-  for (int j = 0; j < others; ++j) {
+  for (Index j = 0; j < others; ++j) {
     if (best_mask & (1u << j)) {
-      if (kept != j) s.p[static_cast<std::size_t>(kept)] = s.p[static_cast<std::size_t>(j)];
-      s.weight[static_cast<std::size_t>(kept++)] = best_mu[static_cast<std::size_t>(j)];
-      sum += best_mu[static_cast<std::size_t>(j)];
+      if (kept != j) s.p[kept] = s.p[j];
+      s.weight[kept++] = best_mu[j];
+      sum += best_mu[j];
     }
   }
-  if (kept != others) s.p[static_cast<std::size_t>(kept)] = s.p[static_cast<std::size_t>(others)];
-  s.weight[static_cast<std::size_t>(kept++)] = S(1) - sum;
-  s.size = kept;
-  return true;
+  if (kept != others) s.p[kept] = s.p[others];
+  s.weight[kept++] = S(1) - sum;
+  s.size = int(kept);
 }
 
 /// Unit direction from the simplex's closest point v towards the origin. For a triangle it is the
@@ -170,6 +159,7 @@ struct GjkResult {
   bool enclosed = false;
   bool converged = false;
   int iterations = 0;
+  GjkStop stop = GjkStop::iteration_limit;
 };
 
 /// GJK from D's support point along `start`. Every direction tried is recorded in `gaps`.
@@ -192,32 +182,47 @@ GjkResult<S> gjk(const Support& support, const Vec3<S>& start, S noise, S tol, i
     const S vnorm = v.norm();
     if (!(vnorm > noise)) {
       out.enclosed = true;
+      out.stop = GjkStop::enclosed;
       break;
     }
-    if (vnorm < stop_below) break;
+    if (vnorm < stop_below) {
+      out.stop = GjkStop::answered;
+      break;
+    }
     const Vec3<S> dir = towards_origin(simplex, v);  // as a normal from A to B: −v̂
     const auto w = support(dir);
     gaps.record(dir, w);
-    if (gaps.gap > stop_above) break;
+    if (gaps.gap > stop_above) {
+      out.stop = GjkStop::answered;
+      break;
+    }
     if (vnorm - gaps.gap <= tol) {  // |v| − gap is the duality gap
       out.converged = true;
+      out.stop = GjkStop::converged;
       break;
     }
     bool repeated = false;
     for (int i = 0; i < simplex.size; ++i) {
       repeated = repeated || (simplex.p[static_cast<std::size_t>(i)].w - w.w).squaredNorm() <= noise * noise;
     }
-    if (repeated) break;  // no new support point in this precision
+    if (repeated) {  // no new support point in this precision
+      out.stop = GjkStop::repeated_support;
+      break;
+    }
     Simplex<S> grown = simplex;
     grown.p[static_cast<std::size_t>(grown.size++)] = w;
     Vec3<S> closest;
-    if (!reduce_to_closest(grown, closest)) break;
+    reduce_to_closest(grown, closest);
     if (grown.size == 4) {  // the origin is inside the tetrahedron
       simplex = grown;
       out.enclosed = true;
+      out.stop = GjkStop::enclosed;
       break;
     }
-    if (!(closest.squaredNorm() < v.squaredNorm())) break;  // no progress: round-off has won
+    if (!(closest.squaredNorm() < v.squaredNorm())) {  // no progress: round-off has won
+      out.stop = GjkStop::no_progress;
+      break;
+    }
     simplex = grown;
     v = closest;
   }

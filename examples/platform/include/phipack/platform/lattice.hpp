@@ -26,19 +26,19 @@ namespace phipack::platform {
 /// dispatches on the part).
 using Shape = ShapeSet<Cylinder<double>, ObliqueCylinder<double>, ConvexPolyhedron<double>>;
 
-/// A convex piece of a part, placed in the part's frame (a convex part is one piece at the
+/// A convex member of a part, placed in the part's frame (a convex part is one member at the
 /// identity; a union has one per member).
-struct Piece {
+struct Member {
   Shape shape = Cylinder<double>(1, 1);
   Placement<double> local = Placement<double>::identity();
 };
 
-/// A component in one orientation: its pieces and rotation, and its exact extents.
+/// A component in one orientation: its members and rotation, and its exact extents.
 struct Oriented {
   int geometry = 0;
   bool across = false;  ///< inclination across the rows (else along them)
   int orientation = 0;  ///< which of the geometry's allowed orientations (prisms, polyhedra, unions)
-  std::vector<Piece> pieces{Piece{}};
+  std::vector<Member> members{Member{}};
   Pose<double> rotation;   ///< translation zero
   Vec3<double> low, high;  ///< support in −e_i and +e_i: the part spans centre − low .. centre + high
 };
@@ -50,12 +50,12 @@ inline Placement<double> placement_of(const Oriented& o, const Vec3<double>& pos
   return at;
 }
 
-/// The support function of the part (the greatest over its pieces) at placement `at`.
+/// The support function of the part (the greatest over its members) at placement `at`.
 inline double support(const Oriented& o, const Placement<double>& at, const Vec3<double>& d) {
   double h = -std::numeric_limits<double>::infinity();
-  for (const auto& piece : o.pieces)
-    h = std::max(h,
-                 std::visit([&](const auto& s) { return support_value(s, at.compose(piece.local), d); }, piece.shape));
+  for (const auto& member : o.members)
+    h = std::max(
+        h, std::visit([&](const auto& s) { return support_value(s, at.compose(member.local), d); }, member.shape));
   return h;
 }
 
@@ -84,10 +84,10 @@ inline Shape make_shape(const Geometry& g) {
   return Cylinder<double>(g.diameter / 2, g.length);
 }
 
-/// The pieces of a geometry: one convex shape, or a union's members at their places.
-inline std::vector<Piece> make_pieces(const Geometry& g) {
-  if (g.shape != PartShape::composed) return {Piece{make_shape(g), Placement<double>::identity()}};
-  std::vector<Piece> out;
+/// The members of a geometry: one convex shape, or a union's members at their places.
+inline std::vector<Member> make_members(const Geometry& g) {
+  if (g.shape != PartShape::composed) return {Member{make_shape(g), Placement<double>::identity()}};
+  std::vector<Member> out;
   const double deg = std::numbers::pi / 180;
   for (const auto& m : g.members) {
     const Vec3<double> e(m.rotation_deg[0] * deg, m.rotation_deg[1] * deg, m.rotation_deg[2] * deg);
@@ -107,7 +107,7 @@ inline Oriented orient(const Scene& scene, int geometry, bool across, int orient
   o.geometry = geometry;
   o.across = across;
   o.orientation = orientation;
-  o.pieces = make_pieces(g);
+  o.members = make_members(g);
   const double a = g.inclination_deg * std::numbers::pi / 180;
   const double turn = across ? std::numbers::pi / 2 : 0;  // about z
   // z-x-z Euler angles: a tilt about y is Rz(π/2)·Rx(a)·Rz(−π/2); the turn adds to the first angle.
@@ -130,17 +130,17 @@ inline Oriented orient(const Scene& scene, int geometry, bool across, int orient
   return o;
 }
 
-/// The signed distance of two parts: the least over their pieces' pairs.
+/// The signed distance of two parts: the least over their members' pairs.
 inline double distance(const Oriented& a, const Vec3<double>& pa, const Oriented& b, const Vec3<double>& pb) {
   const auto A = placement_of(a, pa), B = placement_of(b, pb);
   double d = std::numeric_limits<double>::infinity();
-  for (const auto& x : a.pieces)
-    for (const auto& y : b.pieces)
+  for (const auto& x : a.members)
+    for (const auto& y : b.members)
       d = std::min(d, signed_distance(x.shape, A.compose(x.local), y.shape, B.compose(y.local)).value);
   return d;
 }
 
-/// The smallest t ≥ 0 such that piece j of b, at start − t·u, is still ρ from piece i of a, start
+/// The smallest t ≥ 0 such that member j of b, at start − t·u, is still ρ from member i of a, start
 /// being ρ-feasible: Newton on the convex t ↦ dist from the feasible side never passes the root.
 /// +∞ if never closer than ρ.
 inline double approach(const Oriented& a, std::size_t i, const Oriented& b, std::size_t j, const Vec3<double>& start,
@@ -151,18 +151,18 @@ inline double approach(const Oriented& a, std::size_t i, const Oriented& b, std:
   o.slack = 1e-12;
   o.max_iterations = 80;
   o.moving = MovingShape::b;
-  return contact_along(a.pieces[i].shape, A.compose(a.pieces[i].local), b.pieces[j].shape, B.compose(b.pieces[j].local),
-                       Vec3<double>(-u), o)
+  return contact_along(a.members[i].shape, A.compose(a.members[i].local), b.members[j].shape,
+                       B.compose(b.members[j].local), Vec3<double>(-u), o)
       .travel;
 }
 
-/// The same for whole parts: the first pair of pieces to come within ρ stops b (for a union, the
+/// The same for whole parts: the first pair of members to come within ρ stops b (for a union, the
 /// least over the pairs; b at any start − t·u with t below it keeps ρ from a).
 inline double approach(const Oriented& a, const Oriented& b, const Vec3<double>& start, const Vec3<double>& u,
                        double rho) {
   double t = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < a.pieces.size(); ++i)
-    for (std::size_t j = 0; j < b.pieces.size(); ++j) t = std::min(t, approach(a, i, b, j, start, u, rho));
+  for (std::size_t i = 0; i < a.members.size(); ++i)
+    for (std::size_t j = 0; j < b.members.size(); ++j) t = std::min(t, approach(a, i, b, j, start, u, rho));
   return t;
 }
 

@@ -73,8 +73,8 @@ inline std::vector<Placed> place(const Combiner& c, const Layout& l, std::vector
 
 /// The certificate of one platform (phipack::certify): the least proven 3D distance between two
 /// components over all pairs that could come within ρ, and the worst violation of the building
-/// space. A union is certified by its pieces, each against every piece of the other parts (its
-/// own pieces may overlap).
+/// space. A union is certified by its members, each against every member of the other parts (its
+/// own members may overlap).
 inline PackingCertificate<double> certify(const Scene& scene, const std::vector<Placed>& parts) {
   std::vector<Shape> shapes;
   std::vector<const Shape*> kinds;
@@ -83,16 +83,16 @@ inline PackingCertificate<double> certify(const Scene& scene, const std::vector<
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const auto& p = parts[i];
     const auto whole = placement_of(*p.o, p.position);
-    for (const auto& piece : p.o->pieces) {
-      auto k = std::find(kinds.begin(), kinds.end(), &piece.shape);
+    for (const auto& member : p.o->members) {
+      auto k = std::find(kinds.begin(), kinds.end(), &member.shape);
       if (k == kinds.end()) {
-        kinds.push_back(&piece.shape);
-        shapes.push_back(piece.shape);
+        kinds.push_back(&member.shape);
+        shapes.push_back(member.shape);
         k = kinds.end() - 1;
       }
       shape_of.push_back(int(k - kinds.begin()));
       part_of.push_back(int(i));
-      at.push_back(whole.compose(piece.local));
+      at.push_back(whole.compose(member.local));
     }
   }
   CertifyOptions<double> options;

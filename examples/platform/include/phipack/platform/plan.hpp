@@ -83,7 +83,8 @@ struct Plan {
 
 /// Stage 3: the plan with the fewest platforms that meets every geometry's demand. `singles[g]` is
 /// single_type(c, scene, g).
-inline Plan greedy_plan(const Combiners& c, const Scene& scene, const std::vector<Board>& singles, int max_sections = 3) {
+inline Plan greedy_plan(const Combiners& c, const Scene& scene, const std::vector<Board>& singles,
+                        int max_sections = 3) {
   const int G = int(scene.geometries.size());
   long demand_total = 0;
   for (const auto& g : scene.geometries) demand_total += g.demand;

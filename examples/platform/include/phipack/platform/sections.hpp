@@ -18,15 +18,15 @@
 namespace phipack::platform {
 
 /// The least offset along +y (rows along x) at which b's row keeps ρ from a's row whatever their
-/// relative position along x. For unions, the greatest such offset over their pieces' pairs.
+/// relative position along x. For unions, the greatest such offset over their members' pairs.
 inline double row_gap(const Oriented& a, const Oriented& b, double rho) {
   const double far = a.high[1] + b.low[1] + rho + 1;
   const double reach = a.high[0] + a.low[0] + b.high[0] + b.low[0] + rho;
   const double dz = b.low[2] - a.low[2];  // both stand on the platform: their centres differ in height
   double gap = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < a.pieces.size(); ++i)
-    for (std::size_t j = 0; j < b.pieces.size(); ++j) {
-      // s(ξ) = the least y offset for the two pieces at x offset ξ: concave in ξ (a planar
+  for (std::size_t i = 0; i < a.members.size(); ++i)
+    for (std::size_t j = 0; j < b.members.size(); ++j) {
+      // s(ξ) = the least y offset for the two members at x offset ξ: concave in ξ (a planar
       // section of a convex set), so a scan and a golden-section refinement find its maximum.
       // (For a union the maximum over pairs is not concave: hence one search per pair.)
       const auto s = [&](double xi) {
@@ -125,7 +125,7 @@ struct Layout {
 /// compared over many directions); the certificate re-checks every layout made with it.
 inline bool contains(const Oriented& a, const Oriented& b) {
   // Support functions see the convex hull: a union's slot is not its hull's.
-  if (a.pieces.size() != 1) return false;
+  if (a.members.size() != 1) return false;
   const auto pa = placement_of(a, Vec3<double>::Zero());
   const auto pb = placement_of(b, Vec3<double>(0, 0, b.low[2] - a.low[2]));  // both stand at z = 0
   const int n = 40;

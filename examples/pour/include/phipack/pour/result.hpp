@@ -15,11 +15,10 @@
 namespace phipack::pour {
 
 struct PourResult {
-  std::vector<Poly> shapes;                   ///< every shape, container units (index = Particle::shape)
-  std::vector<int> shape_of;                  ///< per kept particle: its shape
-  std::vector<Placement<double>> placements;  ///< per kept particle, container units
-  std::vector<int> kept;                      ///< indices into Pouring::particles() that step 10 kept
-  double filling_factor = 0;                  ///< volume of the kept particles / container volume
+  /// The kept particles in the lidded container, container units; shape index = Particle::shape.
+  Packing<Poly> packing;
+  std::vector<int> kept;      ///< indices into Pouring::particles() that step 10 kept
+  double filling_factor = 0;  ///< volume of the kept particles / container volume
   /// The filling factor of the box one largest particle diameter away from every wall and the lid
   /// (what a bulk density measured in a large vessel compares with); empty for small containers.
   std::optional<double> interior;
@@ -46,7 +45,10 @@ inline PourResult summarise(const Pouring& p, bool measure_interior = true) {
   const double unit = p.unit();
   r.tolerance = 1e-6 * unit;
   r.kept = p.inside(r.tolerance);
-  for (std::size_t k = 0; k < p.shapes().size(); ++k) r.shapes.push_back(p.shape_in_container_units(int(k)));
+  std::vector<Poly> shapes;
+  std::vector<int> shape_of;
+  std::vector<Placement<double>> placements;
+  for (std::size_t k = 0; k < p.shapes().size(); ++k) shapes.push_back(p.shape_in_container_units(int(k)));
   r.per_class.assign(o.classes.size(), 0);
   r.per_type.assign(o.types.size(), 0);
   double volume = 0;
@@ -55,10 +57,11 @@ inline PourResult summarise(const Pouring& p, bool measure_interior = true) {
     volume += p.shapes()[std::size_t(s)].volume() * std::pow(unit, 3);
     ++r.per_class[std::size_t(p.shape_class(s))];
     ++r.per_type[std::size_t(p.shape_type(s))];
-    r.shape_of.push_back(s);
-    r.placements.push_back(to_placement(p.pose_in_container_units(i)));
+    shape_of.push_back(s);
+    placements.push_back(to_placement(p.pose_in_container_units(i)));
   }
   const Vec3<double> box = o.container;
+  r.packing = Packing(std::move(shapes), std::move(shape_of), std::move(placements), Container{box, true});
   r.filling_factor = volume / box.prod();
   CertifyOptions<double> c;
   c.contact = 1e-5 * unit;
@@ -66,15 +69,14 @@ inline PourResult summarise(const Pouring& p, bool measure_interior = true) {
   // near contacts, closer than 1 % of the mean size, are their coordination number.
   c.near = 1e-2 * unit;
   c.reach = c.near;
-  r.certificate = certify(Packing(r.shapes, r.shape_of, r.placements, Container{box, true}), c);
+  r.certificate = certify(r.packing, c);
   double largest = 0;
-  for (int s : r.shape_of) largest = std::max(largest, r.shapes[std::size_t(s)].bounding_radius());
+  for (std::size_t k = 0; k < r.packing.size(); ++k) largest = std::max(largest, r.packing.shape(k).bounding_radius());
   r.interior_margin = 2 * largest;
   if (measure_interior && (box.array() > 2 * r.interior_margin).all()) {
     std::vector<PlacedPolyhedron> placed;
     placed.reserve(r.kept.size());
-    for (std::size_t k = 0; k < r.shape_of.size(); ++k)
-      placed.push_back({&r.shapes[std::size_t(r.shape_of[k])], r.placements[k]});
+    for (std::size_t k = 0; k < r.packing.size(); ++k) placed.push_back({&r.packing.shape(k), r.packing.placement(k)});
     const Vec3<double> lo = Vec3<double>::Constant(r.interior_margin), hi = box - lo;
     r.interior = covered_fraction(placed, lo, hi, r.interior_lattice);
   }

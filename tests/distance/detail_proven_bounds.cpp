@@ -1,4 +1,4 @@
-// The certificate's stages on their own (distance/detail/certificate.hpp): a ball proven inside a
+// The certificate's stages on their own (distance/detail/proven_bounds.hpp): a ball proven inside a
 // closed polytope, refused when the origin is outside or on a face, and support values that scan
 // every vertex.
 #include <phipack/distance/signed_distance.hpp>

@@ -1,4 +1,4 @@
-// The a-posteriori certificate of the signed distance (distance/signed_distance.hpp): what can be
+// The a-posteriori proof of the signed distance's bounds (distance/signed_distance.hpp): what can be
 // proven about A and B from points and directions that GJK and EPA found, whatever their own
 // conclusions were. Every bound here carries a bound on its round-off.
 //
