@@ -537,6 +537,8 @@ TEST_CASE("platform: plan() is the planner in one call, every platform certified
   CHECK(r.boards[3].name == "mix");
   for (const auto& b : r.boards) {
     CHECK(b.certificate.min_distance == platform::certify(scene, b.parts).min_distance);
+    CHECK(b.certificate.pairs == phipack::certify(b.packing, {scene.rho}).pairs);
+    CHECK(b.packing.size() >= b.parts.size());  // a union is several members
     int parts = 0;
     for (int c : b.board.layout.counts) parts += c;
     CHECK(int(b.parts.size()) == parts);

@@ -186,23 +186,18 @@ struct BlockMoves {
 template <class Shape>
 class LpCompaction {
  public:
-  LpCompaction(const Packing<Shape>& packing, std::vector<Placement<double>>& at, const CompactionOptions& options,
-               const CompactionScene& scene, ThreadCrew& crew)
-      : packing_(packing),
-        at_(at),
+  LpCompaction(const CompactionContext<Shape>& context, const CompactionOptions& options)
+      : c_(context),
         options_(options),
-        scene_(scene),
-        crew_(crew),
-        n_(at.size()),
-        margin_(options.margin > 0 ? options.margin : 2e-6 * scene.mean_radius),
-        unit_(scene.mean_radius),
-        column_of_(n_, -1),
-        turns_(n_, 1),
-        active_(n_, 0),
-        stamp_(n_, -1) {
-    for (std::size_t i = 0; i < n_; ++i) largest_weight_ = std::max(largest_weight_, scene.volume[i]);
-    side_ = options.block_particles > 0 && n_ > std::size_t(options.block_particles)
-                ? std::cbrt(double(options.block_particles) * scene.box.size.prod() / double(n_))
+        margin_(options.margin > 0 ? options.margin : 2e-6 * context.scene.mean_radius),
+        unit_(context.scene.mean_radius),
+        column_of_(c_.n, -1),
+        turns_(c_.n, 1),
+        active_(c_.n, 0),
+        stamp_(c_.n, -1) {
+    for (std::size_t i = 0; i < c_.n; ++i) largest_weight_ = std::max(largest_weight_, c_.scene.volume[i]);
+    side_ = options.block_particles > 0 && c_.n > std::size_t(options.block_particles)
+                ? std::cbrt(double(options.block_particles) * c_.scene.box.size.prod() / double(c_.n))
                 : std::numeric_limits<double>::infinity();
   }
 
@@ -212,16 +207,16 @@ class LpCompaction {
     step_ = step;
     turn_ = turn;
     double largest_reach = 0;
-    centres_.resize(n_);
-    for (std::size_t i = 0; i < n_; ++i) {
-      centres_[i] = at_[i].translation;
+    centres_.resize(c_.n);
+    for (std::size_t i = 0; i < c_.n; ++i) {
+      centres_[i] = c_.at[i].translation;
       if (options_.is_movable(i))
-        largest_reach = std::max(largest_reach, std::sqrt(3.0) * (step_ + turn_ * scene_.radius[i]));
+        largest_reach = std::max(largest_reach, std::sqrt(3.0) * (step_ + turn_ * c_.scene.radius[i]));
     }
     candidates_.clear();
-    for (const auto& [i, j] : close_pairs(centres_, scene_.radius, margin_ + 2 * largest_reach))
+    for (const auto& [i, j] : close_pairs(centres_, c_.scene.radius, margin_ + 2 * largest_reach))
       if (options_.is_movable(std::size_t(i)) || options_.is_movable(std::size_t(j))) candidates_.emplace_back(i, j);
-    pairs_near_.assign(n_, {});
+    pairs_near_.assign(c_.n, {});
     for (std::size_t k = 0; k < candidates_.size(); ++k) {
       pairs_near_[std::size_t(candidates_[k].first)].push_back(int(k));
       pairs_near_[std::size_t(candidates_[k].second)].push_back(int(k));
@@ -233,7 +228,7 @@ class LpCompaction {
   [[nodiscard]] std::vector<std::vector<std::size_t>> blocks(int step_index) const {
     std::vector<std::pair<std::array<long, 3>, int>> in_block;
     const double shift = (step_index % 2) ? 0.5 * side_ : 0.0;
-    for (std::size_t i = 0; i < n_; ++i) {
+    for (std::size_t i = 0; i < c_.n; ++i) {
       if (!options_.is_movable(i)) continue;
       std::array<long, 3> key{0, 0, 0};
       if (std::isfinite(side_))
@@ -294,15 +289,15 @@ class LpCompaction {
     std::sort(near.begin(), near.end());
     near.erase(std::unique(near.begin(), near.end()), near.end());
     std::vector<StepPair> pairs(near.size());
-    crew_.for_each(near.size(), [&](std::size_t t, int) {
+    c_.crew.for_each(near.size(), [&](std::size_t t, int) {
       StepPair& p = pairs[t];
       p.i = std::size_t(candidates_[std::size_t(near[t])].first);
       p.j = std::size_t(candidates_[std::size_t(near[t])].second);
       double lower = std::numeric_limits<double>::infinity();
       int part = 0;
       const double within = margin_ + reach(p.i) + reach(p.j);
-      for_each_convex(packing_.shape(p.i), at_[p.i], [&](const auto& ca, const Placement<double>& wa) {
-        for_each_convex(packing_.shape(p.j), at_[p.j], [&](const auto& cb, const Placement<double>& wb) {
+      for_each_convex(c_.packing.shape(p.i), c_.at[p.i], [&](const auto& ca, const Placement<double>& wa) {
+        for_each_convex(c_.packing.shape(p.j), c_.at[p.j], [&](const auto& cb, const Placement<double>& wb) {
           const auto d = signed_distance(ca, wa, cb, wb);
           lower = std::min(lower, double(d.lower));
           if (d.lower <= within) p.contacts.push_back({part, d});
@@ -323,7 +318,7 @@ class LpCompaction {
     BlockWalls w{std::vector<double>(block.size()), std::vector<double>(block.size())};
     for (std::size_t b = 0; b < block.size(); ++b) {
       const std::size_t i = block[b];
-      w.slack[b] = wall_slack(packing_.shape(i), at_[i], scene_.box.size, scene_.box.lid);
+      w.slack[b] = wall_slack(c_.packing.shape(i), c_.at[i], c_.scene.box.size, c_.scene.box.lid);
       w.required[b] = kept_lower(w.slack[b], 0.5 * margin_);
       if (w.slack[b] < 0.5 * margin_ + second_order(i)) turns_[i] = 0;
     }
@@ -335,11 +330,11 @@ class LpCompaction {
   void add_columns(const std::vector<std::size_t>& block, lp::LinearProgram& program) {
     for (std::size_t i : block) {
       column_of_[i] = program.columns();
-      const double weight = scene_.volume[i] / largest_weight_;
+      const double weight = c_.scene.volume[i] / largest_weight_;
       for (int a = 0; a < 6; ++a) {
         const double bound = a < 3 ? step_ / unit_ : (turns_[i] ? turn_ : 0.0);
-        const double gain = a < 3 ? weight * scene_.up[a] : 0.0;  // cost of +1 along a: the rise of the potential
-        const double idle = a < 3 ? 1e-3 * weight : 1e-2 * weight * scene_.radius[i] / unit_;
+        const double gain = a < 3 ? weight * c_.scene.up[a] : 0.0;  // cost of +1 along a: the rise of the potential
+        const double idle = a < 3 ? 1e-3 * weight : 1e-2 * weight * c_.scene.radius[i] / unit_;
         program.add_column(gain + idle, 0, bound);   // positive part
         program.add_column(-gain + idle, 0, bound);  // negative part
       }
@@ -357,8 +352,8 @@ class LpCompaction {
       const double both = reach(p.i) + reach(p.j);
       int part = 0;
       std::size_t next = 0;  // p.contacts is in the order the parts are visited
-      for_each_convex(packing_.shape(p.i), at_[p.i], [&](const auto& ca, const Placement<double>& wa) {
-        for_each_convex(packing_.shape(p.j), at_[p.j], [&](const auto& cb, const Placement<double>& wb) {
+      for_each_convex(c_.packing.shape(p.i), c_.at[p.i], [&](const auto& ca, const Placement<double>& wa) {
+        for_each_convex(c_.packing.shape(p.j), c_.at[p.j], [&](const auto& cb, const Placement<double>& wb) {
           const int here = part++;
           if (next == p.contacts.size() || p.contacts[next].part != here) return;
           add_contact_rows(p, p.contacts[next++].d, both, ca, wa, cb, wb, program);
@@ -405,13 +400,13 @@ class LpCompaction {
     for (std::size_t b = 0; b < block.size(); ++b) {
       const std::size_t i = block[b];
       if (walls.slack[b] > margin_ + reach(i)) continue;
-      for_each_convex(packing_.shape(i), at_[i], [&](const auto& c, const Placement<double>& w) {
+      for_each_convex(c_.packing.shape(i), c_.at[i], [&](const auto& c, const Placement<double>& w) {
         for (int axis = 0; axis < 3; ++axis)
           for (int side_of = 0; side_of < 2; ++side_of) {
-            if (side_of == 1 && axis == 2 && !scene_.box.lid) continue;
+            if (side_of == 1 && axis == 2 && !c_.scene.box.lid) continue;
             Vec3<double> e = Vec3<double>::Zero();
             e[axis] = side_of == 0 ? -1 : 1;
-            const double bound = side_of == 0 ? 0.0 : scene_.box.size[axis];  // e·p ≤ bound
+            const double bound = side_of == 0 ? 0.0 : c_.scene.box.size[axis];  // e·p ≤ bound
             const double slack = bound - support_value(c, w, e);
             if (slack > margin_ + reach(i)) continue;
             const double need = 0.5 * margin_ + second_order(i);
@@ -443,7 +438,7 @@ class LpCompaction {
         else
           m.dw[b][a - 3] = turns_[i] ? v : 0.0;
       }
-      info.predicted += scene_.volume[i] / scene_.total_volume * -scene_.up.dot(m.dx[b]);
+      info.predicted += c_.scene.volume[i] / c_.scene.total_volume * -c_.scene.up.dot(m.dx[b]);
     }
     return m;
   }
@@ -457,12 +452,12 @@ class LpCompaction {
     std::vector<double> scale(block.size(), 0.0);
     std::vector<int> halvings(block.size(), 0);
     for (std::size_t b = 0; b < block.size(); ++b) {
-      before[b] = at_[block[b]];
+      before[b] = c_.at[block[b]];
       stamp_[block[b]] = int(b);  // the particle's place in the block
       if (moves.dx[b].squaredNorm() > 0 || moves.dw[b].squaredNorm() > 0) scale[b] = 1;
     }
     const auto place = [&](std::size_t b) {
-      at_[block[b]] = scale[b] > 0 ? moved(before[b], moves.dx[b], moves.dw[b], scale[b]) : before[b];
+      c_.at[block[b]] = scale[b] > 0 ? moved(before[b], moves.dx[b], moves.dw[b], scale[b]) : before[b];
     };
     for (std::size_t b = 0; b < block.size(); ++b) place(b);
     std::vector<char> check_pair(pairs.size(), 0), check_wall(block.size(), 0), backed(block.size(), 0);
@@ -507,9 +502,9 @@ class LpCompaction {
     for (std::size_t t = 0; t < pairs.size(); ++t)
       if (check_pair[t]) todo.push_back(int(t));
     std::vector<char> bad(todo.size(), 0);
-    crew_.for_each(todo.size(), [&](std::size_t u, int) {
+    c_.crew.for_each(todo.size(), [&](std::size_t u, int) {
       const StepPair& p = pairs[std::size_t(todo[u])];
-      bad[u] = pair_lower(packing_.shape(p.i), at_[p.i], packing_.shape(p.j), at_[p.j]) < p.required;
+      bad[u] = pair_lower(c_.packing.shape(p.i), c_.at[p.i], c_.packing.shape(p.j), c_.at[p.j]) < p.required;
     });
     std::vector<std::size_t> shrink;
     for (std::size_t u = 0; u < todo.size(); ++u)
@@ -517,8 +512,8 @@ class LpCompaction {
         for (std::size_t end : {pairs[std::size_t(todo[u])].i, pairs[std::size_t(todo[u])].j})
           if (active_[end]) shrink.push_back(std::size_t(stamp_[end]));
     for (std::size_t b = 0; b < block.size(); ++b)
-      if (check_wall[b] &&
-          wall_slack(packing_.shape(block[b]), at_[block[b]], scene_.box.size, scene_.box.lid) < walls.required[b])
+      if (check_wall[b] && wall_slack(c_.packing.shape(block[b]), c_.at[block[b]], c_.scene.box.size,
+                                      c_.scene.box.lid) < walls.required[b])
         shrink.push_back(b);
     std::fill(check_pair.begin(), check_pair.end(), 0);
     std::fill(check_wall.begin(), check_wall.end(), 0);
@@ -535,11 +530,11 @@ class LpCompaction {
   }
   /// The farthest any point of particle i moves in one step.
   [[nodiscard]] double reach(std::size_t i) const {
-    return active_[i] ? std::sqrt(3.0) * (step_ + turn_ * scene_.radius[i]) : 0.0;
+    return active_[i] ? std::sqrt(3.0) * (step_ + turn_ * c_.scene.radius[i]) : 0.0;
   }
   /// The bound on the first-order error of particle i's turn at any of its points.
   [[nodiscard]] double second_order(std::size_t i) const {
-    return active_[i] && turns_[i] ? 1.5 * turn_ * turn_ * scene_.radius[i] : 0.0;
+    return active_[i] && turns_[i] ? 1.5 * turn_ * turn_ * c_.scene.radius[i] : 0.0;
   }
   void add_term(lp::LinearProgram& program, int row, std::size_t i, int a, double g) const {
     program.add_entry(row, column_of_[i] + 2 * a, g);
@@ -549,19 +544,15 @@ class LpCompaction {
   void add_point(lp::LinearProgram& program, int row, std::size_t i, const Vec3<double>& p,
                  const Vec3<double>& e) const {
     if (column_of_[i] < 0) return;
-    const Vec3<double> lever = (p - at_[i].translation).cross(e) / unit_;
+    const Vec3<double> lever = (p - c_.at[i].translation).cross(e) / unit_;
     for (int a = 0; a < 3; ++a) {
       if (e[a] != 0) add_term(program, row, i, a, e[a]);
       if (turns_[i] && lever[a] != 0) add_term(program, row, i, 3 + a, lever[a]);
     }
   }
 
-  const Packing<Shape>& packing_;
-  std::vector<Placement<double>>& at_;
+  CompactionContext<Shape> c_;
   const CompactionOptions& options_;
-  const CompactionScene& scene_;
-  ThreadCrew& crew_;
-  std::size_t n_;
   double margin_, unit_;       // the LP is written in units of the mean bounding radius...
   double largest_weight_ = 0;  // ...and of the heaviest particle's weight: its coefficients are of order one
   double side_ = 0;            // of a block
@@ -584,24 +575,20 @@ class LpCompaction {
 template <class Shape, lp::LinearProgramSolver Solver>
 CompactionReport compact(Packing<Shape>& packing, const CompactionOptions& options, Solver&& solve,
                          const std::function<void(const CompactionStep&)>& progress = {}) {
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  const auto since = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  const detail::CompactionScene scene = detail::compaction_scene(packing, options, "compact");
-  options.validate(packing.size());
+  const detail::Stopwatch clock;
+  auto [scene, at] = detail::prepare_compaction(packing, options, "compact");
   CompactionReport report;
   if (packing.empty()) return report;
-  std::vector<Placement<double>> at = packing.placements();
   report.potential_before = report.potential_after = scene.potential(at);
   double step = options.step > 0 ? options.step : 0.02 * scene.mean_radius;
   double turn = options.turn;
   const double step_floor = options.floor * step;
   // Started once; an exception in a worker (invalid input met in a pair) reaches the caller.
   ThreadCrew crew(options.threads);
-  detail::LpCompaction<Shape> lp(packing, at, options, scene, crew);
+  detail::LpCompaction<Shape> lp({packing, at, scene, crew, at.size()}, options);
   double best_gain = 0;
   for (int s = 0; s < options.max_steps; ++s) {
-    if (since() > options.seconds) {
+    if (clock.seconds() > options.seconds) {
       report.stopped = CompactionStop::time;
       break;
     }
@@ -616,7 +603,7 @@ CompactionReport compact(Packing<Shape>& packing, const CompactionOptions& optio
     report.potential_after = scene.potential(at);
     info.potential = report.potential_after;
     info.drop = p_before - report.potential_after;
-    info.seconds = since();
+    info.seconds = clock.seconds();
     report.steps.push_back(info);
     if (progress) progress(info);
     // The trust region shrinks when a step gains less than a fifth of the best step's gain.
@@ -628,7 +615,7 @@ CompactionReport compact(Packing<Shape>& packing, const CompactionOptions& optio
     if (s + 1 == options.max_steps) report.stopped = CompactionStop::max_steps;
   }
   packing.set_placements(std::move(at));
-  report.seconds = since();
+  report.seconds = clock.seconds();
   return report;
 }
 

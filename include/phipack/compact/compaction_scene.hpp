@@ -3,9 +3,11 @@
 // displacement and a rotation vector.
 #pragma once
 
+#include "phipack/core/thread_crew.hpp"
 #include "phipack/scene/packing.hpp"
 
 #include <Eigen/Geometry>
+#include <chrono>
 #include <limits>
 #include <string>
 #include <vector>
@@ -84,6 +86,39 @@ CompactionScene compaction_scene(const Packing<Shape>& packing, const Compaction
   if (n > 0) scene.mean_radius /= double(n);
   scene.up = -settings.gravity.normalized();
   return scene;
+}
+
+/// Seconds since it was made.
+class Stopwatch {
+ public:
+  [[nodiscard]] double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+/// What a compaction's run works on: the packing, the placements it changes (written back to the
+/// packing at the end), the scene as measured, and the threads.
+template <class Shape>
+struct CompactionContext {
+  const Packing<Shape>& packing;
+  std::vector<Placement<double>>& at;
+  const CompactionScene& scene;
+  ThreadCrew& crew;
+  std::size_t n;  ///< objects
+};
+
+/// The scene and the options checked (invalid_input naming the first bad field), and the
+/// placements to work on.
+template <class Shape, class Options>
+std::pair<CompactionScene, std::vector<Placement<double>>> prepare_compaction(const Packing<Shape>& packing,
+                                                                              const Options& options,
+                                                                              const std::string& who) {
+  CompactionScene scene = compaction_scene(packing, options, who);
+  options.validate(packing.size());
+  return {std::move(scene), packing.placements()};
 }
 
 /// The placement moved by s·(Δx, ω): translation + s·Δx, rotation exp(s·ω) · rotation.

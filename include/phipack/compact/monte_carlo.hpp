@@ -132,25 +132,21 @@ struct alignas(64) CellWork {
 template <class Shape>
 class MonteCarloRun {
  public:
-  MonteCarloRun(const Packing<Shape>& packing, std::vector<Placement<double>>& at, const MonteCarloOptions& options,
-                const CompactionScene& scene, ThreadCrew& crew)
-      : packing_(packing),
-        at_(at),
+  MonteCarloRun(const CompactionContext<Shape>& context, const MonteCarloOptions& options)
+      : c_(context),
         options_(options),
-        scene_(scene),
-        crew_(crew),
-        n_(at.size()),
-        margin_(options.margin > 0 ? options.margin : 1e-7 * scene.mean_radius),
-        mean_volume_(scene.total_volume / double(at.size())),
-        side_(2 * scene.largest_radius + margin_),
-        axes_(n_),
-        blocker_(n_, -1),
-        size_(std::size_t(scene.shape_count), {0.05 * scene.mean_radius, 0.05}),
-        zero_(std::size_t(scene.shape_count), std::array<long, 2>{0, 0}),
+        margin_(options.margin > 0 ? options.margin : 1e-7 * context.scene.mean_radius),
+        mean_volume_(context.scene.total_volume / double(context.n)),
+        side_(2 * context.scene.largest_radius + margin_),
+        axes_(context.n),
+        blocker_(context.n, -1),
+        size_(std::size_t(context.scene.shape_count), {0.05 * context.scene.mean_radius, 0.05}),
+        zero_(std::size_t(context.scene.shape_count), std::array<long, 2>{0, 0}),
         tried_(zero_),
         kept_(zero_),
         temperature_(options.temperature) {
-    for (int a = 0; a < 3; ++a) counts_[std::size_t(a)] = std::max(1L, long(std::ceil(scene.box.size[a] / side_)) + 1);
+    for (int a = 0; a < 3; ++a)
+      counts_[std::size_t(a)] = std::max(1L, long(std::ceil(context.scene.box.size[a] / side_)) + 1);
     cells_.resize(std::size_t(counts_[0] * counts_[1] * counts_[2]));
   }
 
@@ -163,11 +159,11 @@ class MonteCarloRun {
     std::mt19937_64 master(options_.seed ^ (0x9e3779b97f4a7c15ULL * std::uint64_t(index + 1)));
     for (int a = 0; a < 3; ++a) shift_[a] = side_ * unit_uniform(master);
     for (auto& c : cells_) c.clear();
-    home_.resize(n_);
-    for (std::size_t i = 0; i < n_; ++i) {
+    home_.resize(c_.n);
+    for (std::size_t i = 0; i < c_.n; ++i) {
       for (int a = 0; a < 3; ++a)
-        home_[i][std::size_t(a)] =
-            std::clamp(long(std::floor((at_[i].translation[a] + shift_[a]) / side_)), 0L, counts_[std::size_t(a)] - 1);
+        home_[i][std::size_t(a)] = std::clamp(long(std::floor((c_.at[i].translation[a] + shift_[a]) / side_)), 0L,
+                                              counts_[std::size_t(a)] - 1);
       cells_[cell_index(home_[i])].push_back(int(i));
     }
     sweep_seed_ = master();
@@ -178,8 +174,8 @@ class MonteCarloRun {
         for (long y = (colour >> 1) & 1; y < counts_[1]; y += 2)
           for (long x = colour & 1; x < counts_[0]; x += 2)
             if (!cells_[cell_index({x, y, z})].empty()) mine.push_back({x, y, z});
-      std::vector<CellWork> work(std::size_t(crew_.size()), CellWork{zero_, zero_, 0});
-      crew_.for_each(mine.size(), [&](std::size_t m, int worker) { sweep_cell(mine[m], work[std::size_t(worker)]); });
+      std::vector<CellWork> work(std::size_t(c_.crew.size()), CellWork{zero_, zero_, 0});
+      c_.crew.for_each(mine.size(), [&](std::size_t m, int worker) { sweep_cell(mine[m], work[std::size_t(worker)]); });
       for (const auto& w : work) {
         report.pair_tests += w.pair_tests;
         for (std::size_t k = 0; k < size_.size(); ++k)
@@ -206,7 +202,7 @@ class MonteCarloRun {
         const double rate = double(kept_[k][kind]) / double(tried_[k][kind]);
         const double factor = std::clamp(rate / options_.acceptance, 0.5, 1.5);
         size_[k][kind] *= factor;
-        size_[k][kind] = std::min(size_[k][kind], kind == 0 ? 0.5 * scene_.mean_radius : 0.5);
+        size_[k][kind] = std::min(size_[k][kind], kind == 0 ? 0.5 * c_.scene.mean_radius : 0.5);
         tried_[k][kind] = kept_[k][kind] = 0;
       }
       mean_move += size_[k][0] / kinds;
@@ -228,7 +224,7 @@ class MonteCarloRun {
     std::shuffle(order.begin(), order.end(), rng);
     for (int id : order) {
       const auto i = std::size_t(id);
-      const auto k = std::size_t(packing_.shape_index(i));
+      const auto k = std::size_t(c_.packing.shape_index(i));
       const int kind = unit_uniform(rng) < 0.5 ? 0 : 1;
       const Placement<double> trial = trial_move(i, kind, rng, gauss);
       ++work.tried[k][std::size_t(kind)];
@@ -236,7 +232,7 @@ class MonteCarloRun {
       if (!metropolis(i, up_lift(i, trial), draw) || !stays_home(i, trial) || !inside_walls(i, trial) ||
           !free_of_neighbours(i, trial, work))
         continue;
-      at_[i] = trial;
+      c_.at[i] = trial;
       ++work.kept[k][std::size_t(kind)];
     }
   }
@@ -245,22 +241,22 @@ class MonteCarloRun {
   /// by an angle uniform up to its turn size.
   Placement<double> trial_move(std::size_t i, int kind, std::mt19937_64& rng,
                                std::normal_distribution<double>& gauss) const {
-    const auto k = std::size_t(packing_.shape_index(i));
-    Placement<double> trial = at_[i];
+    const auto k = std::size_t(c_.packing.shape_index(i));
+    Placement<double> trial = c_.at[i];
     if (kind == 0) {
       for (int a = 0; a < 3; ++a) trial.translation[a] += size_[k][0] * (2 * unit_uniform(rng) - 1);
     } else {
       Vec3<double> w(gauss(rng), gauss(rng), gauss(rng));
       w *= size_[k][1] * unit_uniform(rng) / std::max(w.norm(), 1e-300);
-      trial = moved(at_[i], Vec3<double>::Zero(), w, 1.0);
+      trial = moved(c_.at[i], Vec3<double>::Zero(), w, 1.0);
     }
     return trial;
   }
 
   /// The Metropolis test of a lift under gravity, with a uniform draw in [0, 1).
   [[nodiscard]] bool metropolis(std::size_t i, double lift, double draw) const {
-    return lift <= 0 || (temperature_ > 0 && draw < std::exp(-(scene_.volume[i] / mean_volume_) * lift /
-                                                             (temperature_ * scene_.mean_radius)));
+    return lift <= 0 || (temperature_ > 0 && draw < std::exp(-(c_.scene.volume[i] / mean_volume_) * lift /
+                                                             (temperature_ * c_.scene.mean_radius)));
   }
 
   /// Whether the trial keeps the centre in its cell (cells at the boundary reach past the
@@ -278,10 +274,10 @@ class MonteCarloRun {
   /// Inside by half the margin (round-off head-room for whoever stores the placement), or no
   /// further out than before for a particle given outside.
   [[nodiscard]] bool inside_walls(std::size_t i, const Placement<double>& trial) const {
-    const auto& shape = packing_.shape(i);
-    const double slack = wall_slack(shape, trial, scene_.box.size, scene_.box.lid);
+    const auto& shape = c_.packing.shape(i);
+    const double slack = wall_slack(shape, trial, c_.scene.box.size, c_.scene.box.lid);
     if (slack >= 0.5 * margin_) return true;
-    const double was = wall_slack(shape, at_[i], scene_.box.size, scene_.box.lid);
+    const double was = wall_slack(shape, c_.at[i], c_.scene.box.size, c_.scene.box.lid);
     return was < 0 && slack >= was;
   }
 
@@ -324,12 +320,12 @@ class MonteCarloRun {
     return std::size_t((c[2] * counts_[1] + c[1]) * counts_[0] + c[0]);
   }
   [[nodiscard]] double up_lift(std::size_t i, const Placement<double>& trial) const {
-    return scene_.up.dot(trial.translation - at_[i].translation);
+    return c_.scene.up.dot(trial.translation - c_.at[i].translation);
   }
   bool apart_from(std::size_t i, const Placement<double>& trial, int j, CellWork& work) {
     const auto jj = std::size_t(j);
-    const double reach = scene_.radius[i] + scene_.radius[jj] + margin_;
-    if ((at_[jj].translation - trial.translation).squaredNorm() > reach * reach) return true;
+    const double reach = c_.scene.radius[i] + c_.scene.radius[jj] + margin_;
+    if ((c_.at[jj].translation - trial.translation).squaredNorm() > reach * reach) return true;
     ++work.pair_tests;
     auto& cache = axes_[i];
     auto it = std::find_if(cache.begin(), cache.end(), [&](const auto& e) { return e.other == j; });
@@ -340,15 +336,11 @@ class MonteCarloRun {
       it = cache.end() - 1;
     }
     it->used = sweep_;
-    return parts_apart(packing_.shape(i), trial, packing_.shape(jj), at_[jj], margin_, it->axis);
+    return parts_apart(c_.packing.shape(i), trial, c_.packing.shape(jj), c_.at[jj], margin_, it->axis);
   }
 
-  const Packing<Shape>& packing_;
-  std::vector<Placement<double>>& at_;
+  CompactionContext<Shape> c_;
   const MonteCarloOptions& options_;
-  const CompactionScene& scene_;
-  ThreadCrew& crew_;
-  std::size_t n_;
   double margin_, mean_volume_, side_;
   std::array<long, 3> counts_{};
   std::vector<std::vector<int>> cells_;
@@ -372,19 +364,15 @@ class MonteCarloRun {
 template <class Shape>
 MonteCarloReport monte_carlo_compact(Packing<Shape>& packing, const MonteCarloOptions& options,
                                      const std::function<void(const MonteCarloSweep&)>& progress = {}) {
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  const auto since = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  const detail::CompactionScene scene = detail::compaction_scene(packing, options, "monte_carlo_compact");
-  options.validate(packing.size());
+  const detail::Stopwatch clock;
+  auto [scene, at] = detail::prepare_compaction(packing, options, "monte_carlo_compact");
   MonteCarloReport report;
   if (packing.empty()) return report;
-  std::vector<Placement<double>> at = packing.placements();
   report.potential_before = report.potential_after = scene.potential(at);
   ThreadCrew crew(options.threads);
-  detail::MonteCarloRun<Shape> run(packing, at, options, scene, crew);
+  detail::MonteCarloRun<Shape> run({packing, at, scene, crew, at.size()}, options);
   for (long sweep = 0; sweep < options.sweeps; ++sweep) {
-    if (since() > options.seconds) {
+    if (clock.seconds() > options.seconds) {
       report.stopped = MonteCarloStop::time;
       break;
     }
@@ -393,14 +381,18 @@ MonteCarloReport monte_carlo_compact(Packing<Shape>& packing, const MonteCarloOp
     report.kept += kept;
     const auto [move, turn] = run.tune();
     report.potential_after = scene.potential(at);
-    const MonteCarloSweep info{
-        sweep + 1, tried ? double(kept) / double(tried) : 0.0, report.potential_after, move, turn, run.temperature(),
-        since()};
+    const MonteCarloSweep info{sweep + 1,
+                               tried ? double(kept) / double(tried) : 0.0,
+                               report.potential_after,
+                               move,
+                               turn,
+                               run.temperature(),
+                               clock.seconds()};
     report.sweeps.push_back(info);
     if (progress) progress(info);
   }
   packing.set_placements(std::move(at));
-  report.seconds = since();
+  report.seconds = clock.seconds();
   return report;
 }
 

@@ -71,11 +71,10 @@ inline std::vector<Placed> place(const Combiner& c, const Layout& l, std::vector
   return out;
 }
 
-/// The certificate of one platform (phipack::certify): the least proven 3D distance between two
-/// components over all pairs that could come within ρ, and the worst violation of the building
-/// space. A union is certified by its members, each against every member of the other parts (its
-/// own members may overlap).
-inline PackingCertificate<double> certify(const Scene& scene, const std::vector<Placed>& parts) {
+/// One platform as a phipack::Packing in the building space: an object per convex member of each
+/// part (a convex part is one), the members of a part sharing its index as owner, so they are not
+/// checked against each other (a union's members may overlap).
+inline phipack::Packing<Shape> packing_of(const Scene& scene, const std::vector<Placed>& parts) {
   std::vector<Shape> shapes;
   std::vector<const Shape*> kinds;
   std::vector<int> shape_of, part_of;
@@ -95,11 +94,19 @@ inline PackingCertificate<double> certify(const Scene& scene, const std::vector<
       at.push_back(whole.compose(member.local));
     }
   }
-  CertifyOptions<double> options;
-  options.reach = scene.rho;
-  return phipack::certify(Packing(std::move(shapes), std::move(shape_of), std::move(at),
-                                  Container{{scene.x, scene.y, scene.height}, true}, std::move(part_of)),
-                          options);
+  return {std::move(shapes), std::move(shape_of), std::move(at), Container{{scene.x, scene.y, scene.height}, true},
+          std::move(part_of)};
 }
 
+/// The certificate of one platform (phipack::certify on packing_of): the least proven 3D distance
+/// between two parts over all pairs that could come within ρ, and the worst violation of the
+/// building space.
+inline PackingCertificate<double> certify(const Scene& scene, const phipack::Packing<Shape>& packing) {
+  CertifyOptions<double> options;
+  options.reach = scene.rho;
+  return phipack::certify(packing, options);
+}
+inline PackingCertificate<double> certify(const Scene& scene, const std::vector<Placed>& parts) {
+  return certify(scene, packing_of(scene, parts));
+}
 }  // namespace phipack::platform

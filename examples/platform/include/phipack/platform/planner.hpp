@@ -55,6 +55,7 @@ struct CertifiedBoard {
   Board board;
   std::shared_ptr<const std::vector<Oriented>> turned;  ///< parts turned a quarter (parts point into it)
   std::vector<Placed> parts;
+  Packing<Shape> packing;  ///< the parts' convex members in the building space (packing_of)
   PackingCertificate<double> certificate;
 };
 
@@ -150,10 +151,11 @@ inline void certify_boards(const Scene& scene, PlanResult& r) {
   const auto add = [&](std::string name, const Board& board) {
     auto turned = std::make_shared<std::vector<Oriented>>();
     auto parts = place(*board.owner, board.layout, *turned);
-    const auto certificate = certify(scene, parts);
+    auto packing = packing_of(scene, parts);
+    const auto certificate = certify(scene, packing);
     r.min_distance = std::min(r.min_distance, certificate.min_distance);
     r.worst_outside = std::max(r.worst_outside, certificate.worst_outside);
-    r.boards.push_back({std::move(name), board, std::move(turned), std::move(parts), certificate});
+    r.boards.push_back({std::move(name), board, std::move(turned), std::move(parts), std::move(packing), certificate});
   };
   for (std::size_t g = 0; g < r.singles.size(); ++g) add("single " + scene.geometries[g].name, r.singles[g]);
   if (r.mix) add("mix", *r.mix);
