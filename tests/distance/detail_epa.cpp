@@ -2,8 +2,8 @@
 // simplex, a flat difference refused, and the expansion to the depth of boxes and of a ball at
 // shallow and deep overlaps, whose polytope the certificate then proves; an expansion that
 // round-off would leave open is undone.
-#include <phipack/distance/detail/proven_bounds.hpp>
 #include <phipack/distance/detail/epa.hpp>
+#include <phipack/distance/detail/proven_bounds.hpp>
 #include <phipack/distance/signed_distance.hpp>
 #include <phipack/shapes/cylinder.hpp>
 

@@ -13,8 +13,8 @@
 // than the round-off can decide. A Monte Carlo move it rejects is one it cannot certify.
 #pragma once
 
-#include "phipack/distance/detail/proven_bounds.hpp"
 #include "phipack/distance/detail/gjk.hpp"
+#include "phipack/distance/detail/proven_bounds.hpp"
 #include "phipack/distance/signed_distance.hpp"
 
 namespace phipack {

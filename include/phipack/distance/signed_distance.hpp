@@ -36,8 +36,8 @@
 // determinant +1 (checked: phipack::invalid_input otherwise).
 #pragma once
 
-#include "phipack/distance/detail/proven_bounds.hpp"
 #include "phipack/distance/detail/epa.hpp"
+#include "phipack/distance/detail/proven_bounds.hpp"
 #include "phipack/shapes/convex_shape.hpp"
 
 #include <algorithm>
@@ -262,6 +262,5 @@ SignedDistance<scalar_of<A>> signed_distance(const A& a, const Placement<scalar_
   return detail::signed_distance_of_cores(detail::core_of(a), pa, detail::core_of(b), pb, options, size,
                                           detail::inflation_of(a), detail::inflation_of(b));
 }
-
 
 }  // namespace phipack
