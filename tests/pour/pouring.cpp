@@ -252,9 +252,9 @@ TEST_CASE("pouring: after the first compaction round a window moves only the top
   auto o = small_scene();
   o.compact = pour::Compaction::mc;
   o.compact_rounds = 2;
-  o.compact_sweeps = 100;
-  o.compact_temperature = 0.05;
-  o.compact_final_temperature = 0.002;
+  o.monte_carlo.sweeps = 100;
+  o.monte_carlo.temperature = 0.05;
+  o.monte_carlo.final_temperature = 0.002;
   o.compact_window = 1.5;
   pour::Pouring p(o);
   std::vector<pour::Particle> before;  // the pile as the second round found it
@@ -292,7 +292,7 @@ TEST_CASE("pouring: compaction rounds lower the pile, refill it, stay certified 
   auto o = small_scene();
   o.compact = pour::Compaction::lp;
   o.compact_rounds = 2;
-  o.compact_steps = 6;
+  o.lp_compaction.max_steps = 6;
   pour::Pouring whole(o);
   whole.run();
   CHECK(whole.stats().compact_rounds == 2);

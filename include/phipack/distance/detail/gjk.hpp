@@ -202,15 +202,14 @@ GjkResult<S> gjk(const Support& support, const Vec3<S>& start, S noise, S tol, i
       break;
     }
     bool repeated = false;
-    for (int i = 0; i < simplex.size; ++i) {
-      repeated = repeated || (simplex.p[static_cast<std::size_t>(i)].w - w.w).squaredNorm() <= noise * noise;
-    }
+    for (std::size_t i = 0; i < std::size_t(simplex.size); ++i)
+      repeated = repeated || (simplex.p[i].w - w.w).squaredNorm() <= noise * noise;
     if (repeated) {  // no new support point in this precision
       out.stop = GjkStop::repeated_support;
       break;
     }
     Simplex<S> grown = simplex;
-    grown.p[static_cast<std::size_t>(grown.size++)] = w;
+    grown.p[std::size_t(grown.size++)] = w;
     Vec3<S> closest;
     reduce_to_closest(grown, closest);
     if (grown.size == 4) {  // the origin is inside the tetrahedron
@@ -244,20 +243,19 @@ void complete_face(const Support& support, const GjkResult<S>& g, S noise, BestG
   gaps.record(dir, support(dir));
   if (simplex.size >= 3) return;
   std::array<Vec3<S>, 3> corner;
-  int have = 0;
-  for (int i = 0; i < simplex.size; ++i)
-    corner[static_cast<std::size_t>(have++)] = simplex.p[static_cast<std::size_t>(i)].w;
+  std::size_t have = 0;
+  for (std::size_t i = 0; i < std::size_t(simplex.size); ++i) corner[have++] = simplex.p[i].w;
   const Vec3<S> t1 = dir.unitOrthogonal(), t2 = dir.cross(t1);
   const S tilt = S(1e-3);
   const std::array<Vec3<S>, 4> tilts{t1, Vec3<S>(-t1), t2, Vec3<S>(-t2)};
   for (std::size_t k = 0; k < tilts.size() && have < 3; ++k) {
     const Vec3<S> w = support(Vec3<S>((dir + tilt * tilts[k]).normalized())).w;
     bool fresh = true;
-    for (int i = 0; i < have; ++i) fresh = fresh && (w - corner[static_cast<std::size_t>(i)]).norm() > noise;
+    for (std::size_t i = 0; i < have; ++i) fresh = fresh && (w - corner[i]).norm() > noise;
     if (fresh && have == 2 &&
         !((corner[1] - corner[0]).cross(w - corner[0]).norm() > noise * (corner[1] - corner[0]).norm()))
       fresh = false;  // on the line of the first two: no normal from it
-    if (fresh) corner[static_cast<std::size_t>(have++)] = w;
+    if (fresh) corner[have++] = w;
   }
   if (have < 3) return;
   Vec3<S> n = (corner[1] - corner[0]).cross(corner[2] - corner[0]);

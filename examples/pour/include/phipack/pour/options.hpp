@@ -10,6 +10,8 @@
 
 #include "phipack/pour/duriagina2023.hpp"
 
+#include <phipack/compact/compaction.hpp>
+#include <phipack/compact/monte_carlo.hpp>
 #include <phipack/shapes/convex_polyhedron.hpp>
 
 #include <nlohmann/json.hpp>
@@ -146,6 +148,15 @@ struct Field {
   bool changes_result = true;
 };
 
+/// The LP compaction as the pour runs it (units: mean Feret diameters): at most 30 steps of a
+/// trust region of 0.01 per coordinate and 0.02 rad.
+inline CompactionOptions pour_lp_compaction() {
+  CompactionOptions c;
+  c.max_steps = 30;
+  c.step = 0.01;
+  return c;
+}
+
 struct Options {
   std::vector<SizeClass> classes = duriagina2023_fraction(1);
   std::vector<ShapeType> types;  ///< empty: irregular_types() with the seed below
@@ -176,14 +187,14 @@ struct Options {
   double far_gap = 0.05;
   Compaction compact = Compaction::none;
   int compact_rounds = 2;
-  int compact_steps = 30;
-  double compact_step = 0.01;
-  double compact_turn = 0.02;
-  long compact_sweeps = 14000;
-  double compact_temperature = 0.3;
-  double compact_final_temperature = 1e-4;
   double compact_window = 4;
-  double compact_margin = 0;
+  double compact_margin = 0;  ///< both methods' margin (mean Feret diameters; 0: each method's own)
+  /// Each round's Monte Carlo (`--compact mc`): sweeps and the anneal's start and final
+  /// temperature; the pour sets its threads, movable particles, margin and seed.
+  MonteCarloOptions monte_carlo;
+  /// Each round's LP compaction (`--compact lp`): steps and the trust region; the pour sets the
+  /// rest as for Monte Carlo.
+  CompactionOptions lp_compaction = pour_lp_compaction();
 };
 
 /// The table of Options' scalar fields: v(field, value) for each, in a fixed order. Works on a
@@ -243,23 +254,23 @@ void describe(O& o, Visitor&& v) {
           "(annealed hard-particle Monte Carlo), both (mc then lp), each followed by more levelling; or none"},
     o.compact);
   v(Field{"compact_rounds", "compaction rounds, each followed by levelling", {1, 1000}}, o.compact_rounds);
-  v(Field{"compact_steps", "most LP steps per compaction round", {1, 100000}}, o.compact_steps);
+  v(Field{"compact_steps", "most LP steps per compaction round", {1, 100000}}, o.lp_compaction.max_steps);
   v(Field{"compact_step", "the LP's trust region per coordinate of a move, mean Feret diameters", positive},
-    o.compact_step);
+    o.lp_compaction.step);
   v(Field{"compact_turn", "the LP's trust region per coordinate of a turn, radians", {0, 0.5, false, true}},
-    o.compact_turn);
+    o.lp_compaction.turn);
   v(Field{"compact_sweeps", "Monte Carlo sweeps per round (a sweep: one trial move per particle)", {1, 1e9}},
-    o.compact_sweeps);
+    o.monte_carlo.sweeps);
   v(Field{"compact_temperature",
           "Monte Carlo start temperature: a lift of h is kept with probability exp(-h / (T R)), R the mean "
           "bounding radius, for a particle of mean volume",
           non_negative},
-    o.compact_temperature);
+    o.monte_carlo.temperature);
   v(Field{"compact_final_temperature",
           "Monte Carlo temperature at the end of each round, reached by the same factor every sweep (at most "
           "the start temperature)",
           positive},
-    o.compact_final_temperature);
+    o.monte_carlo.final_temperature);
   v(Field{"compact_window",
           "after the first round, only particles whose centre is this close under the lid move (mean Feret "
           "diameters; the levelling refills the top, the rest is compacted already); 0: every particle in "

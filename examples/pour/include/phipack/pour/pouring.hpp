@@ -229,7 +229,7 @@ class Pouring {
 #endif
     if (o_.compact != Compaction::none && o_.finish != Finish::level)
       throw std::invalid_argument("compaction needs the levelling finish (it refills the room it opens)");
-    if (o_.compact_temperature > 0 && o_.compact_final_temperature > o_.compact_temperature)
+    if (o_.monte_carlo.temperature > 0 && o_.monte_carlo.final_temperature > o_.monte_carlo.temperature)
       throw std::invalid_argument("compact_final_temperature: at most compact_temperature (the anneal cools)");
     r_ = 0;
     for (const auto& c : o_.classes) r_ += c.feret * c.share;
@@ -428,10 +428,7 @@ class Pouring {
     Packing<Poly> packing(pile_.shapes(), shape_of, at, Container{box, true});
     double before = 0, after = 0;
     if (o_.compact == Compaction::mc || o_.compact == Compaction::both) {
-      MonteCarloOptions m;
-      m.sweeps = o_.compact_sweeps;
-      m.temperature = o_.compact_temperature;
-      m.final_temperature = o_.compact_final_temperature;
+      MonteCarloOptions m = o_.monte_carlo;
       m.threads = o_.shake_threads;
       m.movable = movable;
       m.margin = o_.compact_margin;
@@ -445,10 +442,7 @@ class Pouring {
     }
 #if PHIPACK_WITH_CLP
     if (o_.compact == Compaction::lp || o_.compact == Compaction::both) {
-      CompactionOptions c;
-      c.step = o_.compact_step;
-      c.turn = o_.compact_turn;
-      c.max_steps = o_.compact_steps;
+      CompactionOptions c = o_.lp_compaction;
       c.threads = o_.shake_threads;
       c.movable = movable;
       c.margin = o_.compact_margin;
