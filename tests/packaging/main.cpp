@@ -8,7 +8,7 @@ int main() {
   const auto cube = phipack::platonic_solid<double>(phipack::PlatonicSolid::cube, 1.0);
   const auto d = phipack::signed_distance(cube, phipack::Placement<double>{}, cube,
                                           phipack::Placement<double>::translated({1.5, 0, 0}));
-  const phipack::Packing packing(
+  const phipack::Packing<phipack::ConvexPolyhedron<double>> packing(
       {cube}, {0, 0},
       {phipack::Placement<double>::translated({0.5, 0.5, 0.5}), phipack::Placement<double>::translated({2, 0.5, 0.5})},
       phipack::Container{{3, 1, 1}});

@@ -430,9 +430,9 @@ class LpCompaction {
                  std::vector<Vec3<double>>(block.size(), Vec3<double>::Zero())};
     for (std::size_t b = 0; b < block.size(); ++b) {
       const std::size_t i = block[b];
+      const auto first = std::size_t(column_of_[i]);
       for (int a = 0; a < 6; ++a) {
-        const double v =
-            solution.x[std::size_t(column_of_[i] + 2 * a)] - solution.x[std::size_t(column_of_[i] + 2 * a + 1)];
+        const double v = solution.x[first + std::size_t(2 * a)] - solution.x[first + std::size_t(2 * a + 1)];
         if (a < 3)
           m.dx[b][a] = v * unit_;
         else

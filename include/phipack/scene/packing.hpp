@@ -44,7 +44,7 @@ class Packing {
         shape_of_(std::move(shape_of)),
         placements_(std::move(placements)),
         owner_(std::move(owner)),
-        container_(container) {
+        container_(std::move(container)) {
     if (shape_of_.size() != placements_.size())
       throw invalid_input("phipack: a packing needs one shape index per placement (" +
                           std::to_string(shape_of_.size()) + " indices, " + std::to_string(placements_.size()) +
@@ -98,7 +98,7 @@ class Packing {
   }
   void set_container(std::optional<Container> container) {
     if (container) check_container(*container);
-    container_ = container;
+    container_ = std::move(container);
   }
 
  private:
