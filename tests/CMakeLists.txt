@@ -28,7 +28,8 @@ add_executable(phipack-tests
   distance/stability.cpp
   distance/signed_distance.cpp
   distance/extremes.cpp
-  compact/monte_carlo.cpp)
+  compact/monte_carlo.cpp
+  compact/stages.cpp)
 if(PHIPACK_WITH_NLOPT)
   target_sources(phipack-tests PRIVATE nlp/nlopt_backend.cpp nlp/packing_problem.cpp)
 endif()

@@ -251,7 +251,7 @@ class LpCompaction {
   template <class Solver>
   void solve_block(const std::vector<std::size_t>& block, Solver& solve, CompactionStep& info) {
     using Clock = std::chrono::steady_clock;
-    for (std::size_t i : block) active_[i] = 1, turns_[i] = 1;
+    activate(block);
     const auto t_distance = Clock::now();
     std::vector<StepPair> pairs = measure_pairs(block);
     info.distance_seconds += seconds_since(t_distance);
@@ -276,6 +276,14 @@ class LpCompaction {
       apply_and_back_off(block, pairs, walls, moves, info);
       info.distance_seconds += seconds_since(t_check);
     }
+    deactivate(block);
+  }
+
+  /// The block's particles move in this LP (and may turn, until a close pair or wall says not).
+  void activate(const std::vector<std::size_t>& block) {
+    for (std::size_t i : block) active_[i] = 1, turns_[i] = 1;
+  }
+  void deactivate(const std::vector<std::size_t>& block) {
     for (std::size_t i : block) active_[i] = 0, column_of_[i] = -1;
   }
 
