@@ -155,22 +155,34 @@ class ConvexPolyhedron {
     }
     return at;
   }
-  /// The climb from `at` on, looking one step past every neighbour that ties with a local
-  /// maximum within round-off and climbing on from a higher vertex there (a regression found by
-  /// fuzzing: a plain climb stopped 3e-5 of the size short). At a face normal the face's
-  /// vertices tie and nothing beyond them is higher: the look costs a few dot products.
+  /// The climb from `at` on, looking past the plateau of vertices that tie with a local maximum
+  /// within round-off and climbing on from any higher vertex next to it (a regression found by
+  /// fuzzing: a plain climb stopped 3e-5 of the size short, beside a neighbour of its value whose
+  /// own climb led back). At a face normal the face's vertices tie and nothing next to them is
+  /// higher: the look costs a few dot products; a plateau wider than 32 vertices is scanned.
   [[nodiscard]] std::size_t support_index_past_ties(const Vec3<S>& n, std::size_t at) const {
     using std::abs;
     // Twice the round-off of one n·v (at most 3ε Σ|n_i||v_i|).
     const S round_off = S(8) * S(epsilon<S>()) * bounding_radius_ * (abs(n[0]) + abs(n[1]) + abs(n[2]));
+    std::array<std::size_t, 32> plateau{};
     while (true) {
       const S value = n.dot(vertices_[at]);
-      std::size_t next = at;
-      for (std::size_t k = neighbour_start_[at]; k < neighbour_start_[at + 1] && next == at; ++k) {
-        const std::size_t j = neighbours_[k];
-        if (!(n.dot(vertices_[j]) >= value - round_off)) continue;
-        const std::size_t beyond = support_index(n, j);
-        if (n.dot(vertices_[beyond]) > value) next = beyond;
+      std::size_t size = 0, next = at;
+      plateau[size++] = at;
+      for (std::size_t p = 0; p < size && next == at; ++p) {
+        for (std::size_t k = neighbour_start_[plateau[p]]; k < neighbour_start_[plateau[p] + 1]; ++k) {
+          const std::size_t j = neighbours_[k];
+          const S v = n.dot(vertices_[j]);
+          if (v > value) {
+            next = support_index(n, j);
+            break;
+          }
+          if (!(v >= value - round_off) || std::find(plateau.begin(), plateau.begin() + std::ptrdiff_t(size), j) !=
+                                               plateau.begin() + std::ptrdiff_t(size))
+            continue;
+          if (size == plateau.size()) return scan_index(n);
+          plateau[size++] = j;
+        }
       }
       if (next == at) return at;
       at = next;
