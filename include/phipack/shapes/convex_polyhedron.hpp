@@ -164,7 +164,7 @@ class ConvexPolyhedron {
     using std::abs;
     // Twice the round-off of one n·v (at most 3ε Σ|n_i||v_i|).
     const S round_off = S(8) * S(epsilon<S>()) * bounding_radius_ * (abs(n[0]) + abs(n[1]) + abs(n[2]));
-    std::array<std::size_t, 32> plateau{};
+    std::array<std::size_t, 32> plateau;  // entries past `size` are never read: no fill per call
     while (true) {
       const S value = n.dot(vertices_[at]);
       std::size_t size = 0, next = at;
