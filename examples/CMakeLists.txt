@@ -19,12 +19,23 @@ if(TARGET phipack::platform AND CLI11_FOUND)
   add_executable(phipack-platform platform/platform.cpp)
   target_link_libraries(phipack-platform PRIVATE phipack::platform phipack_warnings fmt::fmt CLI11::CLI11)
 endif()
+# Jamming in a periodic cell: the library's npt_compress with a thin main.
+if(CLI11_FOUND AND TARGET nlohmann_json::nlohmann_json)
+  add_executable(phipack-jam jam/jam.cpp)
+  target_link_libraries(phipack-jam PRIVATE phipack::phipack phipack_warnings fmt::fmt CLI11::CLI11
+                                            nlohmann_json::nlohmann_json)
+endif()
 
 # The example programs end to end, beside the unit tests.
 find_package(Python3 COMPONENTS Interpreter)
 if(PHIPACK_BUILD_TESTS AND TARGET phipack-pour AND Python3_FOUND)
   add_test(NAME examples.pour_cli
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/examples/pour_cli.sh $<TARGET_FILE:phipack-pour>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_packing.py)
+endif()
+if(PHIPACK_BUILD_TESTS AND TARGET phipack-jam AND Python3_FOUND)
+  add_test(NAME examples.jam_cli
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/examples/jam_cli.sh $<TARGET_FILE:phipack-jam>
                    ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_packing.py)
 endif()
 if(PHIPACK_BUILD_TESTS AND TARGET phipack-platform AND Python3_FOUND)

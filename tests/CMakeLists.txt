@@ -14,6 +14,7 @@ add_executable(phipack-tests
   scene/cell_grid.cpp
   scene/certificate.cpp
   scene/close_pairs.cpp
+  scene/periodic_cell.cpp
   scene/shape_set.cpp
   phi/quasi_phi.cpp
   phi/containment.cpp
@@ -29,6 +30,7 @@ add_executable(phipack-tests
   distance/signed_distance.cpp
   distance/extremes.cpp
   compact/monte_carlo.cpp
+  compact/npt.cpp
   compact/stages.cpp)
 if(PHIPACK_WITH_NLOPT)
   target_sources(phipack-tests PRIVATE nlp/nlopt_backend.cpp nlp/packing_problem.cpp)

@@ -5,6 +5,8 @@
 //   {
 //     "format": "phipack-packing", "version": 1, "units": "um",
 //     "container": {"type": "cuboid", "size": [l, w, h]},          // Ω = [0,l] × [0,w] × [0,h]
+//     (or "container": {"type": "periodic", "cell": [[ax,ay,az], [bx,by,bz], [cx,cy,cz]]}: rows are
+//      the lattice vectors, and an object at p is also at p + i·a + j·b + k·c)
 //     "shapes": [
 //       {"type": "convex_polyhedron", "vertices": [[x,y,z], ...], "faces": [[i,j,k,...], ...]},
 //       {"type": "cylinder", "radius": r, "length": L},                 // axis local z, centred
@@ -47,6 +49,15 @@ struct Mesh {
 inline nlohmann::json to_json(const Vec3<double>& v) { return {v[0], v[1], v[2]}; }
 inline nlohmann::json to_json(const Mat3<double>& m) {
   return {{m(0, 0), m(0, 1), m(0, 2)}, {m(1, 0), m(1, 1), m(1, 2)}, {m(2, 0), m(2, 1), m(2, 2)}};
+}
+
+inline nlohmann::json container_json(const phipack::Container& box) {
+  return {{"type", "cuboid"}, {"size", to_json(box.size)}};
+}
+inline nlohmann::json container_json(const phipack::PeriodicCell& cell) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int k = 0; k < 3; ++k) rows.push_back(to_json(cell.vector(k)));
+  return {{"type", "periodic"}, {"cell", rows}};
 }
 
 inline nlohmann::json shape_json(const phipack::ConvexPolyhedron<double>& p) {

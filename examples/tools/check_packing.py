@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """Re-checks a phipack packing.json on its own, without phipack: every convex polyhedron inside the
 container and no two overlapping, by the separating-axis test (face normals and edge-edge axes).
+In a periodic cell there is no containment to check, and each object is checked against every
+image of every other (and against its own images).
 
     python3 check_packing.py DIR/packing.json [--tolerance 1e-6]
 
@@ -54,9 +56,44 @@ def penetration(a, b):
 KNOWN = {
     "packing": {"format", "version", "units", "container", "shapes", "objects"},
     "container": {"type", "size"},
+    "periodic": {"type", "cell"},
     "object": {"shape", "position", "rotation", "size_class", "geometry"},
     "convex_polyhedron": {"type", "vertices", "faces"},
 }
+
+
+def translated(body, t):
+    verts, normals, dirs, centre, radius = body
+    return [tuple(v[i] + t[i] for i in range(3)) for v in verts], normals, dirs, \
+        tuple(centre[i] + t[i] for i in range(3)), radius
+
+
+def solve3(rows, p):
+    """f with p = f[0]*rows[0] + f[1]*rows[1] + f[2]*rows[2] (Cramer's rule)."""
+    a, b, c = rows
+    det = dot(a, cross(b, c))
+    return (dot(p, cross(b, c)) / det, dot(a, cross(p, c)) / det, dot(a, cross(b, p)) / det)
+
+
+def periodic_images(bodies, rows):
+    """Each object's images near the cell, as (object, shift, body, whether it is the one in the
+    cell): the object wrapped into the cell, and its copies within two bounding radii of the largest object of the cell's faces."""
+    volume = abs(dot(rows[0], cross(rows[1], rows[2])))
+    widths = [volume / math.sqrt(dot(cross(rows[(k + 1) % 3], rows[(k + 2) % 3]),
+                                     cross(rows[(k + 1) % 3], rows[(k + 2) % 3]))) for k in range(3)]
+    cut = 2 * max((b[4] for b in bodies), default=0.0)
+    layers = [math.ceil(cut / w) for w in widths]
+    out = []
+    for k, b in enumerate(bodies):
+        f = solve3(rows, b[3])
+        home = [-math.floor(x) for x in f]
+        for s in itertools.product(*(range(-n, n + 1) for n in layers)):
+            shift = tuple(home[i] + s[i] for i in range(3))
+            g = [f[i] + shift[i] for i in range(3)]
+            if any(g[i] < -cut / widths[i] or g[i] > 1 + cut / widths[i] for i in range(3)): continue
+            t = tuple(sum(shift[m] * rows[m][i] for m in range(3)) for i in range(3))
+            out.append((k, shift, translated(b, t), s == (0,) * 3))
+    return out
 
 
 def require_known(obj, kind, where):
@@ -76,8 +113,8 @@ def main():
     p = json.load(open(args.packing))
     if not isinstance(p, dict) or p.get("format") != "phipack-packing": sys.exit("not a phipack packing file")
     require_known(p, "packing", "packing")
-    require_known(p["container"], "container", "packing: container")
-    size = p["container"]["size"]
+    periodic = isinstance(p["container"], dict) and p["container"].get("type") == "periodic"
+    require_known(p["container"], "periodic" if periodic else "container", "packing: container")
     bodies = []
     for k, o in enumerate(p["objects"]):
         require_known(o, "object", f"packing: object {k}")
@@ -85,19 +122,29 @@ def main():
         if s["type"] != "convex_polyhedron": sys.exit("this checker handles convex polyhedra only, not " + s["type"])
         require_known(s, "convex_polyhedron", f"packing: shape {o['shape']}")
         bodies.append(placed(s, o))
-    violation = max((max(-v[i], v[i] - size[i]) for b in bodies for v in b[0] for i in range(3)), default=0.0)
+    if periodic:
+        # Every image near the cell; a pair is (an object in the cell, an image of another, or of
+        # itself), each counted once: the first has the lower index, or for an object and its own
+        # image, the image's shift from it is lexicographically positive.
+        violation = 0.0
+        items = periodic_images(bodies, p["container"]["cell"])
+        home = {k: (shift, body) for k, shift, body, inside in items if inside}
+    else:
+        size = p["container"]["size"]
+        violation = max((max(-v[i], v[i] - size[i]) for b in bodies for v in b[0] for i in range(3)), default=0.0)
+        items = [(k, (0, 0, 0), b, True) for k, b in enumerate(bodies)]
+        home = {k: ((0, 0, 0), b) for k, b in enumerate(bodies)}
     # A uniform grid on the bounding spheres keeps this linear in the number of objects.
     cell = 2 * max((b[4] for b in bodies), default=1.0)
     grid = {}
-    for k, b in enumerate(bodies): grid.setdefault(tuple(int(c // cell) for c in b[3]), []).append(k)
+    for item in items: grid.setdefault(tuple(int(c // cell) for c in item[2][3]), []).append(item)
     worst, pairs = 0.0, 0
-    for key, members in grid.items():
-        near = [j for d in itertools.product((-1, 0, 1), repeat=3)
-                for j in grid.get((key[0] + d[0], key[1] + d[1], key[2] + d[2]), [])]
-        for i in members:
-            for j in near:
-                if j <= i: continue
-                a, b = bodies[i], bodies[j]
+    for i, (si, a) in sorted(home.items()):
+        key = tuple(int(c // cell) for c in a[3])
+        for d in itertools.product((-1, 0, 1), repeat=3):
+            for j, sj, b, _ in grid.get((key[0] + d[0], key[1] + d[1], key[2] + d[2]), []):
+                rel = tuple(sj[m] - si[m] for m in range(3))
+                if j < i or (j == i and rel <= (0, 0, 0)): continue
                 if math.sqrt(dot(sub(a[3], b[3]), sub(a[3], b[3]))) > a[4] + b[4]: continue
                 pairs += 1
                 worst = max(worst, penetration(a, b))

@@ -29,6 +29,7 @@
 #include "phipack/scene/close_pairs.hpp"
 #include "phipack/scene/objects.hpp"
 #include "phipack/scene/packing.hpp"
+#include "phipack/scene/periodic_cell.hpp"
 #include "phipack/scene/shape_set.hpp"
 #include "phipack/shapes/convex_polyhedron.hpp"
 #include "phipack/shapes/convex_shape.hpp"

@@ -9,6 +9,10 @@
 // each other. `min_distance` is the least *proven lower bound* of the signed distance over those
 // pairs, never an estimate: a packing holds for ρ when min_distance ≥ ρ (up to the tolerance the
 // caller accepts) and worst_outside is 0.
+//
+// In a periodic cell the pairs are pairs of images (periodic_close_pairs): each object against
+// every image of every other, and against its own images; members of one composed object are
+// exempt from each other only within one image.
 #pragma once
 
 #include "phipack/phi/containment.hpp"
@@ -32,6 +36,7 @@ template <class S = double>
 struct PackingCertificate {
   S min_distance = std::numeric_limits<S>::infinity();  ///< least proven lower bound over the pairs
   std::pair<int, int> closest{-1, -1};                  ///< the pair of objects that attains it
+  ImageShift closest_shift{0, 0, 0};                    ///< in a periodic cell: the image of the second
   S worst_outside = S(0);  ///< largest containment violation (0: all inside, or no container)
   long pairs = 0;          ///< pairs of objects certified
   long contacts = 0;       ///< pairs closer than CertifyOptions::contact (each touches two objects)
@@ -84,15 +89,26 @@ PackingCertificate<double> certify(const Packing<Shape>& packing, const CertifyO
       c.worst_outside =
           std::max(c.worst_outside, detail::outside(packing.shape(i), packing.placement(i), *packing.container()));
   }
-  for (const auto& [i, j] : close_pairs(centres, radii, options.reach)) {
-    const auto a = std::size_t(i), b = std::size_t(j);
-    if (packing.same_owner(a, b)) continue;
-    const auto [lower, upper] =
-        detail::distance_bounds(packing.shape(a), packing.placement(a), packing.shape(b), packing.placement(b));
+  const auto check = [&](int i, int j, const ImageShift& shift, const Placement<double>& at_j) {
+    const auto [lower, upper] = detail::distance_bounds(
+        packing.shape(std::size_t(i)), packing.placement(std::size_t(i)), packing.shape(std::size_t(j)), at_j);
     ++c.pairs;
-    if (lower < c.min_distance) c.min_distance = lower, c.closest = {i, j};
+    if (lower < c.min_distance) c.min_distance = lower, c.closest = {i, j}, c.closest_shift = shift;
     if (upper < options.contact) ++c.contacts;
     if (upper < options.near) ++c.near_contacts;
+  };
+  if (const auto& cell = packing.periodic_cell()) {
+    for (const auto& e : periodic_close_pairs(*cell, centres, radii, options.reach)) {
+      if (e.shift == ImageShift{0, 0, 0} && packing.same_owner(std::size_t(e.i), std::size_t(e.j))) continue;
+      Placement<double> at_j = packing.placement(std::size_t(e.j));
+      at_j.translation = cell->image(at_j.translation, e.shift);
+      check(e.i, e.j, e.shift, at_j);
+    }
+    return c;
+  }
+  for (const auto& [i, j] : close_pairs(centres, radii, options.reach)) {
+    if (packing.same_owner(std::size_t(i), std::size_t(j))) continue;
+    check(i, j, {0, 0, 0}, packing.placement(std::size_t(j)));
   }
   return c;
 }

@@ -3,13 +3,15 @@
 // pour and the platform planner take and return it, so a packing built by one is the input of
 // the next, and it is checked once, here, rather than by every algorithm again.
 //
-// The container is the cuboid [0, l] × [0, w] × [0, h] with walls (Container); a packing without
-// one is a set of objects in free space. Other kinds of cell are further alternatives of the same
-// member, so an algorithm states which kinds it accepts.
+// The container is the cuboid [0, l] × [0, w] × [0, h] with walls (Container) or a periodic cell
+// (PeriodicCell: no walls, every object repeated by the lattice); a packing with neither is a set
+// of objects in free space. An algorithm states which it accepts (require_container,
+// require_periodic_cell).
 #pragma once
 
 #include "phipack/core/placement.hpp"
 #include "phipack/scene/objects.hpp"
+#include "phipack/scene/periodic_cell.hpp"
 
 #include <cmath>
 #include <optional>
@@ -61,6 +63,12 @@ class Packing {
     for (const auto& p : placements_) check_placement(p, "a placement of a packing");
     if (container_) check_container(*container_);
   }
+  /// The same in a periodic cell: object i is at placement(i) and at each of its images.
+  Packing(std::vector<Shape> shapes, std::vector<int> shape_of, std::vector<Placement<double>> placements,
+          PeriodicCell cell, std::vector<int> owner = {})
+      : Packing(std::move(shapes), std::move(shape_of), std::move(placements), std::nullopt, std::move(owner)) {
+    cell_ = std::move(cell);
+  }
 
   [[nodiscard]] std::size_t size() const { return placements_.size(); }
   [[nodiscard]] bool empty() const { return placements_.empty(); }
@@ -77,11 +85,18 @@ class Packing {
     return !owner_.empty() && owner_[i] == owner_[j];
   }
   [[nodiscard]] const std::optional<Container>& container() const { return container_; }
+  /// The periodic cell, when the packing is periodic (then it has no container).
+  [[nodiscard]] const std::optional<PeriodicCell>& periodic_cell() const { return cell_; }
 
   /// The container, or invalid_input naming `who` when the packing has none.
   [[nodiscard]] const Container& require_container(const char* who) const {
     if (!container_) throw invalid_input(std::string("phipack: ") + who + " needs a packing with a container");
     return *container_;
+  }
+  /// The periodic cell, or invalid_input naming `who` when the packing is not periodic.
+  [[nodiscard]] const PeriodicCell& require_periodic_cell(const char* who) const {
+    if (!cell_) throw invalid_input(std::string("phipack: ") + who + " needs a packing in a periodic cell");
+    return *cell_;
   }
 
   /// Moves object i (checked as the constructor checks).
@@ -96,9 +111,16 @@ class Packing {
     for (const auto& p : placements) check_placement(p, "a placement of a packing");
     placements_ = std::move(placements);
   }
+  /// Walls (or none): a periodic cell the packing had is dropped.
   void set_container(std::optional<Container> container) {
     if (container) check_container(*container);
     container_ = std::move(container);
+    cell_.reset();
+  }
+  /// A periodic cell (checked when it was made): a container the packing had is dropped.
+  void set_periodic_cell(PeriodicCell cell) {
+    cell_ = std::move(cell);
+    container_.reset();
   }
 
  private:
@@ -112,6 +134,18 @@ class Packing {
   std::vector<Placement<double>> placements_;
   std::vector<int> owner_;
   std::optional<Container> container_;
+  std::optional<PeriodicCell> cell_;
 };
+
+/// The share of the container's or the periodic cell's volume its objects fill (members of one
+/// composed object counted each); invalid_input for a packing with neither.
+template <class Shape>
+double density(const Packing<Shape>& packing) {
+  double volume = 0;
+  for (std::size_t i = 0; i < packing.size(); ++i) volume += detail::volume_of(packing.shape(i));
+  if (packing.periodic_cell()) return volume / packing.periodic_cell()->volume();
+  const auto& box = packing.require_container("density");
+  return volume / box.size.prod();
+}
 
 }  // namespace phipack

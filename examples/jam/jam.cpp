@@ -1,0 +1,178 @@
+// phipack-jam: jams N hard polyhedra in a periodic cell by NPT Monte Carlo under a rising pressure
+// (phipack::npt_compress) and reports the density and whether the packing stayed random (Q6, the
+// share of face-to-face contacts) — the figures of Jiao & Torquato, Phys. Rev. E 84, 041309 (2011)
+// for the Platonic solids' maximally random jammed packings.
+//
+//   phipack-jam --solid octahedron --n 1000 --seed 1 --out out/jam
+//
+// Writes DIR/packing.json (the format of examples/common/packing_io.hpp, periodic container),
+// DIR/summary.json, DIR/curve.csv (density against sweeps and pressure) and DIR/packing.ply.
+#include "../common/packing_io.hpp"
+
+#include <phipack/compact/npt.hpp>
+#include <phipack/scene/order.hpp>
+
+#include <fmt/core.h>
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+
+namespace {
+
+using Poly = phipack::ConvexPolyhedron<double>;
+
+/// The solid named, or the hull of a file of "x y z" lines; mean width 1.
+Poly solid_named(const std::string& solid, const std::string& hull) {
+  if (!hull.empty()) {
+    std::ifstream in(hull);
+    if (!in) throw std::invalid_argument("cannot read hull file " + hull);
+    std::vector<phipack::Vec3<double>> points;
+    double x, y, z;
+    while (in >> x >> y >> z) points.emplace_back(x, y, z);
+    return Poly::from_points(points).centered().scaled_to_mean_width(1.0);
+  }
+  static const std::map<std::string, phipack::PlatonicSolid> solids{
+      {"tetrahedron", phipack::PlatonicSolid::tetrahedron},
+      {"cube", phipack::PlatonicSolid::cube},
+      {"octahedron", phipack::PlatonicSolid::octahedron},
+      {"dodecahedron", phipack::PlatonicSolid::dodecahedron},
+      {"icosahedron", phipack::PlatonicSolid::icosahedron}};
+  const auto it = solids.find(solid);
+  if (it == solids.end())
+    throw std::invalid_argument("unknown solid '" + solid +
+                                "' (tetrahedron, cube, octahedron, dodecahedron, icosahedron)");
+  return phipack::platonic_solid<double>(it->second).centered().scaled_to_mean_width(1.0);
+}
+
+nlohmann::json packing_json(const phipack::Packing<Poly>& packing) {
+  nlohmann::json objects = nlohmann::json::array();
+  for (std::size_t i = 0; i < packing.size(); ++i)
+    objects.push_back({{"shape", packing.shape_index(i)},
+                       {"position", phipack_examples::to_json(packing.placement(i).translation)},
+                       {"rotation", phipack_examples::to_json(packing.placement(i).rotation)}});
+  nlohmann::json shapes = nlohmann::json::array();
+  for (const auto& s : packing.shapes()) shapes.push_back(phipack_examples::shape_json(s));
+  return {{"format", "phipack-packing"},
+          {"version", 1},
+          {"units", "mean width"},
+          {"container", phipack_examples::container_json(*packing.periodic_cell())},
+          {"shapes", shapes},
+          {"objects", objects}};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("Jam hard polyhedra in a periodic cell under a rising pressure (NPT Monte Carlo)");
+  std::string solid = "octahedron", hull, out = "jam-out";
+  long n = 1000;
+  bool quiet = false;
+  phipack::NptOptions o;
+  app.add_option("--solid", solid, "tetrahedron, cube, octahedron (default), dodecahedron or icosahedron");
+  app.add_option("--hull", hull, "instead of --solid: the convex hull of a file of 'x y z' lines");
+  app.add_option("--n", n, "particles (default 1000)")->check(CLI::Range(1L, 10000000L));
+  app.add_option("--seed", o.seed, "random seed (default 1)");
+  app.add_option("--seconds", o.seconds, "wall-time limit; the run stops early at it (default none)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--quick-sweeps", o.quick_sweeps, "sweeps of quick compression at most (default 20000)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--sweeps", o.sweeps, "NPT sweeps after it (default 10000)")->check(CLI::NonNegativeNumber);
+  app.add_option("--ramp-sweeps", o.ramp_sweeps, "sweeps of the first ramp, to --ramp-pressure (default 1000)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--start-pressure", o.start_pressure, "reduced pressure βP·v̄ of the first NPT sweep (default 100)");
+  app.add_option("--ramp-pressure", o.ramp_pressure, "reduced pressure at the end of the ramp (default 1000)");
+  app.add_option("--final-pressure", o.final_pressure, "reduced pressure of the last sweep (default 1e6)");
+  app.add_option("--threads", o.threads, "threads (the result does not depend on them; default 1)")
+      ->check(CLI::Range(1, 256));
+  app.add_flag(
+      "--no-shear", [&](std::int64_t) { o.shear = false; }, "cell moves without shears");
+  app.add_option("--out", out, "output directory (default jam-out)");
+  app.add_flag("--quiet", quiet, "no progress");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);  // prints the message (or the help, code 0)
+    return code == 0 ? 0 : 2;
+  }
+
+  std::optional<Poly> chosen;
+  try {
+    o.validate();
+    if (!hull.empty() && app.count("--solid")) throw std::invalid_argument("give either --solid or --hull");
+    chosen = solid_named(solid, hull);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "phipack-jam: {}\n", e.what());
+    return 2;
+  }
+  const Poly& shape = *chosen;
+  auto packing = phipack::dilute_packing<Poly>(
+      {shape}, std::size_t(n), [](std::size_t) { return 0; }, o.seed);
+  std::filesystem::create_directories(out);
+  std::ofstream curve(std::filesystem::path(out) / "curve.csv");
+  curve << "sweep,pressure,density,acceptance,cell_acceptance,seconds\n";
+  auto last = std::chrono::steady_clock::now();
+  const auto report = phipack::npt_compress(packing, o, [&](const phipack::NptSweep& s) {
+    if (!std::isfinite(s.pressure) || s.sweep % 10 == 0 || s.sweep == o.sweeps)
+      curve << fmt::format("{},{:.6g},{:.6f},{:.4f},{:.4f},{:.2f}\n", s.sweep, s.pressure, s.density, s.acceptance,
+                           s.cell_acceptance, s.seconds);
+    const auto now = std::chrono::steady_clock::now();
+    if (!quiet && now - last > std::chrono::seconds(2)) {
+      last = now;
+      fmt::print(stderr, "\rsweep {}/{}  pressure {:.3g}  density {:.4f}  acceptance {:.2f}  {:.0f} s   ", s.sweep,
+                 o.sweeps, s.pressure, s.density, s.acceptance, s.seconds);
+    }
+  });
+  if (!quiet) fmt::print(stderr, "\n");
+
+  const double mean_radius = phipack::detail::radius_of(shape);
+  const auto certificate = phipack::certify(packing, {0.0, 1e-9, 0.0});
+  const auto order = phipack::order_measures(packing, 0.02 * mean_radius, 0.02 * mean_radius);
+  const double density = phipack::density(packing);
+  phipack_examples::write_atomically((std::filesystem::path(out) / "packing.json").string(),
+                                     packing_json(packing).dump());
+  std::vector<phipack_examples::Mesh> meshes;
+  std::vector<std::array<int, 3>> colours;
+  for (std::size_t i = 0; i < packing.size(); ++i) {
+    meshes.push_back(phipack_examples::world_mesh(shape, packing.placement(i)));
+    colours.push_back(phipack_examples::palette(i));
+  }
+  phipack_examples::write_ply((std::filesystem::path(out) / "packing.ply").string(), meshes, colours);
+  const nlohmann::json summary{
+      {"solid", hull.empty() ? solid : "hull=" + hull},
+      {"n", n},
+      {"seed", o.seed},
+      {"density", density},
+      {"density_before_squeeze", report.density_before_squeeze},
+      {"extrapolated_density",
+       std::isfinite(report.extrapolated_density) ? nlohmann::json(report.extrapolated_density) : nlohmann::json()},
+      {"extrapolation_slope",
+       std::isfinite(report.extrapolation_slope) ? nlohmann::json(report.extrapolation_slope) : nlohmann::json()},
+      {"seconds", report.seconds},
+      {"sweeps", report.sweeps.size()},
+      {"quick_compression",
+       {{"steps", report.quick_steps},
+        {"kept", report.quick_kept},
+        {"sweeps", report.quick.empty() ? 0L : report.quick.back().sweep},
+        {"density", report.density_after_quick}}},
+      {"stopped", report.stopped == phipack::NptStop::time ? "time" : "sweeps"},
+      {"final_pressure", report.final_pressure},
+      {"moves", {{"tried", report.tried}, {"kept", report.kept}}},
+      {"cell_moves", {{"tried", report.cell_tried}, {"kept", report.cell_kept}}},
+      {"pair_tests", report.pair_tests},
+      {"order", {{"bonds", order.bonds}, {"q6", order.q6}, {"face_to_face", order.face_to_face}}},
+      {"certificate",
+       {{"pairs", certificate.pairs},
+        {"min_distance", certificate.min_distance},
+        {"holds", certificate.holds(0.0, 0.0)}}}};
+  phipack_examples::write_atomically((std::filesystem::path(out) / "summary.json").string(), summary.dump(2));
+  fmt::print(
+      "{} {}: density {:.4f} ({:.4f} extrapolated) after {} sweeps in {:.0f} s; Q6 {:.3f}, face-to-face {:.3f}; "
+      "certified {}\n",
+      n, summary["solid"].get<std::string>(), density, report.extrapolated_density, report.sweeps.size(),
+      report.seconds, order.q6, order.face_to_face, certificate.holds(0.0, 0.0) ? "yes" : "NO");
+  return certificate.holds(0.0, 0.0) ? 0 : 1;
+}

@@ -1,0 +1,855 @@
+// Compression of hard particles in a periodic cell under a rising pressure: NPT Monte Carlo, the
+// protocol that reaches the densities of jammed packings (the adaptive shrinking cell of Torquato
+// & Jiao, Phys. Rev. E 80, 041104, 2009; HOOMD-blue's HPMC with BoxMC). Gravity-driven settling
+// and annealing jam a pile layer by layer; here the whole packing is compressed at once.
+//
+// Each sweep tries one move per particle (a translation or a turn, as monte_carlo_compact does,
+// kept when the particle is proven apart from every image of every neighbour), then cell moves:
+// the logarithm of the volume (centres scaled with the cell), the length of one lattice vector,
+// or a shear (one lattice vector plus a multiple of another). A cell move is kept with probability
+// min(1, exp(−βP ΔV + M ln(V′/V))), M = N + 1 for ln-volume moves and N for the others, and only
+// when every pair of images is then proven apart. βP·v̄ (the reduced pressure, v̄ the mean particle
+// volume) follows NptOptions::pressure: a geometric ramp, then geometric again to a pressure at
+// which the packing is jammed. Move sizes are tuned per shape type and move kind to an acceptance.
+//
+// Every kept state is certified: at the end every pair of images is apart by the margin, and the
+// packing's periodic cell is the final lattice. The result is a function of the seed, not of the
+// number of threads (cells of one colour of a checkerboard move side by side, each from its own
+// random stream, as in monte_carlo_compact).
+//
+// The stages are members of detail::NptRun: the cell grid of a lattice (grid_for), a sweep
+// colour by colour (sweep) and one cell's moves (sweep_cell), a particle's trial (trial_move,
+// free_of_neighbours), a cell move (cell_move, trial_lattice, all_apart), the tuning of move
+// sizes (MoveSizes), and the last isotropic squeeze (squeeze).
+#pragma once
+
+#include "phipack/compact/compaction_scene.hpp"
+#include "phipack/compact/monte_carlo.hpp"
+#include "phipack/core/random.hpp"
+#include "phipack/core/rotation.hpp"
+#include "phipack/core/thread_crew.hpp"
+#include "phipack/scene/packing.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace phipack {
+
+/// The options of npt_compress. Pressures are reduced: βP·v̄, v̄ the mean particle volume.
+struct NptOptions {
+  // The pressure schedule of the NPT sweeps that follow the quick compression: they start from a
+  // dense state, so from a pressure that holds it (a pressure near 1 would melt it again).
+  double start_pressure = 100;    ///< at the first NPT sweep (default 100)
+  double ramp_pressure = 1000;    ///< reached after ramp_sweeps (default 1000)
+  long ramp_sweeps = 1000;        ///< the first, geometric ramp (default 1000 sweeps)
+  double final_pressure = 1e6;    ///< reached at the last sweep, geometrically from ramp_pressure (default 1e6: jammed)
+  long sweeps = 10000;            ///< NPT sweeps in all, the ramp's included (default 10 000)
+  double acceptance = 0.3;        ///< the acceptance particle moves are tuned to (default 0.3)
+  double cell_acceptance = 0.25;  ///< the acceptance cell moves are tuned to (default 0.25)
+  int cell_moves = 10;            ///< cell moves tried after each sweep (default 10)
+  bool shear = true;              ///< whether cell moves include shears (default true)
+  /// After each sweep, compress isotropically by greedy_share of the proven strain bound (when
+  /// the pressure favours it): far faster than random cell moves, which the closest pair limits.
+  bool greedy = true;
+  double greedy_share = 0.9;
+  /// Quick compression first (HOOMD-blue's QuickCompress, made a jamming protocol): the volume
+  /// shrunk by a share, overlaps removed by soft sweeps, the share grown by half after a step
+  /// that held and halved after one that did not, until it is below quick_min_step or
+  /// quick_sweeps have been spent. 0 quick_sweeps: none.
+  long quick_sweeps = 20000;
+  double quick_step = 0.02;      ///< the first share of the volume (default 2 %)
+  double quick_min_step = 1e-5;  ///< the share below which it stops (default 0.001 %)
+  long quick_relax = 100;        ///< soft sweeps a step may take (default 100)
+  bool squeeze = true;           ///< end with the largest isotropic compression that stays apart (default true)
+  /// The gap every pair of images keeps; 0 (default): 1e-7 of the mean bounding radius.
+  double margin = 0;
+  double seconds = std::numeric_limits<double>::infinity();  ///< wall-time limit (default none)
+  int threads = 1;                                           ///< the result does not depend on it (default 1)
+  std::uint64_t seed = 1;                                    ///< the result is a function of the seed
+
+  /// Throws invalid_input naming the first bad field.
+  void validate() const {
+    const std::string who = "phipack: npt_compress: ";
+    const auto positive = [&](double v, const char* name) {
+      if (!(v > 0) || !std::isfinite(v)) throw invalid_input(who + name + " must be finite and > 0");
+    };
+    positive(start_pressure, "start_pressure");
+    positive(ramp_pressure, "ramp_pressure");
+    positive(final_pressure, "final_pressure");
+    if (ramp_sweeps < 0) throw invalid_input(who + "ramp_sweeps must be ≥ 0");
+    if (sweeps < 0) throw invalid_input(who + "sweeps must be ≥ 0");
+    if (!(acceptance > 0 && acceptance < 1)) throw invalid_input(who + "acceptance must lie in (0, 1)");
+    if (!(cell_acceptance > 0 && cell_acceptance < 1)) throw invalid_input(who + "cell_acceptance must lie in (0, 1)");
+    if (cell_moves < 0) throw invalid_input(who + "cell_moves must be ≥ 0");
+    if (quick_sweeps < 0) throw invalid_input(who + "quick_sweeps must be ≥ 0");
+    if (!(quick_step > 0 && quick_step <= 0.5)) throw invalid_input(who + "quick_step must lie in (0, 0.5]");
+    if (!(quick_min_step > 0 && quick_min_step <= quick_step))
+      throw invalid_input(who + "quick_min_step must lie in (0, quick_step]");
+    if (quick_relax < 1) throw invalid_input(who + "quick_relax must be ≥ 1");
+    if (!(greedy_share > 0 && greedy_share < 1)) throw invalid_input(who + "greedy_share must lie in (0, 1)");
+    if (!(margin >= 0) || !std::isfinite(margin)) throw invalid_input(who + "margin must be finite and ≥ 0");
+    if (!(seconds >= 0)) throw invalid_input(who + "seconds must be ≥ 0");
+    if (threads < 1) throw invalid_input(who + "threads must be ≥ 1");
+  }
+
+  /// The reduced pressure of sweep k (0-based): geometric from start to ramp over ramp_sweeps,
+  /// then geometric from ramp to final over the rest.
+  [[nodiscard]] double pressure(long k) const {
+    const auto geometric = [](double from, double to, double t) { return from * std::pow(to / from, t); };
+    if (k < ramp_sweeps) return geometric(start_pressure, ramp_pressure, double(k) / double(ramp_sweeps));
+    const long rest = sweeps - ramp_sweeps;
+    if (rest <= 1) return ramp_pressure;
+    return geometric(ramp_pressure, final_pressure, double(k - ramp_sweeps) / double(rest - 1));
+  }
+};
+
+struct NptSweep {
+  long sweep = 0;
+  double pressure = 0;         ///< reduced, βP·v̄
+  double density = 0;          ///< after the sweep's cell moves
+  double acceptance = 0;       ///< particle moves kept / tried in this sweep
+  double cell_acceptance = 0;  ///< cell moves kept / tried, over the run so far
+  double seconds = 0;          ///< since the compression began
+};
+
+enum class NptStop { sweeps, time };
+
+struct NptReport {
+  double density_before = 0, density_after = 0;
+  double density_before_squeeze = 0;  ///< density_after less the squeeze's gain
+  /// The jamming density extrapolated from the sweeps at pressures of at least 100: the
+  /// intercept of density against density / pressure (the free-volume equation of state
+  /// βP·v̄ = d·φ / (φ_J − φ)), and its slope d. NaN when fewer than 10 sweeps qualify.
+  double extrapolated_density = std::numeric_limits<double>::quiet_NaN();
+  double extrapolation_slope = std::numeric_limits<double>::quiet_NaN();
+  double final_pressure = 0;
+  std::vector<NptSweep> sweeps;  ///< the NPT sweeps
+  std::vector<NptSweep> quick;   ///< after each quick-compression step (pressure infinite)
+  long quick_steps = 0, quick_kept = 0;
+  double density_after_quick = 0;
+  long tried = 0, kept = 0, cell_tried = 0, cell_kept = 0, pair_tests = 0;
+  double seconds = 0;
+  NptStop stopped = NptStop::sweeps;
+};
+
+namespace detail {
+
+/// Move sizes per (shape type, move kind), each scaled after every `every` trials towards an
+/// acceptance: by the kept share over the target, within [0.5, 1.5], and at most a cap.
+class MoveSizes {
+ public:
+  MoveSizes(std::size_t types, std::size_t kinds, double start, double cap, double target, long every = 50)
+      : kinds_(kinds),
+        size_(types * kinds, start),
+        cap_(cap),
+        target_(target),
+        every_(every),
+        tried_(size_.size(), 0),
+        kept_(size_.size(), 0) {}
+  [[nodiscard]] double size(std::size_t type, std::size_t kind) const { return size_[type * kinds_ + kind]; }
+  void count(std::size_t type, std::size_t kind, long tried, long kept) {
+    tried_[type * kinds_ + kind] += tried;
+    kept_[type * kinds_ + kind] += kept;
+  }
+  void tune() {
+    for (std::size_t k = 0; k < size_.size(); ++k) {
+      if (tried_[k] < every_) continue;
+      const double rate = double(kept_[k]) / double(tried_[k]);
+      size_[k] = std::min(cap_, size_[k] * std::clamp(rate / target_, 0.5, 1.5));
+      tried_[k] = kept_[k] = 0;
+    }
+  }
+
+ private:
+  std::size_t kinds_;
+  std::vector<double> size_;
+  double cap_, target_;
+  long every_;
+  std::vector<long> tried_, kept_;
+};
+
+/// One NPT compression over the packing's objects in its periodic cell.
+///
+/// Positions are kept as fractional coordinates f (in [0, 1) at the start of each sweep), so a
+/// cell move scales the centres with the cell without touching them. The cell grid divides the
+/// fractional cube into n_a slabs along each lattice vector, each at least 2·(largest radius) +
+/// margin wide, so every image within reach of a particle lies in its own or the 26 cells around
+/// it, counted with wrap-around (with n_a ≤ 2 one cell is visited as several, with different
+/// image shifts, which is what it is). n_a is even or 1, so a checkerboard of 8 colours has no
+/// two cells of one colour side by side, across the wrap as well.
+template <class Shape>
+class NptRun {
+ public:
+  NptRun(const Packing<Shape>& packing, const NptOptions& options, ThreadCrew& crew)
+      : packing_(packing),
+        options_(options),
+        crew_(crew),
+        n_(packing.size()),
+        lattice_(packing.require_periodic_cell("npt_compress").lattice()) {
+    radius_.resize(n_);
+    double mean_radius = 0, volume = 0;
+    std::size_t types = 0;
+    for (std::size_t i = 0; i < n_; ++i) {
+      radius_[i] = radius_of(packing.shape(i));
+      largest_ = std::max(largest_, radius_[i]);
+      mean_radius += radius_[i] / double(n_);
+      volume += volume_of(packing.shape(i));
+      types = std::max(types, std::size_t(packing.shape_index(i)) + 1);
+    }
+    particle_volume_ = volume;
+    types_ = types;
+    margin_ = options.margin > 0 ? options.margin : 1e-7 * mean_radius;
+    side_ = 2 * largest_ + margin_;
+    // Translations are in mean radii, turns in radians; both start at 0.05 and stay below 1.
+    moves_ = MoveSizes(types, 2, 0.05, 1.0, options.acceptance);
+    mean_radius_ = mean_radius;
+    // Cell moves are few (one a sweep): tuned after every 10 of a kind, from 1 %.
+    cell_sizes_ = MoveSizes(1, 3, 0.01, 0.1, options.cell_acceptance, 10);
+    const PeriodicCell cell(lattice_);
+    if (!(cell.widths().minCoeff() >= side_))
+      throw invalid_input("phipack: npt_compress: the periodic cell is narrower (" +
+                          std::to_string(cell.widths().minCoeff()) + ") than two of its largest objects (" +
+                          std::to_string(side_) + "): an object would meet its own image");
+    inverse_transpose_ = lattice_.inverse().transpose();
+    f_.resize(n_);
+    at_.resize(n_);
+    for (std::size_t i = 0; i < n_; ++i) {
+      f_[i] = cell.fractional(packing.placement(i).translation);
+      at_[i] = packing.placement(i);
+    }
+    wrap_all();
+    axes_.resize(n_);
+    blocker_.assign(n_, -1);
+    trial_at_.resize(n_);
+    if (!all_apart(lattice_))
+      throw invalid_input("phipack: npt_compress needs a packing whose objects are apart (by the margin, " +
+                          std::to_string(margin_) + ") from every image of every other; objects " +
+                          std::to_string(blocking_.first) + " and " + std::to_string(blocking_.second) + " are not");
+  }
+
+  [[nodiscard]] double density() const { return particle_volume_ / std::abs(lattice_.determinant()); }
+  [[nodiscard]] const Mat3<double>& lattice() const { return lattice_; }
+  [[nodiscard]] long pair_tests() const { return pair_tests_; }
+  [[nodiscard]] std::pair<long, long> cell_counts() const { return {cell_tried_, cell_kept_}; }
+
+  /// The placements, centres wrapped into the cell.
+  [[nodiscard]] std::vector<Placement<double>> placements() const { return at_; }
+
+  /// One sweep at reduced pressure `pressure`: a move per particle, then the cell moves.
+  /// Returns particle moves tried and kept.
+  std::pair<long, long> sweep(long index, double pressure) {
+    const auto moves = particle_sweep(index, false);
+    strain_bound_ = options_.cell_moves > 0 ? strain_bound(0.05) : 0.0;
+    if (options_.greedy) greedy_compression(pressure);
+    std::mt19937_64 rng(options_.seed ^ (0x94d049bb133111ebULL * std::uint64_t(index + 1)));
+    for (int m = 0; m < options_.cell_moves; ++m) cell_move(pressure, rng);
+    cell_sizes_.tune();
+    return moves;
+  }
+
+  /// One quick-compression step: the volume shrunk by the share `step` (centres with it), then
+  /// sweeps under the soft rule — a move is kept when the particle overlaps no more neighbours
+  /// than before — until no pair of images overlaps, at most `relax` sweeps (numbered from
+  /// `index`). Kept if the overlaps were all removed, undone otherwise. Returns whether it was
+  /// kept, and the sweeps it took.
+  std::pair<bool, long> compress_step(double step, long index, long relax) {
+    wrap_all();
+    saved_f_ = f_;
+    saved_at_ = at_;
+    const Mat3<double> saved_lattice = lattice_;
+    const Mat3<double> trial = std::cbrt(1 - step) * lattice_;
+    if (!wide_enough(trial)) return {false, 0};
+    set_lattice(trial);
+    for (long k = 0; k < relax; ++k) {
+      if (mark_overlapping() == 0) return {true, k};
+      particle_sweep(index + k, true);
+    }
+    if (mark_overlapping() == 0) return {true, relax};
+    f_ = saved_f_;
+    at_ = saved_at_;
+    set_lattice(saved_lattice);
+    return {false, relax};
+  }
+
+  /// One move per particle, cell by cell, colour by colour; `soft` keeps moves that do not add
+  /// overlaps (quick compression) rather than only those free of them. Returns moves tried and kept.
+  std::pair<long, long> particle_sweep(long index, bool soft) {
+    soft_ = soft;
+    sweep_ = index;
+    std::mt19937_64 master(options_.seed ^ (0x9e3779b97f4a7c15ULL * std::uint64_t(index + 1)));
+    wrap_all();
+    grid_for(lattice_, master);
+    sweep_seed_ = master();
+    long tried = 0, kept = 0;
+    for (int colour = 0; colour < 8; ++colour) {
+      colour_cells_.clear();
+      for (long z = (colour >> 2) & 1; z < counts_[2]; z += 2)
+        for (long y = (colour >> 1) & 1; y < counts_[1]; y += 2)
+          for (long x = colour & 1; x < counts_[0]; x += 2)
+            if (!cells_[cell_index({x, y, z})].empty()) colour_cells_.push_back({x, y, z});
+      work_.resize(std::size_t(crew_.size()));
+      for (auto& w : work_) {
+        w.counts.assign(types_ * 4, 0);
+        w.pair_tests = 0;
+      }
+      crew_.for_each(colour_cells_.size(),
+                     [&](std::size_t m, int worker) { sweep_cell(colour_cells_[m], work_[std::size_t(worker)]); });
+      for (const auto& w : work_) {
+        pair_tests_ += w.pair_tests;
+        for (std::size_t k = 0; k < w.counts.size() / 2; ++k) {
+          moves_.count(k / 2, k % 2, w.counts[2 * k], w.counts[2 * k + 1]);
+          tried += w.counts[2 * k];
+          kept += w.counts[2 * k + 1];
+        }
+      }
+    }
+    moves_.tune();
+    return {tried, kept};
+  }
+
+  /// The largest isotropic compression, by bisection on the scale, at which every pair of
+  /// images is still proven apart. Returns the density gained.
+  double squeeze() {
+    const double before = density();
+    wrap_all();
+    double lo = 1, hi = 0.9;  // lo: known to hold; hi: to try
+    for (int step = 0; step < 40 && lo - hi > 1e-9; ++step) {
+      const Mat3<double> trial = hi * lattice_;
+      if (wide_enough(trial) && all_apart(trial))
+        lo = hi, hi = std::max(0.5, hi - 2 * (1 - hi));  // it held: try further
+      else
+        hi = 0.5 * (lo + hi);
+      if (lo == hi) break;
+    }
+    if (lo < 1) set_lattice(lo * lattice_);
+    return density() - before;
+  }
+
+ private:
+  struct CachedAxis {
+    long key;  ///< the other object and the image shift
+    long used;
+    Vec3<double> axis;
+  };
+  struct alignas(64) Work {
+    std::vector<long> counts;  ///< per (type, kind): tried, kept
+    long pair_tests = 0;
+    std::vector<int> order;  ///< scratch: a cell's members in the order they move
+  };
+  using Cell = std::array<long, 3>;
+
+  [[nodiscard]] std::size_t cell_index(const Cell& c) const {
+    return std::size_t((c[2] * counts_[1] + c[1]) * counts_[0] + c[0]);
+  }
+  /// Whether no object can meet its own image: no lattice vector is shorter than the least
+  /// width, and an object's image is then more than 2·radius + margin away.
+  [[nodiscard]] bool wide_enough(const Mat3<double>& lattice) const {
+    return PeriodicCell(lattice).widths().minCoeff() > side_;
+  }
+
+  /// Fractional coordinates into [0, 1), placements to match.
+  void wrap_all() {
+    for (std::size_t i = 0; i < n_; ++i) {
+      for (int a = 0; a < 3; ++a) f_[i][a] -= std::floor(f_[i][a]);
+      at_[i].translation = lattice_.transpose() * f_[i];
+    }
+  }
+  void set_lattice(const Mat3<double>& lattice) {
+    lattice_ = lattice;
+    inverse_transpose_ = lattice_.inverse().transpose();
+    for (std::size_t i = 0; i < n_; ++i) at_[i].translation = lattice_.transpose() * f_[i];
+  }
+
+  /// The grid of a lattice, shifted by a random fraction of a cell (none without a stream), every
+  /// particle in its cell; `wrap_` is the whole-cell shift that puts f + shift in [0, 1).
+  void grid_for(const Mat3<double>& lattice, std::mt19937_64& rng, bool shifted = true) {
+    const Vec3<double> w = PeriodicCell(lattice).widths();
+    for (int a = 0; a < 3; ++a) {
+      long n = std::max(1L, long(std::floor(w[a] / side_)));
+      if (n > 1 && n % 2 == 1) --n;
+      counts_[std::size_t(a)] = n;
+      shift_[a] = shifted ? unit_uniform(rng) / double(n) : 0.0;
+    }
+    cells_.resize(std::size_t(counts_[0] * counts_[1] * counts_[2]));
+    for (auto& c : cells_) c.clear();
+    home_.resize(n_);
+    wrap_.resize(n_);
+    for (std::size_t i = 0; i < n_; ++i) {
+      for (int a = 0; a < 3; ++a) {
+        double g = f_[i][a] + shift_[a];
+        wrap_[i][std::size_t(a)] = -int(std::floor(g));
+        g += wrap_[i][std::size_t(a)];
+        home_[i][std::size_t(a)] =
+            std::clamp(long(std::floor(g * double(counts_[std::size_t(a)]))), 0L, counts_[std::size_t(a)] - 1);
+      }
+      cells_[cell_index(home_[i])].push_back(int(i));
+    }
+  }
+
+  /// f(j, s) for every neighbour image: object j shifted by s lattice vectors (relative to the
+  /// fractional coordinates kept) lies in one of the 27 cells around i's. Stops when f is false;
+  /// returns whether it never was.
+  template <class F>
+  bool for_each_neighbour(std::size_t i, F&& f) const {
+    const Cell& h = home_[i];
+    for (long dz = -1; dz <= 1; ++dz)
+      for (long dy = -1; dy <= 1; ++dy)
+        for (long dx = -1; dx <= 1; ++dx) {
+          Cell c{h[0] + dx, h[1] + dy, h[2] + dz};
+          std::array<int, 3> period{};
+          for (std::size_t a = 0; a < 3; ++a) {
+            period[a] = c[a] < 0 ? -1 : (c[a] >= counts_[a] ? 1 : 0);
+            c[a] -= period[a] * counts_[a];
+          }
+          for (int j : cells_[cell_index(c)]) {
+            const auto jj = std::size_t(j);
+            const ImageShift s{wrap_[jj][0] - wrap_[i][0] + period[0], wrap_[jj][1] - wrap_[i][1] + period[1],
+                               wrap_[jj][2] - wrap_[i][2] + period[2]};
+            if (jj == i) continue;  // itself, or its own image: the cell is wide enough (wide_enough)
+            if (!f(jj, s)) return false;
+          }
+        }
+    return true;
+  }
+
+  /// The cache key of j's image by s (each entry of s is within ±3: two wraps and a period).
+  static long image_key(std::size_t j, const ImageShift& s) {
+    return long(j) * 729 + (s[0] + 4) + 9 * (s[1] + 4) + 81 * (s[2] + 4);
+  }
+
+  /// Whether object i at `pi` is proven apart from object j's image at `pj`, with the pair's
+  /// cached direction (kept by i).
+  bool apart(std::size_t i, const Placement<double>& pi, std::size_t j, const ImageShift& s,
+             const Placement<double>& pj, long& tests) {
+    const double reach = radius_[i] + radius_[j] + margin_;
+    if ((pj.translation - pi.translation).squaredNorm() > reach * reach) return true;
+    ++tests;
+    auto& cache = axes_[i];
+    const long key = image_key(j, s);
+    auto it = std::find_if(cache.begin(), cache.end(), [&](const auto& e) { return e.key == key; });
+    if (it == cache.end()) {
+      if (cache.size() >= 32) std::erase_if(cache, [&](const auto& e) { return e.used + 2 < sweep_; });
+      cache.push_back({key, sweep_, Vec3<double>::Zero()});
+      it = cache.end() - 1;
+    }
+    it->used = sweep_;
+    return parts_apart(packing_.shape(i), pi, packing_.shape(j), pj, margin_, it->axis);
+  }
+
+  /// The placement of j's image by s (relative to the kept fractional coordinates) in `lattice`.
+  [[nodiscard]] Placement<double> image_of(std::size_t j, const ImageShift& s, const Mat3<double>& lattice,
+                                           const std::vector<Placement<double>>& at) const {
+    Placement<double> p = at[j];
+    p.translation += lattice.transpose() * Vec3<double>(s[0], s[1], s[2]);
+    return p;
+  }
+
+  /// One cell's moves, in an order drawn from the cell's own stream.
+  void sweep_cell(const Cell& c, Work& work) {
+    const auto& members = cells_[cell_index(c)];
+    std::mt19937_64 rng(sweep_seed_ ^ (0xbf58476d1ce4e5b9ULL * std::uint64_t(cell_index(c) + 1)));
+    std::normal_distribution<double> gauss;
+    auto& order = work.order;
+    order.assign(members.begin(), members.end());
+    std::shuffle(order.begin(), order.end(), rng);
+    for (int id : order) {
+      // In a soft sweep an overlapping particle has several tries: it is where the rest waits.
+      for (int t = 0, tries = soft_ && overlapping_[std::size_t(id)] ? 8 : 1; t < tries; ++t)
+        move_one(id, rng, gauss, work);
+    }
+  }
+
+  /// One trial move of particle `id`, kept by the sweep's rule.
+  void move_one(int id, std::mt19937_64& rng, std::normal_distribution<double>& gauss, Work& work) {
+    const auto i = std::size_t(id);
+    const auto type = std::size_t(packing_.shape_index(i));
+    const int kind = unit_uniform(rng) < 0.5 ? 0 : 1;
+    const auto [trial, f] = trial_move(i, kind, rng, gauss);
+    ++work.counts[4 * type + 2 * std::size_t(kind)];
+    if (!stays_home(i, f) || !(soft_ ? no_more_overlaps(i, trial, work) : free_of_neighbours(i, trial, work))) return;
+    at_[i] = trial;
+    f_[i] = f;
+    ++work.counts[4 * type + 2 * std::size_t(kind) + 1];
+  }
+
+  /// A translation uniform in the cube of the type's move size (times the mean radius), or a
+  /// turn about a uniform axis by an angle uniform up to its turn size; and its fractional centre.
+  std::pair<Placement<double>, Vec3<double>> trial_move(std::size_t i, int kind, std::mt19937_64& rng,
+                                                        std::normal_distribution<double>& gauss) const {
+    const auto type = std::size_t(packing_.shape_index(i));
+    Placement<double> trial = at_[i];
+    Vec3<double> f = f_[i];
+    if (kind == 0) {
+      Vec3<double> d;
+      for (int a = 0; a < 3; ++a) d[a] = moves_.size(type, 0) * mean_radius_ * (2 * unit_uniform(rng) - 1);
+      trial.translation += d;
+      f += inverse_transpose_ * d;
+    } else {
+      Vec3<double> w;
+      for (int a = 0; a < 3; ++a) w[a] = gauss(rng);  // in order: a call's arguments have none
+      w *= moves_.size(type, 1) * unit_uniform(rng) / std::max(w.norm(), 1e-300);
+      trial = moved(at_[i], Vec3<double>::Zero(), w, 1.0);
+    }
+    return {trial, f};
+  }
+
+  /// Whether the fractional centre stays in its cell (another thread may be moving the particles
+  /// two cells away).
+  [[nodiscard]] bool stays_home(std::size_t i, const Vec3<double>& f) const {
+    for (int a = 0; a < 3; ++a) {
+      const double g = (f[a] + shift_[a] + wrap_[i][std::size_t(a)]) * double(counts_[std::size_t(a)]);
+      const auto along = double(home_[i][std::size_t(a)]);
+      if (g < along || g >= along + 1) return false;
+    }
+    return true;
+  }
+
+  /// Whether the trial is proven apart from every image of every neighbour; the neighbour that
+  /// blocked the particle's last rejected move is tried first.
+  bool free_of_neighbours(std::size_t i, const Placement<double>& trial, Work& work) {
+    const int first = blocker_[i];
+    bool first_found = false;
+    if (first >= 0) {
+      const bool ok = for_each_neighbour(i, [&](std::size_t j, const ImageShift& s) {
+        if (int(j) != first) return true;
+        first_found = true;
+        return apart(i, trial, j, s, image_of(j, s, lattice_, at_), work.pair_tests);
+      });
+      if (!ok) return false;
+    }
+    return for_each_neighbour(i, [&](std::size_t j, const ImageShift& s) {
+      if (first_found && int(j) == first) return true;
+      if (apart(i, trial, j, s, image_of(j, s, lattice_, at_), work.pair_tests)) return true;
+      blocker_[i] = int(j);
+      return false;
+    });
+  }
+
+  /// The neighbour images object i at p is not proven apart from: how many (counted up to
+  /// limit + 1) and the sum of their centres' distances from p.
+  std::pair<int, double> overlaps(std::size_t i, const Placement<double>& p, int limit, Work& work) {
+    int count = 0;
+    double distance = 0;
+    for_each_neighbour(i, [&](std::size_t j, const ImageShift& s) {
+      const Placement<double> pj = image_of(j, s, lattice_, at_);
+      if (!apart(i, p, j, s, pj, work.pair_tests)) {
+        ++count;
+        distance += (pj.translation - p.translation).norm();
+      }
+      return count <= limit;
+    });
+    return {count, distance};
+  }
+  /// Marks the objects not proven apart from some neighbour image; returns how many.
+  long mark_overlapping() {
+    std::mt19937_64 none;
+    grid_for(lattice_, none, false);
+    overlapping_.assign(n_, 0);
+    crew_.for_each(n_, [&](std::size_t i, int) {
+      Work w;
+      overlapping_[i] = overlaps(i, at_[i], 0, w).first > 0 ? 1 : 0;
+    });
+    long count = 0;
+    for (char c : overlapping_) count += c;
+    return count;
+  }
+
+  /// The soft rule of quick compression: the trial overlaps fewer neighbours than i does now, or
+  /// as many with their centres no nearer in all (so overlapping pairs drift apart rather than
+  /// into each other). An object not marked overlapping at the sweep's start must stay free of
+  /// overlaps (if a neighbour has since moved into it, that rule is only stricter).
+  bool no_more_overlaps(std::size_t i, const Placement<double>& trial, Work& work) {
+    if (!overlapping_[i]) return free_of_neighbours(i, trial, work);
+    const auto [before, near_before] = overlaps(i, at_[i], std::numeric_limits<int>::max() - 1, work);
+    if (before == 0) return free_of_neighbours(i, trial, work);
+    const auto [after, near_after] = overlaps(i, trial, before, work);
+    return after < before || (after == before && near_after >= near_before);
+  }
+
+  /// A cell move drawn from the stream, kept by the NPT acceptance and when all pairs are apart.
+  void cell_move(double pressure, std::mt19937_64& rng) {
+    const int kinds = options_.shear ? 3 : 2;
+    const auto kind = std::size_t(std::min(kinds - 1, int(unit_uniform(rng) * kinds)));
+    const Mat3<double> trial = trial_lattice(kind, rng);
+    const double v = std::abs(lattice_.determinant()), v_new = std::abs(trial.determinant());
+    const double mean_volume = particle_volume_ / double(n_);
+    const double m = kind == 0 ? double(n_ + 1) : double(n_);
+    const double log_p = -(pressure / mean_volume) * (v_new - v) + m * std::log(v_new / v);
+    const double draw = unit_uniform(rng);
+    ++cell_tried_;
+    long kept = 0;
+    if ((log_p >= 0 || draw < std::exp(log_p)) && (kind != 2 || reduced(trial)) && wide_enough(trial)) {
+      // Within the sweep's strain bound the move is proven without a pair test; beyond it, every
+      // pair is tested (and the bound is spent).
+      const double e = strain_of(trial);
+      if (e < strain_bound_) {
+        strain_bound_ = (strain_bound_ - e) / (1 + e);
+        kept = 1;
+      } else if (all_apart(trial)) {
+        strain_bound_ = 0;
+        kept = 1;
+      }
+    }
+    if (kept) {
+      set_lattice(trial);
+      ++cell_kept_;
+    }
+    cell_sizes_.count(0, kind, 1, kept);
+  }
+
+  /// The isotropic compression by most of the strain bound, kept by the pressure's Metropolis
+  /// factor (a draw-free test: kept when the factor is at least 1).
+  void greedy_compression(double pressure) {
+    const double e = options_.greedy_share * strain_bound_;
+    if (!(e > 0)) return;
+    const Mat3<double> trial = (1 - e) * lattice_;
+    const double v = std::abs(lattice_.determinant()), v_new = std::abs(trial.determinant());
+    const double log_p = -(pressure / (particle_volume_ / double(n_))) * (v_new - v) + double(n_) * std::log(v_new / v);
+    if (log_p < 0 || !wide_enough(trial)) return;
+    strain_bound_ = (strain_bound_ - e) / (1 + e);
+    set_lattice(trial);
+  }
+
+  /// A bound e on how much a change of lattice can move one image relative to another, per unit
+  /// of their distance: r′ = (H′ᵀH⁻ᵀ) r, so |r′ − r| ≤ ‖H′ᵀH⁻ᵀ − I‖_F · |r|.
+  [[nodiscard]] double strain_of(const Mat3<double>& trial) const {
+    return (trial.transpose() * inverse_transpose_ - Mat3<double>::Identity()).norm();
+  }
+
+  /// The least proven (gap − margin) / distance over every pair of images, at most `cap`: a
+  /// lattice change of strain e below it keeps every pair apart, since a gap shrinks by at most
+  /// as much as the pair's centres move (rigid shapes), e·r. Each pair's gap is the larger of
+  /// its bounding spheres' and the signed distance's proven lower bound, and a pair whose spheres
+  /// already prove more than the least found so far is not measured; so the answer is the same
+  /// for any order of pairs and number of threads.
+  double strain_bound(double cap) {
+    std::mt19937_64 none;
+    grid_for(lattice_, none, false);
+    bound_per_worker_.assign(std::size_t(crew_.size()), cap);
+    crew_.for_each(n_, [&](std::size_t i, int worker) {
+      double& best = bound_per_worker_[std::size_t(worker)];
+      for_each_neighbour(i, [&](std::size_t j, const ImageShift& s) {
+        if (j < i) return true;
+        const Placement<double> pj = image_of(j, s, lattice_, at_);
+        const double r = (pj.translation - at_[i].translation).norm();
+        const double spheres = r - radius_[i] - radius_[j];
+        if (spheres - margin_ >= best * r) return true;
+        for_each_convex(packing_.shape(i), at_[i], [&](const auto& ca, const Placement<double>& wa) {
+          for_each_convex(packing_.shape(j), pj, [&](const auto& cb, const Placement<double>& wb) {
+            const double gap = std::max(spheres, double(signed_distance(ca, wa, cb, wb).lower));
+            best = std::min(best, std::max(0.0, (gap - margin_) / r));
+          });
+        });
+        return true;
+      });
+    });
+    return *std::min_element(bound_per_worker_.begin(), bound_per_worker_.end());
+  }
+
+  /// Kind 0: the volume scaled by exp(δ u); 1: one lattice vector's length by 1 + δ u; 2: one
+  /// lattice vector plus δ u times another (u uniform in [−1, 1], δ the kind's move size).
+  Mat3<double> trial_lattice(std::size_t kind, std::mt19937_64& rng) const {
+    const double u = 2 * unit_uniform(rng) - 1, delta = cell_sizes_.size(0, kind);
+    Mat3<double> trial = lattice_;
+    if (kind == 0) return trial * std::cbrt(std::exp(delta * u));
+    const int k = std::min(2, int(unit_uniform(rng) * 3));
+    if (kind == 1) {
+      trial.row(k) *= 1 + delta * u;
+    } else {
+      const int other = (k + 1 + std::min(1, int(unit_uniform(rng) * 2))) % 3;
+      trial.row(k) += delta * u * lattice_.row(other);
+    }
+    return trial;
+  }
+
+  /// Whether no lattice vector leans more than half its length over another: shears stay within
+  /// a reduced cell, whose grid the widths describe well.
+  static bool reduced(const Mat3<double>& lattice) {
+    for (int k = 0; k < 3; ++k)
+      for (int m = 0; m < 3; ++m)
+        if (k != m && std::abs(lattice.row(k).dot(lattice.row(m))) > 0.5 * lattice.row(m).squaredNorm()) return false;
+    return true;
+  }
+
+  /// Whether every pair of images is proven apart with the centres scaled into `lattice`
+  /// (fractional coordinates kept). The pair that failed last time is tried first.
+  bool all_apart(const Mat3<double>& lattice) {
+    std::mt19937_64 none;
+    grid_for(lattice, none, false);
+    for (std::size_t i = 0; i < n_; ++i) {
+      trial_at_[i] = at_[i];
+      trial_at_[i].translation = lattice.transpose() * f_[i];
+    }
+    const auto test = [&](std::size_t i) {
+      return for_each_neighbour(i, [&](std::size_t j, const ImageShift& s) {
+        if (j < i) return true;  // each pair once
+        if (apart(i, trial_at_[i], j, s, image_of(j, s, lattice, trial_at_), pair_tests_)) return true;
+        blocking_ = {int(i), int(j)};
+        return false;
+      });
+    };
+    const auto first = std::size_t(std::max(0, blocking_.first));
+    if (first < n_ && !test(first)) return false;
+    for (std::size_t i = 0; i < n_; ++i)
+      if (i != first && !test(i)) return false;
+    return true;
+  }
+
+  const Packing<Shape>& packing_;
+  const NptOptions& options_;
+  ThreadCrew& crew_;
+  std::size_t n_;
+  Mat3<double> lattice_, inverse_transpose_;
+  std::size_t types_ = 1;
+  std::vector<double> radius_;
+  double largest_ = 0, mean_radius_ = 0, particle_volume_ = 0, margin_ = 0, side_ = 0;
+  MoveSizes moves_{1, 2, 0.05, 1.0, 0.3};
+  MoveSizes cell_sizes_{1, 3, 1e-3, 0.1, 0.25};
+  std::vector<Vec3<double>> f_;
+  std::vector<Placement<double>> at_, trial_at_;
+  std::vector<std::vector<CachedAxis>> axes_;
+  std::vector<int> blocker_;
+  std::pair<int, int> blocking_{0, 0};
+  std::array<long, 3> counts_{1, 1, 1};
+  Vec3<double> shift_ = Vec3<double>::Zero();
+  std::vector<std::vector<int>> cells_;
+  std::vector<Cell> home_;
+  std::vector<std::array<int, 3>> wrap_;
+  std::vector<Cell> colour_cells_;
+  std::vector<Work> work_;
+  long sweep_ = 0, pair_tests_ = 0, cell_tried_ = 0, cell_kept_ = 0;
+  bool soft_ = false;
+  std::vector<char> overlapping_;  ///< per object, in a soft sweep: overlapping at its start
+  std::vector<Vec3<double>> saved_f_;
+  std::vector<Placement<double>> saved_at_;
+  double strain_bound_ = 0;  ///< what cell moves may still strain the lattice by without a pair test
+  std::vector<double> bound_per_worker_;
+  std::uint64_t sweep_seed_ = 0;
+};
+
+/// The free-volume fit of density against density / pressure over the sweeps at pressure ≥ 100:
+/// {intercept φ_J, slope d}, NaN when fewer than 10 sweeps qualify.
+inline std::pair<double, double> jamming_fit(const std::vector<NptSweep>& sweeps) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  long n = 0;
+  for (const auto& s : sweeps) {
+    if (s.pressure < 100) continue;
+    const double x = s.density / s.pressure, y = s.density;
+    sx += x, sy += y, sxx += x * x, sxy += x * y, ++n;
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (n < 10) return {nan, nan};
+  const double det = double(n) * sxx - sx * sx;
+  if (!(det > 0)) return {nan, nan};
+  const double slope = (double(n) * sxy - sx * sy) / det;
+  return {(sy - slope * sx) / double(n), -slope};
+}
+
+}  // namespace detail
+
+/// A dilute start for npt_compress: `count` objects, shape `shape_of(k)` of `shapes` for object
+/// k, on a simple cubic lattice of spacing `spacing` × the largest bounding diameter (at least 1,
+/// so no two can touch), in random orientations, the lattice sites left empty spread at random;
+/// the periodic cell is the lattice's cube.
+template <class Shape, class ShapeOf>
+Packing<Shape> dilute_packing(std::vector<Shape> shapes, std::size_t count, ShapeOf&& shape_of, std::uint64_t seed,
+                              double spacing = 1.05) {
+  if (shapes.empty()) throw invalid_input("phipack: dilute_packing needs a shape");
+  if (!(spacing >= 1) || !std::isfinite(spacing)) throw invalid_input("phipack: dilute_packing needs a spacing ≥ 1");
+  double largest = 0;
+  for (const auto& s : shapes) largest = std::max(largest, detail::radius_of(s));
+  const auto side = std::size_t(std::ceil(std::cbrt(double(count)) - 1e-9));
+  const double step = 2 * largest * spacing;
+  std::vector<std::size_t> sites(side * side * side);
+  for (std::size_t k = 0; k < sites.size(); ++k) sites[k] = k;
+  std::mt19937_64 rng(seed);
+  std::shuffle(sites.begin(), sites.end(), rng);
+  std::sort(sites.begin(), sites.begin() + std::ptrdiff_t(count));
+  std::vector<int> kinds(count);
+  std::vector<Placement<double>> at(count);
+  std::normal_distribution<double> gauss;
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t s = sites[k];
+    at[k].translation =
+        step * Vec3<double>(double(s % side) + 0.5, double(s / side % side) + 0.5, double(s / side / side) + 0.5);
+    std::array<double, 4> g{};
+    for (auto& x : g) x = gauss(rng);  // one after another: the order of a call's arguments is not fixed
+    const Eigen::Quaterniond q(g[0], g[1], g[2], g[3]);
+    at[k].rotation = rotation_from_quaternion(q.normalized());
+    kinds[k] = int(shape_of(k));
+  }
+  return Packing<Shape>(std::move(shapes), std::move(kinds), std::move(at),
+                        PeriodicCell::box(Vec3<double>::Constant(step * double(std::max<std::size_t>(side, 1)))));
+}
+
+/// Compresses the packing (its placements and its periodic cell change) by NPT hard-particle
+/// Monte Carlo under the options' pressure schedule. Throws invalid_input for a packing that is
+/// not periodic, a cell narrower than two of its largest objects, or objects not apart at the
+/// start. `progress` is called after each sweep.
+template <class Shape>
+NptReport npt_compress(Packing<Shape>& packing, const NptOptions& options,
+                       const std::function<void(const NptSweep&)>& progress = {}) {
+  const detail::Stopwatch clock;
+  options.validate();
+  NptReport report;
+  static_cast<void>(packing.require_periodic_cell("npt_compress"));  // before the empty case returns
+  if (packing.empty()) return report;
+  ThreadCrew crew(options.threads);
+  detail::NptRun<Shape> run(packing, options, crew);
+  report.density_before = run.density();
+  long index = 0;
+  for (double step = options.quick_step; index < options.quick_sweeps && step >= options.quick_min_step;) {
+    if (clock.seconds() > options.seconds) {
+      report.stopped = NptStop::time;
+      break;
+    }
+    const auto [kept, used] = run.compress_step(step, index, options.quick_relax);
+    index += used;
+    step = kept ? std::min(1.5 * step, 0.05) : 0.5 * step;
+    ++report.quick_steps;
+    report.quick_kept += kept ? 1 : 0;
+    const NptSweep info{index, std::numeric_limits<double>::infinity(), run.density(), 0.0, 0.0, clock.seconds()};
+    report.quick.push_back(info);
+    if (progress) progress(info);
+  }
+  report.density_after_quick = run.density();
+  for (long sweep = 0; sweep < options.sweeps && report.stopped != NptStop::time; ++sweep) {
+    if (clock.seconds() > options.seconds) {
+      report.stopped = NptStop::time;
+      break;
+    }
+    const double pressure = options.pressure(sweep);
+    const auto [tried, kept] = run.sweep(index + sweep, pressure);
+    report.tried += tried;
+    report.kept += kept;
+    report.final_pressure = pressure;
+    const auto [cell_tried, cell_kept] = run.cell_counts();
+    const NptSweep info{index + sweep + 1,
+                        pressure,
+                        run.density(),
+                        tried ? double(kept) / double(tried) : 0.0,
+                        cell_tried ? double(cell_kept) / double(cell_tried) : 0.0,
+                        clock.seconds()};
+    report.sweeps.push_back(info);
+    if (progress) progress(info);
+  }
+  report.density_before_squeeze = run.density();
+  if (options.squeeze) run.squeeze();
+  report.density_after = run.density();
+  std::tie(report.extrapolated_density, report.extrapolation_slope) = detail::jamming_fit(report.sweeps);
+  std::tie(report.cell_tried, report.cell_kept) = run.cell_counts();
+  report.pair_tests = run.pair_tests();
+  packing.set_placements(run.placements());
+  packing.set_periodic_cell(PeriodicCell(run.lattice()));
+  report.seconds = clock.seconds();
+  return report;
+}
+
+}  // namespace phipack

@@ -1,0 +1,106 @@
+#include <phipack/compact/npt.hpp>
+#include <phipack/phipack.hpp>
+
+#include <catch2/catch.hpp>
+
+namespace {
+
+using Poly = phipack::ConvexPolyhedron<double>;
+
+Poly octahedron() {
+  return phipack::platonic_solid<double>(phipack::PlatonicSolid::octahedron).centered().scaled_to_mean_width(1.0);
+}
+
+phipack::NptOptions short_run() {
+  phipack::NptOptions o;
+  o.quick_sweeps = 400;
+  o.sweeps = 100;
+  o.ramp_sweeps = 0;
+  o.start_pressure = o.ramp_pressure = 100;
+  o.final_pressure = 1e4;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("npt: the options name their bad field", "[npt]") {
+  const auto bad = [](auto change) {
+    phipack::NptOptions o;
+    change(o);
+    return o;
+  };
+  CHECK_THROWS_WITH(bad([](auto& o) { o.start_pressure = 0; }).validate(), Catch::Contains("start_pressure"));
+  CHECK_THROWS_WITH(bad([](auto& o) { o.final_pressure = -1; }).validate(), Catch::Contains("final_pressure"));
+  CHECK_THROWS_WITH(bad([](auto& o) { o.sweeps = -1; }).validate(), Catch::Contains("sweeps"));
+  CHECK_THROWS_WITH(bad([](auto& o) { o.acceptance = 1; }).validate(), Catch::Contains("acceptance"));
+  CHECK_THROWS_WITH(bad([](auto& o) { o.quick_step = 0.9; }).validate(), Catch::Contains("quick_step"));
+  CHECK_THROWS_WITH(bad([](auto& o) { o.threads = 0; }).validate(), Catch::Contains("threads"));
+  phipack::NptOptions o;
+  o.ramp_sweeps = 10;
+  o.sweeps = 20;
+  CHECK(o.pressure(0) == Approx(o.start_pressure));
+  CHECK(o.pressure(10) == Approx(o.ramp_pressure));
+  CHECK(o.pressure(19) == Approx(o.final_pressure));
+  CHECK(o.pressure(5) == Approx(std::sqrt(o.start_pressure * o.ramp_pressure)));
+}
+
+TEST_CASE("npt: the dilute start is apart, in a cubic periodic cell", "[npt]") {
+  const auto p = phipack::dilute_packing<Poly>(
+      {octahedron()}, 30, [](std::size_t) { return 0; }, 3);
+  REQUIRE(p.periodic_cell());
+  CHECK(p.size() == 30);
+  CHECK(phipack::certify(p).holds(0, 0));
+  // 27 sites would be too few: a 4³ lattice, at 1.05 bounding diameters.
+  CHECK(p.periodic_cell()->volume() == Approx(std::pow(4 * 2 * 1.05 * octahedron().bounding_radius(), 3)));
+}
+
+TEST_CASE("npt: compression under a rising pressure is dense, certified and a function of the seed", "[npt]") {
+  auto a = phipack::dilute_packing<Poly>(
+      {octahedron()}, 64, [](std::size_t) { return 0; }, 1);
+  auto b = a;
+  const double start = phipack::density(a);
+  auto o = short_run();
+  const auto report = phipack::npt_compress(a, o);
+  CHECK(report.density_before == Approx(start));
+  CHECK(report.density_after == Approx(phipack::density(a)));
+  CHECK(phipack::density(a) > 3 * start);  // from 0.15 to past 0.45
+  CHECK(report.quick_kept > 0);
+  CHECK(report.sweeps.size() == 100);
+  const auto c = phipack::certify(a);
+  CHECK(c.holds(0, 0));
+  CHECK(c.pairs > 64);
+  // Two threads, the same packing.
+  o.threads = 2;
+  phipack::npt_compress(b, o);
+  REQUIRE(b.size() == a.size());
+  CHECK(b.periodic_cell()->lattice() == a.periodic_cell()->lattice());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    CHECK(b.placement(i).translation == a.placement(i).translation);
+    CHECK(b.placement(i).rotation == a.placement(i).rotation);
+  }
+}
+
+TEST_CASE("npt: bad packings are refused with a sentence", "[npt]") {
+  const Poly s = octahedron();
+  phipack::Packing<Poly> walled({s}, {0}, {phipack::Placement<double>{}}, phipack::Container{{5, 5, 5}, true});
+  CHECK_THROWS_WITH(phipack::npt_compress(walled, short_run()), Catch::Contains("periodic"));
+  phipack::Packing<Poly> narrow({s}, {0}, {phipack::Placement<double>{}}, phipack::PeriodicCell::box({1.0, 5, 5}));
+  CHECK_THROWS_WITH(phipack::npt_compress(narrow, short_run()), Catch::Contains("narrower"));
+  phipack::Packing<Poly> overlapping(
+      {s, s}, {0, 1}, {phipack::Placement<double>{}, phipack::Placement<double>::translated({0.1, 0, 0})},
+      phipack::PeriodicCell::box({5, 5, 5}));
+  CHECK_THROWS_WITH(phipack::npt_compress(overlapping, short_run()), Catch::Contains("objects 0 and 1"));
+}
+
+TEST_CASE("npt: the jamming fit recovers the free-volume equation of state", "[npt]") {
+  std::vector<phipack::NptSweep> sweeps;
+  for (double p = 100; p < 1e6; p *= 1.1) {
+    const double phi = 0.7 * p / (p + 6);  // βP·v̄ = 6·φ / (0.7 − φ)
+    sweeps.push_back({0, p, phi, 0, 0, 0});
+  }
+  const auto [jammed, slope] = phipack::detail::jamming_fit(sweeps);
+  CHECK(jammed == Approx(0.7).epsilon(1e-9));
+  CHECK(slope == Approx(6).epsilon(1e-9));
+  sweeps.resize(5);
+  CHECK(std::isnan(phipack::detail::jamming_fit(sweeps).first));
+}

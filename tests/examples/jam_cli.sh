@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# phipack-jam end to end on a few particles: outputs exist and are certified, the independent
+# checker agrees on the periodic packing (and catches an overlap planted across the cell's face),
+# the same seed gives the same packing, and bad input exits 2 with a sentence.
+set -euo pipefail
+jam="$1"
+checker="$2"
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+args=(--solid cube --n 40 --seed 2 --quick-sweeps 300 --sweeps 60 --ramp-sweeps 0 --quiet)
+
+"$jam" "${args[@]}" --out "$dir/a" > /dev/null
+for f in summary.json packing.json packing.ply curve.csv; do test -s "$dir/a/$f"; done
+grep -q '"holds": true' "$dir/a/summary.json"
+grep -q '"type":"periodic"' "$dir/a/packing.json"
+python3 "$checker" "$dir/a/packing.json"
+"$jam" "${args[@]}" --threads 2 --out "$dir/b" > /dev/null
+cmp "$dir/a/packing.json" "$dir/b/packing.json"
+
+# Plant an overlap through the periodic boundary: object 1 half a cell face beyond object 0's
+# image, which only the images can see.
+python3 - "$dir/a/packing.json" "$dir/bad.json" <<'PY'
+import json, sys
+p = json.load(open(sys.argv[1]))
+a = p["container"]["cell"][0]
+o = p["objects"]
+o[1]["position"] = [o[0]["position"][k] + a[k] + 0.1 for k in range(3)]
+o[1]["rotation"] = o[0]["rotation"]
+json.dump(p, open(sys.argv[2], "w"))
+PY
+if python3 "$checker" "$dir/bad.json" > /dev/null; then echo "checker missed an overlap across the cell"; exit 1; fi
+
+for bad in "--solid sphere" "--n 0" "--final-pressure -1" "--solid cube --hull x.txt"; do
+  set +e
+  msg=$("$jam" $bad --out "$dir/bad" 2>&1)
+  rc=$?
+  set -e
+  if [ "$rc" -ne 2 ]; then echo "phipack-jam $bad: exit $rc, not 2"; exit 1; fi
+  test -n "$msg"
+done
+echo "phipack-jam: outputs, checker and bad input as expected"
