@@ -33,6 +33,10 @@ if(PHIPACK_WITH_CLP)
   target_link_libraries(phipack-compaction-scaling PRIVATE phipack::phipack phipack_warnings Threads::Threads)
 endif()
 
+# Hard-particle Monte Carlo trial moves per second at high density, 1 and 2 threads.
+add_executable(phipack-trial-moves trial_moves.cpp)
+target_link_libraries(phipack-trial-moves PRIVATE phipack::phipack phipack_warnings Threads::Threads)
+
 # The signed distance's stability at contact (not a test: millions of pairs; a reduced draw runs in
 # tests/distance/stability.cpp).
 add_executable(phipack-stability stability.cpp)

@@ -64,6 +64,52 @@ nlohmann::json packing_json(const phipack::Packing<Poly>& packing) {
           {"objects", objects}};
 }
 
+/// summary.json: the run's figures, its order measures and its certificate.
+nlohmann::json summary_json(const std::string& name, long n, std::uint64_t seed, double density,
+                            const phipack::NptReport& report, const phipack::OrderMeasures& order,
+                            const phipack::PackingCertificate<double>& certificate) {
+  return {{"solid", name},
+          {"n", n},
+          {"seed", seed},
+          {"density", density},
+          {"density_before_squeeze", report.density_before_squeeze},
+          {"extrapolated_density",
+           std::isfinite(report.extrapolated_density) ? nlohmann::json(report.extrapolated_density) : nlohmann::json()},
+          {"extrapolation_slope",
+           std::isfinite(report.extrapolation_slope) ? nlohmann::json(report.extrapolation_slope) : nlohmann::json()},
+          {"seconds", report.seconds},
+          {"sweeps", report.quick.empty() && report.sweeps.empty()
+                         ? 0L
+                         : (report.sweeps.empty() ? report.quick.back().sweep : report.sweeps.back().sweep)},
+          {"npt_sweeps", report.sweeps.size()},
+          {"quick_compression",
+           {{"steps", report.quick_steps},
+            {"kept", report.quick_kept},
+            {"sweeps", report.quick.empty() ? 0L : report.quick.back().sweep},
+            {"density", report.density_after_quick}}},
+          {"stopped", report.stopped == phipack::NptStop::time ? "time" : "sweeps"},
+          {"final_pressure", report.final_pressure},
+          {"moves", {{"tried", report.tried}, {"kept", report.kept}}},
+          {"cell_moves", {{"tried", report.cell_tried}, {"kept", report.cell_kept}}},
+          {"pair_tests", report.pair_tests},
+          {"order", {{"bonds", order.bonds}, {"q6", order.q6}, {"face_to_face", order.face_to_face}}},
+          {"certificate",
+           {{"pairs", certificate.pairs},
+            {"min_distance", certificate.min_distance},
+            {"holds", certificate.holds(0.0, 0.0)}}}};
+}
+
+/// packing.ply: every object at its placement (centres in the cell: objects at its faces stand out).
+void write_ply_of(const phipack::Packing<Poly>& packing, const std::string& path) {
+  std::vector<phipack_examples::Mesh> meshes;
+  std::vector<std::array<int, 3>> colours;
+  for (std::size_t i = 0; i < packing.size(); ++i) {
+    meshes.push_back(phipack_examples::world_mesh(packing.shape(i), packing.placement(i)));
+    colours.push_back(phipack_examples::palette(i));
+  }
+  phipack_examples::write_ply(path, meshes, colours);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -78,9 +124,11 @@ int main(int argc, char** argv) {
   app.add_option("--seed", o.seed, "random seed (default 1)");
   app.add_option("--seconds", o.seconds, "wall-time limit; the run stops early at it (default none)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--quick-sweeps", o.quick_sweeps, "sweeps of quick compression at most (default 20000)")
+  app.add_option("--quick-sweeps", o.quick_sweeps, "sweeps of quick compression at most (default 40000)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--sweeps", o.sweeps, "NPT sweeps after it (default 10000)")->check(CLI::NonNegativeNumber);
+  app.add_option("--quick-density", o.quick_density, "quick compression stops at this density (default: none)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--sweeps", o.sweeps, "NPT sweeps after it (default 40000)")->check(CLI::NonNegativeNumber);
   app.add_option("--ramp-sweeps", o.ramp_sweeps, "sweeps of the first ramp, to --ramp-pressure (default 1000)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--start-pressure", o.start_pressure, "reduced pressure βP·v̄ of the first NPT sweep (default 100)");
@@ -90,6 +138,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 256));
   app.add_flag(
       "--no-shear", [&](std::int64_t) { o.shear = false; }, "cell moves without shears");
+  app.add_option("--cell-moves", o.cell_moves, "cell moves after each NPT sweep (default 10)")
+      ->check(CLI::Range(0, 1000));
+  app.add_flag(
+      "--no-greedy", [&](std::int64_t) { o.greedy = false; },
+      "no greedy compression by the proven strain bound after each NPT sweep");
   app.add_option("--out", out, "output directory (default jam-out)");
   app.add_flag("--quiet", quiet, "no progress");
   try {
@@ -116,63 +169,37 @@ int main(int argc, char** argv) {
   curve << "sweep,pressure,density,acceptance,cell_acceptance,seconds\n";
   auto last = std::chrono::steady_clock::now();
   const auto report = phipack::npt_compress(packing, o, [&](const phipack::NptSweep& s) {
-    if (!std::isfinite(s.pressure) || s.sweep % 10 == 0 || s.sweep == o.sweeps)
+    if (!std::isfinite(s.pressure) || s.sweep % 10 == 0)
       curve << fmt::format("{},{:.6g},{:.6f},{:.4f},{:.4f},{:.2f}\n", s.sweep, s.pressure, s.density, s.acceptance,
                            s.cell_acceptance, s.seconds);
     const auto now = std::chrono::steady_clock::now();
     if (!quiet && now - last > std::chrono::seconds(2)) {
       last = now;
-      fmt::print(stderr, "\rsweep {}/{}  pressure {:.3g}  density {:.4f}  acceptance {:.2f}  {:.0f} s   ", s.sweep,
-                 o.sweeps, s.pressure, s.density, s.acceptance, s.seconds);
+      if (std::isfinite(s.pressure))
+        fmt::print(stderr, "\rsweep {} (NPT)  pressure {:.3g}  density {:.4f}  acceptance {:.2f}  {:.0f} s   ", s.sweep,
+                   s.pressure, s.density, s.acceptance, s.seconds);
+      else
+        fmt::print(stderr, "\rsweep {} (quick compression)  density {:.4f}  {:.0f} s   ", s.sweep, s.density,
+                   s.seconds);
     }
   });
   if (!quiet) fmt::print(stderr, "\n");
 
-  const double mean_radius = phipack::detail::radius_of(shape);
+  // Bonds: surfaces within 2 % of the bounding radius; a face counts within 2 % of it too.
+  const double radius = shape.bounding_radius();
   const auto certificate = phipack::certify(packing, {0.0, 1e-9, 0.0});
-  const auto order = phipack::order_measures(packing, 0.02 * mean_radius, 0.02 * mean_radius);
+  const auto order = phipack::order_measures(packing, 0.02 * radius, 0.02 * radius);
   const double density = phipack::density(packing);
   phipack_examples::write_atomically((std::filesystem::path(out) / "packing.json").string(),
                                      packing_json(packing).dump());
-  std::vector<phipack_examples::Mesh> meshes;
-  std::vector<std::array<int, 3>> colours;
-  for (std::size_t i = 0; i < packing.size(); ++i) {
-    meshes.push_back(phipack_examples::world_mesh(shape, packing.placement(i)));
-    colours.push_back(phipack_examples::palette(i));
-  }
-  phipack_examples::write_ply((std::filesystem::path(out) / "packing.ply").string(), meshes, colours);
-  const nlohmann::json summary{
-      {"solid", hull.empty() ? solid : "hull=" + hull},
-      {"n", n},
-      {"seed", o.seed},
-      {"density", density},
-      {"density_before_squeeze", report.density_before_squeeze},
-      {"extrapolated_density",
-       std::isfinite(report.extrapolated_density) ? nlohmann::json(report.extrapolated_density) : nlohmann::json()},
-      {"extrapolation_slope",
-       std::isfinite(report.extrapolation_slope) ? nlohmann::json(report.extrapolation_slope) : nlohmann::json()},
-      {"seconds", report.seconds},
-      {"sweeps", report.sweeps.size()},
-      {"quick_compression",
-       {{"steps", report.quick_steps},
-        {"kept", report.quick_kept},
-        {"sweeps", report.quick.empty() ? 0L : report.quick.back().sweep},
-        {"density", report.density_after_quick}}},
-      {"stopped", report.stopped == phipack::NptStop::time ? "time" : "sweeps"},
-      {"final_pressure", report.final_pressure},
-      {"moves", {{"tried", report.tried}, {"kept", report.kept}}},
-      {"cell_moves", {{"tried", report.cell_tried}, {"kept", report.cell_kept}}},
-      {"pair_tests", report.pair_tests},
-      {"order", {{"bonds", order.bonds}, {"q6", order.q6}, {"face_to_face", order.face_to_face}}},
-      {"certificate",
-       {{"pairs", certificate.pairs},
-        {"min_distance", certificate.min_distance},
-        {"holds", certificate.holds(0.0, 0.0)}}}};
+  write_ply_of(packing, (std::filesystem::path(out) / "packing.ply").string());
+  const nlohmann::json summary =
+      summary_json(hull.empty() ? solid : "hull=" + hull, n, o.seed, density, report, order, certificate);
   phipack_examples::write_atomically((std::filesystem::path(out) / "summary.json").string(), summary.dump(2));
   fmt::print(
       "{} {}: density {:.4f} ({:.4f} extrapolated) after {} sweeps in {:.0f} s; Q6 {:.3f}, face-to-face {:.3f}; "
       "certified {}\n",
-      n, summary["solid"].get<std::string>(), density, report.extrapolated_density, report.sweeps.size(),
+      n, summary["solid"].get<std::string>(), density, report.extrapolated_density, summary["sweeps"].get<long>(),
       report.seconds, order.q6, order.face_to_face, certificate.holds(0.0, 0.0) ? "yes" : "NO");
   return certificate.holds(0.0, 0.0) ? 0 : 1;
 }

@@ -104,3 +104,12 @@ TEST_CASE("npt: the jamming fit recovers the free-volume equation of state", "[n
   sweeps.resize(5);
   CHECK(std::isnan(phipack::detail::jamming_fit(sweeps).first));
 }
+
+TEST_CASE("npt: SplitMix64 is the reference generator, so cell streams are the same everywhere", "[npt]") {
+  phipack::SplitMix64 rng(0);
+  CHECK(rng() == 0xe220a8397b1dcdafULL);  // the reference implementation's first output from state 0
+  CHECK(rng() == 0x6e789e6aa1b965f4ULL);
+  phipack::SplitMix64 a(42), b(42);
+  for (int k = 0; k < 100; ++k) CHECK(phipack::unit_uniform(a) == phipack::unit_uniform(b));
+  CHECK(phipack::unit_uniform(a) < 1.0);
+}

@@ -1,5 +1,6 @@
 // Uses the installed headers and target: two unit cubes 0.5 apart, measured and certified as a
-// phipack::Packing in a box.
+// phipack::Packing in a box; then 27 cubes compressed in a periodic cell.
+#include <phipack/compact/npt.hpp>
 #include <phipack/phipack.hpp>
 
 #include <cstdio>
@@ -17,5 +18,15 @@ int main() {
   const auto c = phipack::certify(packing, o);
   std::printf("installed phipack: signed distance %.12f, certified packing: %ld pair, min distance %.12f\n", d.value,
               c.pairs, c.min_distance);
-  return d.value > 0.4999999 && d.value < 0.5000001 && c.holds(0.5, 1e-9) && c.pairs == 1 ? 0 : 1;
+  auto jam = phipack::dilute_packing<phipack::ConvexPolyhedron<double>>(
+      {cube}, 27, [](std::size_t) { return 0; }, 1);
+  phipack::NptOptions npt;
+  npt.quick_sweeps = 200;
+  npt.sweeps = 20;
+  const double before = phipack::density(jam);
+  phipack::npt_compress(jam, npt);
+  const bool jammed = phipack::certify(jam).holds(0, 0) && phipack::density(jam) > 2 * before;
+  std::printf("installed phipack: 27 cubes in a periodic cell from density %.3f to %.3f, certified %s\n", before,
+              phipack::density(jam), jammed ? "yes" : "no");
+  return d.value > 0.4999999 && d.value < 0.5000001 && c.holds(0.5, 1e-9) && c.pairs == 1 && jammed ? 0 : 1;
 }

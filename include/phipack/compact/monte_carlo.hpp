@@ -93,7 +93,8 @@ struct MonteCarloReport {
 namespace detail {
 
 /// Whether every pair of convex parts of a and b is proven apart by more than `margin`; `axis`
-/// caches the pair's direction (for a convex pair; unions try each pair of parts cold).
+/// caches the pair's direction (for a convex pair; unions try each pair of parts cold). The
+/// placements are the compaction's own, made from checked ones, so they are not checked again.
 template <class Shape>
 bool parts_apart(const Shape& a, const Placement<double>& pa, const Shape& b, const Placement<double>& pb,
                  double margin, Vec3<double>& axis) {
@@ -105,11 +106,43 @@ bool parts_apart(const Shape& a, const Placement<double>& pa, const Shape& b, co
     for_each_convex(b, pb, [&](const auto& cb, const Placement<double>& wb) {
       if (!apart) return;
       Vec3<double> cold = Vec3<double>::Zero();
-      apart = proven_apart(ca, wa, cb, wb, margin, parts == 2 ? axis : cold);
+      apart = proven_apart_unchecked(ca, wa, cb, wb, margin, parts == 2 ? axis : cold);
     });
   });
   return apart;
 }
+
+/// One particle's cached separating directions, one per pair it was tested in (keyed by the other
+/// object, and in a periodic cell its image). A moving particle keeps its own list, so each list
+/// is touched by one thread only.
+class AxisCache {
+ public:
+  /// The pair's direction (zero when new), marked as used in `sweep`. Once the list holds 32, it
+  /// forgets the pairs not tested for two sweeps (the particle has moved on).
+  Vec3<double>& axis(long key, long sweep) {
+    auto it = std::find_if(entries_.begin(), entries_.end(), [&](const auto& e) { return e.key == key; });
+    if (it == entries_.end()) {
+      if (entries_.size() >= 32) std::erase_if(entries_, [&](const auto& e) { return e.used + 2 < sweep; });
+      entries_.push_back({key, sweep, Vec3<double>::Zero()});
+      it = entries_.end() - 1;
+    }
+    it->used = sweep;
+    return it->axis;
+  }
+  /// The pair's direction if there is one (and not zero), without touching the list.
+  [[nodiscard]] const Vec3<double>* find(long key) const {
+    const auto it = std::find_if(entries_.begin(), entries_.end(), [&](const auto& e) { return e.key == key; });
+    return it == entries_.end() || !(it->axis.squaredNorm() > 0) ? nullptr : &it->axis;
+  }
+
+ private:
+  struct Entry {
+    long key;
+    long used;  ///< the sweep it was last tested in
+    Vec3<double> axis;
+  };
+  std::vector<Entry> entries_;
+};
 
 /// Trials and kept moves per shape and move kind (0: translation, 1: turn).
 using MoveCounts = std::vector<std::array<long, 2>>;
@@ -308,14 +341,6 @@ class MonteCarloRun {
   }
 
  private:
-  /// The pair's last separating direction, kept by the particle that moves (so each list is
-  /// touched by one thread only).
-  struct CachedAxis {
-    int other;
-    long used;  ///< the sweep it was last tested in
-    Vec3<double> axis;
-  };
-
   [[nodiscard]] std::size_t cell_index(const std::array<long, 3>& c) const {
     return std::size_t((c[2] * counts_[1] + c[1]) * counts_[0] + c[0]);
   }
@@ -327,16 +352,7 @@ class MonteCarloRun {
     const double reach = c_.scene.radius[i] + c_.scene.radius[jj] + margin_;
     if ((c_.at[jj].translation - trial.translation).squaredNorm() > reach * reach) return true;
     ++work.pair_tests;
-    auto& cache = axes_[i];
-    auto it = std::find_if(cache.begin(), cache.end(), [&](const auto& e) { return e.other == j; });
-    if (it == cache.end()) {
-      // Forget the directions of pairs not tested for two sweeps (the particle has moved on).
-      if (cache.size() >= 32) std::erase_if(cache, [&](const auto& e) { return e.used + 2 < sweep_; });
-      cache.push_back({j, sweep_, Vec3<double>::Zero()});
-      it = cache.end() - 1;
-    }
-    it->used = sweep_;
-    return parts_apart(c_.packing.shape(i), trial, c_.packing.shape(jj), c_.at[jj], margin_, it->axis);
+    return parts_apart(c_.packing.shape(i), trial, c_.packing.shape(jj), c_.at[jj], margin_, axes_[i].axis(j, sweep_));
   }
 
   CompactionContext<Shape> c_;
@@ -344,7 +360,7 @@ class MonteCarloRun {
   double margin_, mean_volume_, side_;
   std::array<long, 3> counts_{};
   std::vector<std::vector<int>> cells_;
-  std::vector<std::vector<CachedAxis>> axes_;
+  std::vector<AxisCache> axes_;              ///< per particle
   std::vector<int> blocker_;                 ///< per particle, the neighbour that blocked its last rejected move
   std::vector<std::array<double, 2>> size_;  ///< move sizes per shape and kind, tuned as the sweeps go
   MoveCounts zero_, tried_, kept_;

@@ -50,7 +50,7 @@ struct NptOptions {
   double ramp_pressure = 1000;    ///< reached after ramp_sweeps (default 1000)
   long ramp_sweeps = 1000;        ///< the first, geometric ramp (default 1000 sweeps)
   double final_pressure = 1e6;    ///< reached at the last sweep, geometrically from ramp_pressure (default 1e6: jammed)
-  long sweeps = 10000;            ///< NPT sweeps in all, the ramp's included (default 10 000)
+  long sweeps = 40000;            ///< NPT sweeps in all, the ramp's included (default 40 000)
   double acceptance = 0.3;        ///< the acceptance particle moves are tuned to (default 0.3)
   double cell_acceptance = 0.25;  ///< the acceptance cell moves are tuned to (default 0.25)
   int cell_moves = 10;            ///< cell moves tried after each sweep (default 10)
@@ -63,10 +63,11 @@ struct NptOptions {
   /// shrunk by a share, overlaps removed by soft sweeps, the share grown by half after a step
   /// that held and halved after one that did not, until it is below quick_min_step or
   /// quick_sweeps have been spent. 0 quick_sweeps: none.
-  long quick_sweeps = 20000;
+  long quick_sweeps = 40000;
   double quick_step = 0.02;      ///< the first share of the volume (default 2 %)
   double quick_min_step = 1e-5;  ///< the share below which it stops (default 0.001 %)
   long quick_relax = 100;        ///< soft sweeps a step may take (default 100)
+  double quick_density = 1;      ///< quick compression stops at this density (default 1: none)
   bool squeeze = true;           ///< end with the largest isotropic compression that stays apart (default true)
   /// The gap every pair of images keeps; 0 (default): 1e-7 of the mean bounding radius.
   double margin = 0;
@@ -93,6 +94,8 @@ struct NptOptions {
     if (!(quick_min_step > 0 && quick_min_step <= quick_step))
       throw invalid_input(who + "quick_min_step must lie in (0, quick_step]");
     if (quick_relax < 1) throw invalid_input(who + "quick_relax must be ≥ 1");
+    if (!(quick_density > 0) || !std::isfinite(quick_density))
+      throw invalid_input(who + "quick_density must be finite and > 0");
     if (!(greedy_share > 0 && greedy_share < 1)) throw invalid_input(who + "greedy_share must lie in (0, 1)");
     if (!(margin >= 0) || !std::isfinite(margin)) throw invalid_input(who + "margin must be finite and ≥ 0");
     if (!(seconds >= 0)) throw invalid_input(who + "seconds must be ≥ 0");
@@ -226,7 +229,7 @@ class NptRun {
     }
     wrap_all();
     axes_.resize(n_);
-    blocker_.assign(n_, -1);
+    blocker_.assign(n_, {-1, ImageShift{0, 0, 0}});
     trial_at_.resize(n_);
     if (!all_apart(lattice_))
       throw invalid_input("phipack: npt_compress needs a packing whose objects are apart (by the margin, " +
@@ -333,11 +336,6 @@ class NptRun {
   }
 
  private:
-  struct CachedAxis {
-    long key;  ///< the other object and the image shift
-    long used;
-    Vec3<double> axis;
-  };
   struct alignas(64) Work {
     std::vector<long> counts;  ///< per (type, kind): tried, kept
     long pair_tests = 0;
@@ -431,16 +429,7 @@ class NptRun {
     const double reach = radius_[i] + radius_[j] + margin_;
     if ((pj.translation - pi.translation).squaredNorm() > reach * reach) return true;
     ++tests;
-    auto& cache = axes_[i];
-    const long key = image_key(j, s);
-    auto it = std::find_if(cache.begin(), cache.end(), [&](const auto& e) { return e.key == key; });
-    if (it == cache.end()) {
-      if (cache.size() >= 32) std::erase_if(cache, [&](const auto& e) { return e.used + 2 < sweep_; });
-      cache.push_back({key, sweep_, Vec3<double>::Zero()});
-      it = cache.end() - 1;
-    }
-    it->used = sweep_;
-    return parts_apart(packing_.shape(i), pi, packing_.shape(j), pj, margin_, it->axis);
+    return parts_apart(packing_.shape(i), pi, packing_.shape(j), pj, margin_, axes_[i].axis(image_key(j, s), sweep_));
   }
 
   /// The placement of j's image by s (relative to the kept fractional coordinates) in `lattice`.
@@ -454,7 +443,7 @@ class NptRun {
   /// One cell's moves, in an order drawn from the cell's own stream.
   void sweep_cell(const Cell& c, Work& work) {
     const auto& members = cells_[cell_index(c)];
-    std::mt19937_64 rng(sweep_seed_ ^ (0xbf58476d1ce4e5b9ULL * std::uint64_t(cell_index(c) + 1)));
+    SplitMix64 rng(sweep_seed_ ^ (0xbf58476d1ce4e5b9ULL * std::uint64_t(cell_index(c) + 1)));
     std::normal_distribution<double> gauss;
     auto& order = work.order;
     order.assign(members.begin(), members.end());
@@ -467,7 +456,7 @@ class NptRun {
   }
 
   /// One trial move of particle `id`, kept by the sweep's rule.
-  void move_one(int id, std::mt19937_64& rng, std::normal_distribution<double>& gauss, Work& work) {
+  void move_one(int id, SplitMix64& rng, std::normal_distribution<double>& gauss, Work& work) {
     const auto i = std::size_t(id);
     const auto type = std::size_t(packing_.shape_index(i));
     const int kind = unit_uniform(rng) < 0.5 ? 0 : 1;
@@ -481,7 +470,7 @@ class NptRun {
 
   /// A translation uniform in the cube of the type's move size (times the mean radius), or a
   /// turn about a uniform axis by an angle uniform up to its turn size; and its fractional centre.
-  std::pair<Placement<double>, Vec3<double>> trial_move(std::size_t i, int kind, std::mt19937_64& rng,
+  std::pair<Placement<double>, Vec3<double>> trial_move(std::size_t i, int kind, SplitMix64& rng,
                                                         std::normal_distribution<double>& gauss) const {
     const auto type = std::size_t(packing_.shape_index(i));
     Placement<double> trial = at_[i];
@@ -514,22 +503,28 @@ class NptRun {
   /// Whether the trial is proven apart from every image of every neighbour; the neighbour that
   /// blocked the particle's last rejected move is tried first.
   bool free_of_neighbours(std::size_t i, const Placement<double>& trial, Work& work) {
-    const int first = blocker_[i];
-    bool first_found = false;
-    if (first >= 0) {
-      const bool ok = for_each_neighbour(i, [&](std::size_t j, const ImageShift& s) {
-        if (int(j) != first) return true;
-        first_found = true;
-        return apart(i, trial, j, s, image_of(j, s, lattice_, at_), work.pair_tests);
-      });
-      if (!ok) return false;
-    }
+    const int first = blocker_[i].first;  // not a structured binding: lambdas capture it below
+    const ImageShift first_shift = blocker_[i].second;
+    const bool tried_first = first >= 0 && around(i, std::size_t(first));
+    if (tried_first && !apart(i, trial, std::size_t(first), first_shift,
+                              image_of(std::size_t(first), first_shift, lattice_, at_), work.pair_tests))
+      return false;
     return for_each_neighbour(i, [&](std::size_t j, const ImageShift& s) {
-      if (first_found && int(j) == first) return true;
+      if (tried_first && int(j) == first && s == first_shift) return true;
       if (apart(i, trial, j, s, image_of(j, s, lattice_, at_), work.pair_tests)) return true;
-      blocker_[i] = int(j);
+      blocker_[i] = {int(j), s};
       return false;
     });
+  }
+
+  /// Whether j's cell is one of the 27 around i's (cyclically): only those are still while i
+  /// moves, since another thread may be moving the particles two cells away.
+  [[nodiscard]] bool around(std::size_t i, std::size_t j) const {
+    for (std::size_t a = 0; a < 3; ++a) {
+      const long d = std::abs(home_[i][a] - home_[j][a]);
+      if (std::min(d, counts_[a] - d) > 1) return false;
+    }
+    return true;
   }
 
   /// The neighbour images object i at p is not proven apart from: how many (counted up to
@@ -617,6 +612,26 @@ class NptRun {
     set_lattice(trial);
   }
 
+  /// The proven gap of i and j's image along the direction cached for the pair (less its
+  /// round-off), or −∞ without one; convex objects only (a union's parts share no direction).
+  [[nodiscard]] double cached_gap(std::size_t i, std::size_t j, const ImageShift& s,
+                                  const Placement<double>& pj) const {
+    const double none = -std::numeric_limits<double>::infinity();
+    if constexpr (ConvexShape<Shape>) {
+      const Vec3<double>* axis = axes_[i].find(image_key(j, s));
+      if (!axis) return none;
+      const auto& a = packing_.shape(i);
+      const auto& b = packing_.shape(j);
+      const Vec3<double> tb = pj.translation - at_[i].translation;
+      const auto [noise, err] =
+          round_off(a.bounding_radius() + b.bounding_radius(), tb.norm(), inflation_of(a) + inflation_of(b));
+      return scanned_gap(core_of(a), at_[i].rotation, core_of(b), pj.rotation, tb, Vec3<double>(axis->normalized())) -
+             inflation_of(a) - inflation_of(b) - err;
+    } else {
+      return none;
+    }
+  }
+
   /// A bound e on how much a change of lattice can move one image relative to another, per unit
   /// of their distance: r′ = (H′ᵀH⁻ᵀ) r, so |r′ − r| ≤ ‖H′ᵀH⁻ᵀ − I‖_F · |r|.
   [[nodiscard]] double strain_of(const Mat3<double>& trial) const {
@@ -641,9 +656,13 @@ class NptRun {
         const double r = (pj.translation - at_[i].translation).norm();
         const double spheres = r - radius_[i] - radius_[j];
         if (spheres - margin_ >= best * r) return true;
+        // The gap along the pair's cached direction is a proven lower bound too, and costs two
+        // support scans: only a pair it leaves below the least so far gets the signed distance.
+        const double cached = std::max(spheres, cached_gap(i, j, s, pj));
+        if (cached - margin_ >= best * r) return true;
         for_each_convex(packing_.shape(i), at_[i], [&](const auto& ca, const Placement<double>& wa) {
           for_each_convex(packing_.shape(j), pj, [&](const auto& cb, const Placement<double>& wb) {
-            const double gap = std::max(spheres, double(signed_distance(ca, wa, cb, wb).lower));
+            const double gap = std::max(cached, double(signed_distance(ca, wa, cb, wb).lower));
             best = std::min(best, std::max(0.0, (gap - margin_) / r));
           });
         });
@@ -714,8 +733,9 @@ class NptRun {
   MoveSizes cell_sizes_{1, 3, 1e-3, 0.1, 0.25};
   std::vector<Vec3<double>> f_;
   std::vector<Placement<double>> at_, trial_at_;
-  std::vector<std::vector<CachedAxis>> axes_;
-  std::vector<int> blocker_;
+  std::vector<AxisCache> axes_;  ///< per particle
+  /// Per particle, the neighbour image that blocked its last rejected move (tested first next time).
+  std::vector<std::pair<int, ImageShift>> blocker_;
   std::pair<int, int> blocking_{0, 0};
   std::array<long, 3> counts_{1, 1, 1};
   Vec3<double> shift_ = Vec3<double>::Zero();
@@ -805,7 +825,8 @@ NptReport npt_compress(Packing<Shape>& packing, const NptOptions& options,
   detail::NptRun<Shape> run(packing, options, crew);
   report.density_before = run.density();
   long index = 0;
-  for (double step = options.quick_step; index < options.quick_sweeps && step >= options.quick_min_step;) {
+  for (double step = options.quick_step;
+       index < options.quick_sweeps && step >= options.quick_min_step && run.density() < options.quick_density;) {
     if (clock.seconds() > options.seconds) {
       report.stopped = NptStop::time;
       break;

@@ -44,6 +44,18 @@ bool proven_apart_of_cores(const A& a, const Placement<S>& pa, const B& b, const
   return true;
 }
 
+/// proven_apart for placements and a margin its caller has already checked (a Monte Carlo
+/// move made from checked ones): the same answer without the checks of every call.
+template <ConvexShape A, ConvexShape B>
+bool proven_apart_unchecked(const A& a, const Placement<scalar_of<A>>& pa, const B& b,
+                            const Placement<scalar_of<A>>& pb, scalar_of<A> margin, Vec3<scalar_of<A>>& axis,
+                            int max_iterations = 64) {
+  using S = scalar_of<A>;
+  const S size = S(a.bounding_radius()) + S(b.bounding_radius());
+  return proven_apart_of_cores(core_of(a), pa, core_of(b), pb, margin, size, S(inflation_of(a) + inflation_of(b)), axis,
+                               max_iterations);
+}
+
 }  // namespace detail
 
 /// Whether A at `pa` and B at `pb` are proven apart by more than `margin` ≥ 0 (an allowed overlap
@@ -58,10 +70,9 @@ bool proven_apart(const A& a, const Placement<scalar_of<A>>& pa, const B& b, con
   check_placement(pb, "placement of B");
   if (!(margin >= S(0)) || !std::isfinite(double(margin)))
     throw invalid_input("phipack: proven_apart needs a finite margin >= 0");
-  const S size = S(a.bounding_radius()) + S(b.bounding_radius());
-  detail::require_finite(size, "the sum of the two shapes' bounding radii");
-  return detail::proven_apart_of_cores(detail::core_of(a), pa, detail::core_of(b), pb, margin, size,
-                                       S(detail::inflation_of(a) + detail::inflation_of(b)), axis, max_iterations);
+  detail::require_finite(S(S(a.bounding_radius()) + S(b.bounding_radius())),
+                         "the sum of the two shapes' bounding radii");
+  return detail::proven_apart_unchecked(a, pa, b, pb, margin, axis, max_iterations);
 }
 
 }  // namespace phipack

@@ -72,6 +72,31 @@ std::pair<double, double> distance_bounds(const Shape& a, const Placement<double
   });
   return {lower, upper};
 }
+/// f(i, j, shift, placement of j's image) for every pair of objects (of images, in a periodic
+/// cell) whose bounding spheres come within `reach`, except members of one composed object
+/// within one image: the broad phase of certify and of the order measures.
+template <class Shape, class F>
+void for_each_close_pair(const Packing<Shape>& packing, double reach, F&& f) {
+  const std::size_t n = packing.size();
+  std::vector<Vec3<double>> centres(n);
+  std::vector<double> radii(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    centres[i] = packing.placement(i).translation;
+    radii[i] = radius_of(packing.shape(i));
+  }
+  if (const auto& cell = packing.periodic_cell()) {
+    for (const auto& e : periodic_close_pairs(*cell, centres, radii, reach)) {
+      if (e.shift == ImageShift{0, 0, 0} && packing.same_owner(std::size_t(e.i), std::size_t(e.j))) continue;
+      Placement<double> at_j = packing.placement(std::size_t(e.j));
+      at_j.translation = cell->image(at_j.translation, e.shift);
+      f(e.i, e.j, e.shift, at_j);
+    }
+    return;
+  }
+  for (const auto& [i, j] : close_pairs(centres, radii, reach))
+    if (!packing.same_owner(std::size_t(i), std::size_t(j)))
+      f(i, j, ImageShift{0, 0, 0}, packing.placement(std::size_t(j)));
+}
 }  // namespace detail
 
 /// Certifies every object of the packing against the container (if it has one) and every pair
@@ -79,37 +104,19 @@ std::pair<double, double> distance_bounds(const Shape& a, const Placement<double
 template <class Shape>
 PackingCertificate<double> certify(const Packing<Shape>& packing, const CertifyOptions<double>& options = {}) {
   PackingCertificate<double> c;
-  const std::size_t n = packing.size();
-  std::vector<Vec3<double>> centres(n);
-  std::vector<double> radii(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    centres[i] = packing.placement(i).translation;
-    radii[i] = detail::radius_of(packing.shape(i));
-    if (packing.container())
+  if (packing.container())
+    for (std::size_t i = 0; i < packing.size(); ++i)
       c.worst_outside =
           std::max(c.worst_outside, detail::outside(packing.shape(i), packing.placement(i), *packing.container()));
-  }
-  const auto check = [&](int i, int j, const ImageShift& shift, const Placement<double>& at_j) {
-    const auto [lower, upper] = detail::distance_bounds(
-        packing.shape(std::size_t(i)), packing.placement(std::size_t(i)), packing.shape(std::size_t(j)), at_j);
-    ++c.pairs;
-    if (lower < c.min_distance) c.min_distance = lower, c.closest = {i, j}, c.closest_shift = shift;
-    if (upper < options.contact) ++c.contacts;
-    if (upper < options.near) ++c.near_contacts;
-  };
-  if (const auto& cell = packing.periodic_cell()) {
-    for (const auto& e : periodic_close_pairs(*cell, centres, radii, options.reach)) {
-      if (e.shift == ImageShift{0, 0, 0} && packing.same_owner(std::size_t(e.i), std::size_t(e.j))) continue;
-      Placement<double> at_j = packing.placement(std::size_t(e.j));
-      at_j.translation = cell->image(at_j.translation, e.shift);
-      check(e.i, e.j, e.shift, at_j);
-    }
-    return c;
-  }
-  for (const auto& [i, j] : close_pairs(centres, radii, options.reach)) {
-    if (packing.same_owner(std::size_t(i), std::size_t(j))) continue;
-    check(i, j, {0, 0, 0}, packing.placement(std::size_t(j)));
-  }
+  detail::for_each_close_pair(
+      packing, options.reach, [&](int i, int j, const ImageShift& shift, const Placement<double>& at_j) {
+        const auto [lower, upper] = detail::distance_bounds(
+            packing.shape(std::size_t(i)), packing.placement(std::size_t(i)), packing.shape(std::size_t(j)), at_j);
+        ++c.pairs;
+        if (lower < c.min_distance) c.min_distance = lower, c.closest = {i, j}, c.closest_shift = shift;
+        if (upper < options.contact) ++c.contacts;
+        if (upper < options.near) ++c.near_contacts;
+      });
   return c;
 }
 

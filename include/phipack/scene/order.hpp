@@ -51,33 +51,15 @@ int vertices_on_support_plane(const ConvexPolyhedron<S>& p, const Placement<S>& 
 template <class Shape>
 OrderMeasures order_measures(const Packing<Shape>& packing, double reach, double face_tolerance) {
   static_assert(ConvexShape<Shape>, "order_measures takes packings of convex shapes");
-  const std::size_t n = packing.size();
-  std::vector<Vec3<double>> centres(n);
-  std::vector<double> radii(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    centres[i] = packing.placement(i).translation;
-    radii[i] = detail::radius_of(packing.shape(i));
-  }
-  std::vector<std::pair<Placement<double>, std::pair<std::size_t, std::size_t>>> candidates;
-  if (const auto& cell = packing.periodic_cell()) {
-    for (const auto& e : periodic_close_pairs(*cell, centres, radii, reach)) {
-      Placement<double> at = packing.placement(std::size_t(e.j));
-      at.translation = cell->image(at.translation, e.shift);
-      candidates.push_back({at, {std::size_t(e.i), std::size_t(e.j)}});
-    }
-  } else {
-    for (const auto& [i, j] : close_pairs(centres, radii, reach))
-      candidates.push_back({packing.placement(std::size_t(j)), {std::size_t(i), std::size_t(j)}});
-  }
   OrderMeasures m;
   std::array<std::complex<double>, 7> q{};  // m = 0 … 6; negative m mirror them for real bonds
   long faces = 0;
-  for (const auto& [at_j, pair] : candidates) {
-    const auto [i, j] = pair;
+  detail::for_each_close_pair(packing, reach, [&](int ii, int jj, const ImageShift&, const Placement<double>& at_j) {
+    const auto i = std::size_t(ii), j = std::size_t(jj);
     const auto& a = packing.shape(i);
     const auto& pa = packing.placement(i);
     const auto d = signed_distance(a, pa, packing.shape(j), at_j);
-    if (!(d.upper <= reach)) continue;
+    if (!(d.upper <= reach)) return;
     ++m.bonds;
     const Vec3<double> bond = at_j.translation - pa.translation;
     const double theta = std::acos(std::clamp(bond.z() / std::max(bond.norm(), 1e-300), -1.0, 1.0));
@@ -89,7 +71,7 @@ OrderMeasures order_measures(const Packing<Shape>& packing, double reach, double
           detail::vertices_on_support_plane(packing.shape(j), at_j, Vec3<double>(-d.normal), face_tolerance) >= 3;
       faces += face_a && face_b ? 1 : 0;
     }
-  }
+  });
   if (m.bonds == 0) return m;
   double sum = std::norm(q[0]);
   for (int k = 1; k <= 6; ++k) sum += 2 * std::norm(q[std::size_t(k)]);
