@@ -213,7 +213,7 @@ class NptRun {
     // Translations are in mean radii, turns in radians; both start at 0.05 and stay below 1.
     moves_ = MoveSizes(types, 2, 0.05, 1.0, options.acceptance);
     mean_radius_ = mean_radius;
-    // Cell moves are few (one a sweep): tuned after every 10 of a kind, from 1 %.
+    // Cell moves are ten a sweep against one per particle: tuned after every 10 of a kind, from 1 %.
     cell_sizes_ = MoveSizes(1, 3, 0.01, 0.1, options.cell_acceptance, 10);
     const PeriodicCell cell(lattice_);
     if (!(cell.widths().minCoeff() >= side_))
