@@ -57,8 +57,8 @@ struct NptOptions {
   bool shear = true;              ///< whether cell moves include shears (default true)
   /// After each sweep, compress isotropically by greedy_share of the proven strain bound (when
   /// the pressure favours it): far faster than random cell moves, which the closest pair limits.
-  bool greedy = true;
-  double greedy_share = 0.9;
+  bool greedy = true;         ///< (default true)
+  double greedy_share = 0.9;  ///< in (0, 1) (default 0.9)
   /// Quick compression first (HOOMD-blue's QuickCompress, made a jamming protocol): the volume
   /// shrunk by a share, overlaps removed by soft sweeps, the share grown by half after a step
   /// that held and halved after one that did not, until it is below quick_min_step or
@@ -195,38 +195,29 @@ class NptRun {
         options_(options),
         crew_(crew),
         n_(packing.size()),
-        lattice_(packing.require_periodic_cell("npt_compress").lattice()) {
+        types_(shape_types(packing)),
+        // Translations are in mean radii, turns in radians; both start at 0.05 and stay below 1.
+        moves_(types_, 2, 0.05, 1.0, options.acceptance),
+        // Cell moves are ten a sweep against one per particle: tuned after every 10 of a kind, from 1 %.
+        cell_sizes_(1, 3, 0.01, 0.1, options.cell_acceptance, 10) {
     radius_.resize(n_);
-    double mean_radius = 0, volume = 0;
-    std::size_t types = 0;
     for (std::size_t i = 0; i < n_; ++i) {
       radius_[i] = radius_of(packing.shape(i));
       largest_ = std::max(largest_, radius_[i]);
-      mean_radius += radius_[i] / double(n_);
-      volume += volume_of(packing.shape(i));
-      types = std::max(types, std::size_t(packing.shape_index(i)) + 1);
+      mean_radius_ += radius_[i] / double(n_);
+      particle_volume_ += volume_of(packing.shape(i));
     }
-    particle_volume_ = volume;
-    types_ = types;
-    margin_ = options.margin > 0 ? options.margin : 1e-7 * mean_radius;
+    margin_ = options.margin > 0 ? options.margin : 1e-7 * mean_radius_;
     side_ = 2 * largest_ + margin_;
-    // Translations are in mean radii, turns in radians; both start at 0.05 and stay below 1.
-    moves_ = MoveSizes(types, 2, 0.05, 1.0, options.acceptance);
-    mean_radius_ = mean_radius;
-    // Cell moves are ten a sweep against one per particle: tuned after every 10 of a kind, from 1 %.
-    cell_sizes_ = MoveSizes(1, 3, 0.01, 0.1, options.cell_acceptance, 10);
-    const PeriodicCell cell(lattice_);
-    if (!(cell.widths().minCoeff() >= side_))
+    const PeriodicCell cell = packing.require_periodic_cell("npt_compress");
+    if (!wide_enough(cell.lattice()))
       throw invalid_input("phipack: npt_compress: the periodic cell is narrower (" +
                           std::to_string(cell.widths().minCoeff()) + ") than two of its largest objects (" +
                           std::to_string(side_) + "): an object would meet its own image");
-    inverse_transpose_ = lattice_.inverse().transpose();
     f_.resize(n_);
-    at_.resize(n_);
-    for (std::size_t i = 0; i < n_; ++i) {
-      f_[i] = cell.fractional(packing.placement(i).translation);
-      at_[i] = packing.placement(i);
-    }
+    at_ = packing.placements();
+    for (std::size_t i = 0; i < n_; ++i) f_[i] = cell.fractional(at_[i].translation);
+    set_lattice(cell.lattice());
     wrap_all();
     axes_.resize(n_);
     blocker_.assign(n_, {-1, ImageShift{0, 0, 0}});
@@ -343,6 +334,12 @@ class NptRun {
   };
   using Cell = std::array<long, 3>;
 
+  /// 1 + the largest shape index used.
+  static std::size_t shape_types(const Packing<Shape>& packing) {
+    std::size_t types = 1;
+    for (std::size_t i = 0; i < packing.size(); ++i) types = std::max(types, std::size_t(packing.shape_index(i)) + 1);
+    return types;
+  }
   [[nodiscard]] std::size_t cell_index(const Cell& c) const {
     return std::size_t((c[2] * counts_[1] + c[1]) * counts_[0] + c[0]);
   }
@@ -623,8 +620,8 @@ class NptRun {
       const auto& a = packing_.shape(i);
       const auto& b = packing_.shape(j);
       const Vec3<double> tb = pj.translation - at_[i].translation;
-      const auto [noise, err] =
-          round_off(a.bounding_radius() + b.bounding_radius(), tb.norm(), inflation_of(a) + inflation_of(b));
+      const double err =
+          round_off(a.bounding_radius() + b.bounding_radius(), tb.norm(), inflation_of(a) + inflation_of(b)).err;
       return scanned_gap(core_of(a), at_[i].rotation, core_of(b), pj.rotation, tb, Vec3<double>(axis->normalized())) -
              inflation_of(a) - inflation_of(b) - err;
     } else {
@@ -725,12 +722,11 @@ class NptRun {
   const NptOptions& options_;
   ThreadCrew& crew_;
   std::size_t n_;
+  std::size_t types_;
+  MoveSizes moves_, cell_sizes_;
   Mat3<double> lattice_, inverse_transpose_;
-  std::size_t types_ = 1;
   std::vector<double> radius_;
   double largest_ = 0, mean_radius_ = 0, particle_volume_ = 0, margin_ = 0, side_ = 0;
-  MoveSizes moves_{1, 2, 0.05, 1.0, 0.3};
-  MoveSizes cell_sizes_{1, 3, 1e-3, 0.1, 0.25};
   std::vector<Vec3<double>> f_;
   std::vector<Placement<double>> at_, trial_at_;
   std::vector<AxisCache> axes_;  ///< per particle
