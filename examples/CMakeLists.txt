@@ -20,7 +20,7 @@ if(TARGET phipack::platform AND CLI11_FOUND)
   target_link_libraries(phipack-platform PRIVATE phipack::platform phipack_warnings fmt::fmt CLI11::CLI11)
 endif()
 # Jamming in a periodic cell: the library's npt_compress with a thin main.
-if(CLI11_FOUND AND TARGET nlohmann_json::nlohmann_json)
+if(CLI11_FOUND AND TARGET nlohmann_json::nlohmann_json AND PHIPACK_WITH_CLP)
   add_executable(phipack-jam jam/jam.cpp)
   target_link_libraries(phipack-jam PRIVATE phipack::phipack phipack_warnings fmt::fmt CLI11::CLI11
                                             nlohmann_json::nlohmann_json)

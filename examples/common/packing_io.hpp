@@ -60,6 +60,33 @@ inline nlohmann::json container_json(const phipack::PeriodicCell& cell) {
   return {{"type", "periodic"}, {"cell", rows}};
 }
 
+/// A packing of convex polyhedra in a periodic cell, read back from its JSON (what phipack-jam
+/// writes). Throws std::invalid_argument for another container or shape type.
+inline phipack::Packing<phipack::ConvexPolyhedron<double>> periodic_polyhedra_from_json(const nlohmann::json& j) {
+  const auto vec = [](const nlohmann::json& v) { return Vec3<double>(v.at(0), v.at(1), v.at(2)); };
+  if (j.at("container").at("type") != "periodic")
+    throw std::invalid_argument("the packing's container is not periodic");
+  Mat3<double> lattice;
+  for (int k = 0; k < 3; ++k) lattice.row(k) = vec(j.at("container").at("cell").at(std::size_t(k))).transpose();
+  std::vector<phipack::ConvexPolyhedron<double>> shapes;
+  for (const auto& s : j.at("shapes")) {
+    if (s.at("type") != "convex_polyhedron") throw std::invalid_argument("a shape is not a convex polyhedron");
+    std::vector<Vec3<double>> points;
+    for (const auto& v : s.at("vertices")) points.push_back(vec(v));
+    shapes.push_back(phipack::ConvexPolyhedron<double>::from_points(points));
+  }
+  std::vector<int> shape_of;
+  std::vector<Placement<double>> at;
+  for (const auto& o : j.at("objects")) {
+    shape_of.push_back(o.at("shape").get<int>());
+    Placement<double> p;
+    p.translation = vec(o.at("position"));
+    for (int r = 0; r < 3; ++r) p.rotation.row(r) = vec(o.at("rotation").at(std::size_t(r))).transpose();
+    at.push_back(p);
+  }
+  return {std::move(shapes), std::move(shape_of), std::move(at), phipack::PeriodicCell(lattice)};
+}
+
 inline nlohmann::json shape_json(const phipack::ConvexPolyhedron<double>& p) {
   nlohmann::json v = nlohmann::json::array(), f = nlohmann::json::array();
   for (const auto& x : p.vertices()) v.push_back(to_json(x));

@@ -9,7 +9,9 @@
 // DIR/summary.json, DIR/curve.csv (density against sweeps and pressure) and DIR/packing.ply.
 #include "../common/packing_io.hpp"
 
+#include <phipack/compact/cell_lp.hpp>
 #include <phipack/compact/npt.hpp>
+#include <phipack/lp/clp_backend.hpp>
 #include <phipack/scene/order.hpp>
 
 #include <fmt/core.h>
@@ -46,6 +48,19 @@ Poly solid_named(const std::string& solid, const std::string& hull) {
     throw std::invalid_argument("unknown solid '" + solid +
                                 "' (tetrahedron, cube, octahedron, dodecahedron, icosahedron)");
   return phipack::platonic_solid<double>(it->second).centered().scaled_to_mean_width(1.0);
+}
+
+/// The dilute lattice of N copies of the solid or hull, or the packing of a file.
+phipack::Packing<Poly> starting_packing(const std::string& solid, const std::string& hull, const std::string& from,
+                                        std::size_t n, std::uint64_t seed) {
+  if (from.empty())
+    return phipack::dilute_packing<Poly>(
+        {solid_named(solid, hull)}, n, [](std::size_t) { return 0; }, seed);
+  std::ifstream in(from);
+  if (!in) throw std::invalid_argument("cannot read packing file " + from);
+  auto packing = phipack_examples::periodic_polyhedra_from_json(nlohmann::json::parse(in));
+  if (packing.empty()) throw std::invalid_argument("the packing file " + from + " holds no objects");
+  return packing;
 }
 
 nlohmann::json packing_json(const phipack::Packing<Poly>& packing) {
@@ -99,6 +114,45 @@ nlohmann::json summary_json(const std::string& name, long n, std::uint64_t seed,
             {"holds", certificate.holds(0.0, 0.0)}}}};
 }
 
+/// npt_compress with a line of progress every two seconds and DIR/curve.csv.
+phipack::NptReport run_npt(phipack::Packing<Poly>& packing, const phipack::NptOptions& o, const std::string& out,
+                           bool quiet) {
+  std::ofstream curve(std::filesystem::path(out) / "curve.csv");
+  curve << "sweep,pressure,density,acceptance,cell_acceptance,seconds\n";
+  auto last = std::chrono::steady_clock::now();
+  auto report = phipack::npt_compress(packing, o, [&](const phipack::NptSweep& s) {
+    if (!std::isfinite(s.pressure) || s.sweep % 10 == 0)
+      curve << fmt::format("{},{:.6g},{:.6f},{:.4f},{:.4f},{:.2f}\n", s.sweep, s.pressure, s.density, s.acceptance,
+                           s.cell_acceptance, s.seconds);
+    const auto now = std::chrono::steady_clock::now();
+    if (!quiet && now - last > std::chrono::seconds(2)) {
+      last = now;
+      if (std::isfinite(s.pressure))
+        fmt::print(stderr, "\rsweep {} (NPT)  pressure {:.3g}  density {:.4f}  acceptance {:.2f}  {:.0f} s   ", s.sweep,
+                   s.pressure, s.density, s.acceptance, s.seconds);
+      else
+        fmt::print(stderr, "\rsweep {} (quick compression)  density {:.4f}  {:.0f} s   ", s.sweep, s.density,
+                   s.seconds);
+    }
+  });
+  if (!quiet) fmt::print(stderr, "\n");
+  return report;
+}
+
+/// The LP finish (phipack::cell_lp_compress), with a line of progress a step.
+phipack::CellLpReport lp_finish(phipack::Packing<Poly>& packing, const phipack::CellLpOptions& options, bool quiet) {
+  // The dual simplex: the strain's columns are dense, which makes the interior point's normal
+  // equations dense too (docs/compaction.md has the measurements).
+  phipack::lp::ClpSolver solver;
+  solver.method = phipack::lp::ClpSolver::Method::dual;
+  return phipack::cell_lp_compress(packing, options, solver, [&](const phipack::CellLpStep& s) {
+    if (!quiet)
+      fmt::print(stderr,
+                 "LP step {}  density {:.5f}  (+{:.2e}, trust {:.3g}, {} pairs, {} rows, LP {:.2f} s)  {:.0f} s\n",
+                 s.step, s.density, s.gain, s.trust, s.pairs, s.rows, s.lp_seconds, s.seconds);
+  });
+}
+
 /// packing.ply: every object at its placement (centres in the cell: objects at its faces stand out).
 void write_ply_of(const phipack::Packing<Poly>& packing, const std::string& path) {
   std::vector<phipack_examples::Mesh> meshes;
@@ -114,12 +168,15 @@ void write_ply_of(const phipack::Packing<Poly>& packing, const std::string& path
 
 int main(int argc, char** argv) {
   CLI::App app("Jam hard polyhedra in a periodic cell under a rising pressure (NPT Monte Carlo)");
-  std::string solid = "octahedron", hull, out = "jam-out";
+  std::string solid = "octahedron", hull, from, out = "jam-out";
   long n = 1000;
   bool quiet = false;
   phipack::NptOptions o;
+  phipack::CellLpOptions lp;
+  lp.max_steps = 0;
   app.add_option("--solid", solid, "tetrahedron, cube, octahedron (default), dodecahedron or icosahedron");
   app.add_option("--hull", hull, "instead of --solid: the convex hull of a file of 'x y z' lines");
+  app.add_option("--from", from, "instead of --solid: go on from this packing file (periodic, polyhedra)");
   app.add_option("--n", n, "particles (default 1000)")->check(CLI::Range(1L, 10000000L));
   app.add_option("--seed", o.seed, "random seed (default 1)");
   app.add_option("--seconds", o.seconds, "wall-time limit; the run stops early at it (default none)")
@@ -143,6 +200,10 @@ int main(int argc, char** argv) {
   app.add_flag(
       "--no-greedy", [&](std::int64_t) { o.greedy = false; },
       "no greedy compression by the proven strain bound after each NPT sweep");
+  app.add_option("--lp-steps", lp.max_steps, "LP steps after the Monte Carlo (cell_lp_compress; default 0)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--lp-strain", lp.strain, "the LP's strain bound a step (default 0.003)");
+  app.add_option("--lp-step", lp.step, "the LP's translation bound a step, mean radii (default 0.01)");
   app.add_option("--out", out, "output directory (default jam-out)");
   app.add_flag("--quiet", quiet, "no progress");
   try {
@@ -152,38 +213,32 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
 
-  std::optional<Poly> chosen;
+  std::optional<phipack::Packing<Poly>> start;
   try {
     o.validate();
-    if (!hull.empty() && app.count("--solid")) throw std::invalid_argument("give either --solid or --hull");
-    chosen = solid_named(solid, hull);
+    lp.validate();
+    if (int(!hull.empty()) + int(!from.empty()) + int(app.count("--solid") > 0) > 1)
+      throw std::invalid_argument("give one of --solid, --hull and --from");
+    start = starting_packing(solid, hull, from, std::size_t(n), o.seed);
   } catch (const std::exception& e) {
     fmt::print(stderr, "phipack-jam: {}\n", e.what());
     return 2;
   }
-  const Poly& shape = *chosen;
-  auto packing = phipack::dilute_packing<Poly>(
-      {shape}, std::size_t(n), [](std::size_t) { return 0; }, o.seed);
+  auto& packing = *start;
+  const Poly& shape = packing.shape(0);
+  if (!from.empty()) n = long(packing.size()), solid = "from=" + from;
   std::filesystem::create_directories(out);
-  std::ofstream curve(std::filesystem::path(out) / "curve.csv");
-  curve << "sweep,pressure,density,acceptance,cell_acceptance,seconds\n";
-  auto last = std::chrono::steady_clock::now();
-  const auto report = phipack::npt_compress(packing, o, [&](const phipack::NptSweep& s) {
-    if (!std::isfinite(s.pressure) || s.sweep % 10 == 0)
-      curve << fmt::format("{},{:.6g},{:.6f},{:.4f},{:.4f},{:.2f}\n", s.sweep, s.pressure, s.density, s.acceptance,
-                           s.cell_acceptance, s.seconds);
-    const auto now = std::chrono::steady_clock::now();
-    if (!quiet && now - last > std::chrono::seconds(2)) {
-      last = now;
-      if (std::isfinite(s.pressure))
-        fmt::print(stderr, "\rsweep {} (NPT)  pressure {:.3g}  density {:.4f}  acceptance {:.2f}  {:.0f} s   ", s.sweep,
-                   s.pressure, s.density, s.acceptance, s.seconds);
-      else
-        fmt::print(stderr, "\rsweep {} (quick compression)  density {:.4f}  {:.0f} s   ", s.sweep, s.density,
-                   s.seconds);
-    }
-  });
-  if (!quiet) fmt::print(stderr, "\n");
+  phipack::NptReport report;
+  phipack::CellLpReport lp_report;
+  try {  // a packing file's objects may not be apart
+    report = run_npt(packing, o, out, quiet);
+    lp.threads = o.threads;
+    lp.seconds = std::max(0.0, o.seconds - report.seconds);
+    if (lp.max_steps > 0) lp_report = lp_finish(packing, lp, quiet);
+  } catch (const phipack::invalid_input& e) {
+    fmt::print(stderr, "phipack-jam: {}\n", e.what());
+    return 2;
+  }
 
   // Bonds: surfaces within 2 % of the bounding radius; a face counts within 2 % of it too.
   const double radius = shape.bounding_radius();
@@ -193,13 +248,18 @@ int main(int argc, char** argv) {
   phipack_examples::write_atomically((std::filesystem::path(out) / "packing.json").string(),
                                      packing_json(packing).dump());
   write_ply_of(packing, (std::filesystem::path(out) / "packing.ply").string());
-  const nlohmann::json summary =
+  nlohmann::json summary =
       summary_json(hull.empty() ? solid : "hull=" + hull, n, o.seed, density, report, order, certificate);
+  summary["lp"] = {{"steps", lp_report.steps.size()},
+                   {"density_before", lp_report.density_before},
+                   {"seconds", lp_report.seconds},
+                   {"stopped", lp_report.steps.empty() ? "none" : phipack::to_string(lp_report.stopped)}};
+  summary["seconds"] = report.seconds + lp_report.seconds;
   phipack_examples::write_atomically((std::filesystem::path(out) / "summary.json").string(), summary.dump(2));
   fmt::print(
       "{} {}: density {:.4f} ({:.4f} extrapolated) after {} sweeps in {:.0f} s; Q6 {:.3f}, face-to-face {:.3f}; "
       "certified {}\n",
       n, summary["solid"].get<std::string>(), density, report.extrapolated_density, summary["sweeps"].get<long>(),
-      report.seconds, order.q6, order.face_to_face, certificate.holds(0.0, 0.0) ? "yes" : "NO");
+      report.seconds + lp_report.seconds, order.q6, order.face_to_face, certificate.holds(0.0, 0.0) ? "yes" : "NO");
   return certificate.holds(0.0, 0.0) ? 0 : 1;
 }

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # phipack-jam end to end on a few particles: outputs exist and are certified, the independent
 # checker agrees on the periodic packing (and catches an overlap planted across the cell's face),
-# the same seed gives the same packing, and bad input exits 2 with a sentence.
+# the same seed gives the same packing, LP steps from its file make it denser, and bad input
+# exits 2 with a sentence.
 set -euo pipefail
 jam="$1"
 checker="$2"
@@ -17,6 +18,17 @@ python3 "$checker" "$dir/a/packing.json"
 "$jam" "${args[@]}" --threads 2 --out "$dir/b" > /dev/null
 cmp "$dir/a/packing.json" "$dir/b/packing.json"
 
+# Going on from the packing file with LP steps: denser, certified, and the checker agrees.
+"$jam" --from "$dir/a/packing.json" --quick-sweeps 0 --sweeps 0 --lp-steps 3 --quiet --out "$dir/lp" > /dev/null
+grep -q '"holds": true' "$dir/lp/summary.json"
+python3 "$checker" "$dir/lp/packing.json"
+python3 - "$dir/a/summary.json" "$dir/lp/summary.json" <<'PY'
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:])
+assert b["lp"]["steps"] == 3, b["lp"]
+assert b["density"] > a["density"], (a["density"], b["density"])
+PY
+
 # Plant an overlap through the periodic boundary: object 1 half a cell face beyond object 0's
 # image, which only the images can see.
 python3 - "$dir/a/packing.json" "$dir/bad.json" <<'PY'
@@ -30,7 +42,8 @@ json.dump(p, open(sys.argv[2], "w"))
 PY
 if python3 "$checker" "$dir/bad.json" > /dev/null; then echo "checker missed an overlap across the cell"; exit 1; fi
 
-for bad in "--solid sphere" "--n 0" "--final-pressure -1" "--solid cube --hull x.txt"; do
+for bad in "--solid sphere" "--n 0" "--final-pressure -1" "--solid cube --hull x.txt" "--from no-such.json" \
+  "--from $dir/bad.json --sweeps 0" "--lp-strain 0.2"; do
   set +e
   msg=$("$jam" $bad --out "$dir/bad" 2>&1)
   rc=$?

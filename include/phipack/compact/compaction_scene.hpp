@@ -7,6 +7,7 @@
 #include "phipack/scene/packing.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
 #include <limits>
 #include <string>
@@ -86,6 +87,27 @@ CompactionScene compaction_scene(const Packing<Shape>& packing, const Compaction
   if (n > 0) scene.mean_radius /= double(n);
   scene.up = -settings.gravity.normalized();
   return scene;
+}
+
+/// What the compactions in a periodic cell need of the objects' sizes.
+struct ParticleSizes {
+  std::vector<double> radius;  ///< each object's bounding radius
+  double largest = 0, mean = 0;
+  double volume = 0;  ///< of all objects
+};
+
+template <class Shape>
+ParticleSizes particle_sizes(const Packing<Shape>& packing) {
+  ParticleSizes s;
+  const std::size_t n = packing.size();
+  s.radius.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    s.radius[i] = radius_of(packing.shape(i));
+    s.largest = std::max(s.largest, s.radius[i]);
+    s.mean += s.radius[i] / double(n);
+    s.volume += volume_of(packing.shape(i));
+  }
+  return s;
 }
 
 /// Seconds since it was made.

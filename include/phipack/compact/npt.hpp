@@ -200,13 +200,11 @@ class NptRun {
         moves_(types_, 2, 0.05, 1.0, options.acceptance),
         // Cell moves are ten a sweep against one per particle: tuned after every 10 of a kind, from 1 %.
         cell_sizes_(1, 3, 0.01, 0.1, options.cell_acceptance, 10) {
-    radius_.resize(n_);
-    for (std::size_t i = 0; i < n_; ++i) {
-      radius_[i] = radius_of(packing.shape(i));
-      largest_ = std::max(largest_, radius_[i]);
-      mean_radius_ += radius_[i] / double(n_);
-      particle_volume_ += volume_of(packing.shape(i));
-    }
+    ParticleSizes sizes = particle_sizes(packing);
+    radius_ = std::move(sizes.radius);
+    largest_ = sizes.largest;
+    mean_radius_ = sizes.mean;
+    particle_volume_ = sizes.volume;
     margin_ = options.margin > 0 ? options.margin : 1e-7 * mean_radius_;
     side_ = 2 * largest_ + margin_;
     const PeriodicCell cell = packing.require_periodic_cell("npt_compress");
