@@ -63,6 +63,21 @@ TEST_CASE("cell_lp: a loose crystal of cubes is compressed until its faces touch
   CHECK(c.pairs > 0);
 }
 
+TEST_CASE("cell_lp: one cube closes on its own images", "[cell_lp]") {
+  const Poly cube = phipack::platonic_solid<double>(phipack::PlatonicSolid::cube).centered();
+  phipack::Packing<Poly> p({cube}, {0}, {phipack::Placement<double>{}},
+                           phipack::PeriodicCell::box(phipack::Vec3<double>::Constant(1.3)));
+  phipack::CellLpOptions o;
+  o.strain = 0.05;
+  o.max_steps = 60;
+  const auto report = phipack::cell_lp_compress(p, o, dual());
+  CHECK(report.density_after > 0.999);
+  const auto c = phipack::certify(p);
+  CHECK(c.holds(0, 0));
+  CHECK(c.pairs > 0);  // the cube and its images
+  CHECK(c.closest == std::pair<int, int>{0, 0});
+}
+
 TEST_CASE("cell_lp: octahedra after Monte Carlo grow denser and stay certified", "[cell_lp]") {
   auto p = phipack::dilute_packing<Poly>(
       {solid(phipack::PlatonicSolid::octahedron)}, 27, [](std::size_t) { return 0; }, 2);

@@ -249,11 +249,7 @@ class CellLp {
   /// Whether every pair of images whose bounding spheres come within the margin is proven apart
   /// by it (the first pair that is not is kept in blocking_).
   bool all_apart(const Mat3<double>& lattice, const std::vector<Placement<double>>& at) {
-    const PeriodicCell cell(lattice);
-    if (cell.widths().minCoeff() <= 2 * largest_ + margin_) {
-      blocking_ = {-1, -1};  // an object could meet its own image: the cell is not allowed to be so narrow
-      return false;
-    }
+    const PeriodicCell cell(lattice);  // an object's own images are among the pairs
     std::vector<Vec3<double>> centres(n_);
     for (std::size_t i = 0; i < n_; ++i) centres[i] = at[i].translation;
     const auto near = periodic_close_pairs(cell, centres, radius_, margin_);
