@@ -25,6 +25,12 @@ if(CLI11_FOUND AND TARGET nlohmann_json::nlohmann_json AND PHIPACK_WITH_CLP)
   target_link_libraries(phipack-jam PRIVATE phipack::phipack phipack_warnings fmt::fmt CLI11::CLI11
                                             nlohmann_json::nlohmann_json)
 endif()
+# Density against the distance from the walls of a walled packing (a pour's packing.json).
+if(CLI11_FOUND AND TARGET nlohmann_json::nlohmann_json)
+  add_executable(phipack-profile tools/profile.cpp)
+  target_link_libraries(phipack-profile PRIVATE phipack::phipack phipack_warnings fmt::fmt CLI11::CLI11
+                                                nlohmann_json::nlohmann_json)
+endif()
 
 # The example programs end to end, beside the unit tests.
 find_package(Python3 COMPONENTS Interpreter)

@@ -15,6 +15,7 @@ add_executable(phipack-tests
   scene/certificate.cpp
   scene/close_pairs.cpp
   scene/periodic_cell.cpp
+  scene/profile.cpp
   scene/shape_set.cpp
   phi/quasi_phi.cpp
   phi/containment.cpp
@@ -31,6 +32,7 @@ add_executable(phipack-tests
   distance/extremes.cpp
   compact/monte_carlo.cpp
   compact/npt.cpp
+  compact/piston.cpp
   compact/stages.cpp)
 if(PHIPACK_WITH_NLOPT)
   target_sources(phipack-tests PRIVATE nlp/nlopt_backend.cpp nlp/packing_problem.cpp)
@@ -65,6 +67,7 @@ if(PHIPACK_SANITIZE)  # leaks inside a dependency, not ours: see the file
 endif()
 catch_discover_tests(phipack-tests TEST_SPEC "~[slow]" PROPERTIES ${sanitizer_env})
 catch_discover_tests(phipack-tests TEST_SPEC "[slow]" TEST_PREFIX "slow:" PROPERTIES LABELS slow ${sanitizer_env})
+add_test(NAME tests.names COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_names.sh ${CMAKE_CURRENT_SOURCE_DIR})
 
 
 # The users' guide's programs (docs/guide/): not in the sanitized build, which builds phipack-tests alone.

@@ -60,14 +60,13 @@ inline nlohmann::json container_json(const phipack::PeriodicCell& cell) {
   return {{"type", "periodic"}, {"cell", rows}};
 }
 
-/// A packing of convex polyhedra in a periodic cell, read back from its JSON (what phipack-jam
-/// writes). Throws std::invalid_argument for another container or shape type.
-inline phipack::Packing<phipack::ConvexPolyhedron<double>> periodic_polyhedra_from_json(const nlohmann::json& j) {
+/// A packing of convex polyhedra read back from its JSON (docs/packing_format.md), in a cuboid or
+/// a periodic cell. Throws std::invalid_argument for another container or shape type.
+inline phipack::Packing<phipack::ConvexPolyhedron<double>> polyhedra_from_json(const nlohmann::json& j) {
   const auto vec = [](const nlohmann::json& v) { return Vec3<double>(v.at(0), v.at(1), v.at(2)); };
-  if (j.at("container").at("type") != "periodic")
-    throw std::invalid_argument("the packing's container is not periodic");
-  Mat3<double> lattice;
-  for (int k = 0; k < 3; ++k) lattice.row(k) = vec(j.at("container").at("cell").at(std::size_t(k))).transpose();
+  const auto& container = j.at("container");
+  if (container.at("type") != "periodic" && container.at("type") != "cuboid")
+    throw std::invalid_argument("the packing's container is neither a cuboid nor periodic");
   std::vector<phipack::ConvexPolyhedron<double>> shapes;
   for (const auto& s : j.at("shapes")) {
     if (s.at("type") != "convex_polyhedron") throw std::invalid_argument("a shape is not a convex polyhedron");
@@ -84,7 +83,19 @@ inline phipack::Packing<phipack::ConvexPolyhedron<double>> periodic_polyhedra_fr
     for (int r = 0; r < 3; ++r) p.rotation.row(r) = vec(o.at("rotation").at(std::size_t(r))).transpose();
     at.push_back(p);
   }
+  if (container.at("type") == "cuboid")
+    return {std::move(shapes), std::move(shape_of), std::move(at),
+            phipack::Container{vec(container.at("size")), container.value("lid", true)}};
+  Mat3<double> lattice;
+  for (int k = 0; k < 3; ++k) lattice.row(k) = vec(container.at("cell").at(std::size_t(k))).transpose();
   return {std::move(shapes), std::move(shape_of), std::move(at), phipack::PeriodicCell(lattice)};
+}
+
+/// A packing of convex polyhedra in a periodic cell (what phipack-jam writes).
+inline phipack::Packing<phipack::ConvexPolyhedron<double>> periodic_polyhedra_from_json(const nlohmann::json& j) {
+  if (j.at("container").at("type") != "periodic")
+    throw std::invalid_argument("the packing's container is not periodic");
+  return polyhedra_from_json(j);
 }
 
 inline nlohmann::json shape_json(const phipack::ConvexPolyhedron<double>& p) {

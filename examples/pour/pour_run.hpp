@@ -86,9 +86,9 @@ inline std::optional<nlohmann::json> pour_with_checkpoints(const Run& run, std::
         state.string(), print + "\n" + fmt::format("{:.17g}", elapsed()) + "\n" + pour::save_checkpoint(p));
   };
   p.on_compaction_step = [&](const pour::CompactionStepInfo& c) {
-    board.update(
-        k, fmt::format("{} compaction round {}, {} {} {}: mean centre height {:.2f}, {:.0f} s", run.name, c.round,
-                       c.method, c.method[0] == 'l' ? "step" : "sweep", c.step, c.potential * p.unit(), elapsed()));
+    board.update(k, fmt::format("{} compaction round {}, {} {} {}: {} {:.2f}, {:.0f} s", run.name, c.round, c.method,
+                                c.method[0] == 'l' ? "step" : "sweep", c.step,
+                                c.method[0] == 'n' ? "lid" : "mean centre height", c.potential * p.unit(), elapsed()));
   };
   while (!p.done()) {
     p.step();

@@ -155,7 +155,7 @@ TEST_CASE("certificate: shapes from 1e-150 to 1e150 across, built, measured and 
   }
 }
 
-TEST_CASE("certificate: huge and tiny overlaps are proven in a scaled frame; what cannot be held is refused, never NaN",
+TEST_CASE("certificate: huge and tiny overlaps are proven in a scaled frame, what cannot be held is refused, never NaN",
           "[distance][certificate]") {
   // A regression: the certificate squares and cubes lengths. Overlapping cubes 1e150 across came
   // back `uncertain` with a positive upper bound (the seed's volume overflowed), cylinders of

@@ -42,7 +42,7 @@ TEST_CASE("cubes: face-face, edge-edge, vertex-face, overlapping", "[distance][k
   check(cube, turned(diag, 0), cube, at(1.6), -(std::sqrt(3.0) / 2 + 0.5 - 1.6));  // vertex pushed into a face
 }
 
-TEST_CASE("cylinders: side by side, end to end, crossed; oblique cylinders", "[distance][known]") {
+TEST_CASE("cylinders: side by side, end to end, crossed, and oblique cylinders", "[distance][known]") {
   const Cylinder<double> c(0.4, 1.3);
   check(c, at(0), c, at(1.0), 0.2);
   check(c, at(0), c, at(0.7), -0.1);

@@ -74,9 +74,20 @@ test "$rc" -eq 3
 "$pour" "${cargs[@]}" --out "$dir/compact-killed" > /dev/null
 cmp "$dir/compact/packing.json" "$dir/compact-killed/packing.json"
 
+# The lid as a piston (--compact npt): certified, and the checker agrees.
+"$pour" "${args[@]}" --compact npt --compact-rounds 1 --compact-sweeps 60 --out "$dir/npt" > /dev/null
+grep -q '"certified": true' "$dir/npt/summary.json"
+python3 "$checker" "$dir/npt/packing.json"
+python3 - "$dir/npt/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert [g["stage"] for g in s["stages"]] == ["pour", "npt", "level"], s["stages"]
+assert s["stats"]["compaction_sweeps"] == 60
+PY
+
 # Bad input: a clear message and exit code 2.
 for bad in "--classes 100:0.5,150:0.4" "--container 100" "--shapes sphere:1" "--solver magic" "--far-gap 0" \
-  "--compact magic" "--compact mc --finish cut" "--compact lp --compact-turn 0.7" "--compact mc --compact-final-temperature 0.5" "--compact mc --compact-margin -1" "--compact mc --compact-window -2" "--container 1e9" "--container 1e300"; do
+  "--compact magic" "--compact mc --finish cut" "--compact lp --compact-turn 0.7" "--compact mc --compact-final-temperature 0.5" "--compact mc --compact-margin -1" "--compact mc --compact-window -2" "--compact npt --compact-pressure 0" "--container 1e9" "--container 1e300"; do
   set +e
   msg=$("$pour" $bad --out "$dir/bad" 2>&1 > /dev/null)
   rc=$?

@@ -366,7 +366,7 @@ TEST_CASE("platform: the dynamic programme holds at least as many of one type as
   }
 }
 
-TEST_CASE("platform: prisms and polyhedra from scene files; bad ones refused", "[platform]") {
+TEST_CASE("platform: prisms and polyhedra from scene files, bad ones refused", "[platform]") {
   const auto scene = platform::scene_from_json(nlohmann::json::parse(R"({
     "platform": {"x": 40, "y": 30, "height": 20},
     "components": [
@@ -399,11 +399,11 @@ TEST_CASE("platform: prisms and polyhedra from scene files; bad ones refused", "
     CHECK_THROWS_WITH(platform::validate(platform::scene_from_json(nlohmann::json::parse(text))),
                       Catch::Contains(says));
   };
-  refuse(R"({"components": [{"shape": "prism", "sides": 2}]})", "3 sides");
+  refuse(R"({"components": [{"shape": "prism", "sides": 2}]})", "3 to 4096 sides");
   refuse(R"({"components": [{"shape": "polyhedron"}]})", "points");
   refuse(R"({"components": [{"shape": "polyhedron", "points": [[0,0,0],[1,0,0],[0,1,0]]}]})", "4 points");
   refuse(R"({"components": [{"shape": "blob"}]})", "'blob'");
-  refuse(R"({"components": [{"length": 5, "diameter": 2, "orientations": [[0, 90, 0]]}]})", "prisms and polyhedra");
+  refuse(R"({"components": [{"length": 5, "diameter": 2, "orientations": [[0, 90, 0]]}]})", "prisms, polyhedra and unions");
   refuse(R"({"components": [{"shape": "prism", "orientations": [[0, 90]]}]})", "[a, b, c]");
   refuse(R"({"components": [{"shape": "polyhedron", "points_file": "/nonexistent.xyz"}]})", "cannot read");
 }

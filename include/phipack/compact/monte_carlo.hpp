@@ -112,6 +112,23 @@ bool parts_apart(const Shape& a, const Placement<double>& pa, const Shape& b, co
   return apart;
 }
 
+/// The proven gap of a and b along the direction `axis` (any length but 0), less its round-off:
+/// two support scans, against GJK's many. Convex shapes only; −∞ for a union, whose parts
+/// share no one direction.
+template <class Shape>
+double gap_along(const Shape& a, const Placement<double>& pa, const Shape& b, const Placement<double>& pb,
+                 const Vec3<double>& axis) {
+  if constexpr (ConvexShape<Shape>) {
+    const Vec3<double> tb = pb.translation - pa.translation;
+    const double err =
+        round_off(a.bounding_radius() + b.bounding_radius(), tb.norm(), inflation_of(a) + inflation_of(b)).err;
+    return scanned_gap(core_of(a), pa.rotation, core_of(b), pb.rotation, tb, Vec3<double>(axis.normalized())) -
+           inflation_of(a) - inflation_of(b) - err;
+  } else {
+    return -std::numeric_limits<double>::infinity();
+  }
+}
+
 /// One particle's cached separating directions, one per pair it was tested in (keyed by the other
 /// object, and in a periodic cell its image). A moving particle keeps its own list, so each list
 /// is touched by one thread only.
@@ -165,8 +182,10 @@ struct alignas(64) CellWork {
 template <class Shape>
 class MonteCarloRun {
  public:
-  MonteCarloRun(const CompactionContext<Shape>& context, const MonteCarloOptions& options)
+  /// Without `gravity` every move that stays apart is kept (the piston's hard particles).
+  MonteCarloRun(const CompactionContext<Shape>& context, const MonteCarloOptions& options, bool gravity = true)
       : c_(context),
+        gravity_(gravity),
         options_(options),
         margin_(options.margin > 0 ? options.margin : 1e-7 * context.scene.mean_radius),
         mean_volume_(context.scene.total_volume / double(context.n)),
@@ -288,8 +307,9 @@ class MonteCarloRun {
 
   /// The Metropolis test of a lift under gravity, with a uniform draw in [0, 1).
   [[nodiscard]] bool metropolis(std::size_t i, double lift, double draw) const {
-    return lift <= 0 || (temperature_ > 0 && draw < std::exp(-(c_.scene.volume[i] / mean_volume_) * lift /
-                                                             (temperature_ * c_.scene.mean_radius)));
+    return !gravity_ || lift <= 0 ||
+           (temperature_ > 0 &&
+            draw < std::exp(-(c_.scene.volume[i] / mean_volume_) * lift / (temperature_ * c_.scene.mean_radius)));
   }
 
   /// Whether the trial keeps the centre in its cell (cells at the boundary reach past the
@@ -356,6 +376,7 @@ class MonteCarloRun {
   }
 
   CompactionContext<Shape> c_;
+  bool gravity_;
   const MonteCarloOptions& options_;
   double margin_, mean_volume_, side_;
   std::array<long, 3> counts_{};

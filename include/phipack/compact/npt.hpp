@@ -506,6 +506,11 @@ class NptRun {
       return false;
     return for_each_neighbour(i, [&](std::size_t j, const ImageShift& s) {
       if (tried_first && int(j) == first && s == first_shift) return true;
+      // Most neighbours are out of reach: their sphere test comes first, on the centre alone (the
+      // same arithmetic as image_of's), before j's placement is copied.
+      const Vec3<double> centre = at_[j].translation + lattice_.transpose() * Vec3<double>(s[0], s[1], s[2]);
+      const double reach = radius_[i] + radius_[j] + margin_;
+      if ((centre - trial.translation).squaredNorm() > reach * reach) return true;
       if (apart(i, trial, j, s, image_of(j, s, lattice_, at_), work.pair_tests)) return true;
       blocker_[i] = {int(j), s};
       return false;
@@ -607,24 +612,12 @@ class NptRun {
     set_lattice(trial);
   }
 
-  /// The proven gap of i and j's image along the direction cached for the pair (less its
-  /// round-off), or −∞ without one; convex objects only (a union's parts share no direction).
+  /// The proven gap of i and j's image along the direction cached for the pair, or −∞ without one.
   [[nodiscard]] double cached_gap(std::size_t i, std::size_t j, const ImageShift& s,
                                   const Placement<double>& pj) const {
-    const double none = -std::numeric_limits<double>::infinity();
-    if constexpr (ConvexShape<Shape>) {
-      const Vec3<double>* axis = axes_[i].find(image_key(j, s));
-      if (!axis) return none;
-      const auto& a = packing_.shape(i);
-      const auto& b = packing_.shape(j);
-      const Vec3<double> tb = pj.translation - at_[i].translation;
-      const double err =
-          round_off(a.bounding_radius() + b.bounding_radius(), tb.norm(), inflation_of(a) + inflation_of(b)).err;
-      return scanned_gap(core_of(a), at_[i].rotation, core_of(b), pj.rotation, tb, Vec3<double>(axis->normalized())) -
-             inflation_of(a) - inflation_of(b) - err;
-    } else {
-      return none;
-    }
+    const Vec3<double>* axis = axes_[i].find(image_key(j, s));
+    if (!axis) return -std::numeric_limits<double>::infinity();
+    return gap_along(packing_.shape(i), at_[i], packing_.shape(j), pj, *axis);
   }
 
   /// A bound e on how much a change of lattice can move one image relative to another, per unit

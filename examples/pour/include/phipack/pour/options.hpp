@@ -12,6 +12,7 @@
 
 #include <phipack/compact/compaction.hpp>
 #include <phipack/compact/monte_carlo.hpp>
+#include <phipack/compact/piston.hpp>
 #include <phipack/shapes/convex_polyhedron.hpp>
 
 #include <nlohmann/json.hpp>
@@ -43,8 +44,9 @@ enum class DropRule { lowest, fall };
 enum class Finish { level, cut };
 /// Once the container is full under the lid: compaction rounds, each followed by more
 /// levelling. lp: phipack::compact, every particle at once by sequential linear programming
-/// (Clp); mc: phipack::monte_carlo_compact, annealed hard-particle Monte Carlo; both: mc, then lp.
-enum class Compaction { none, lp, mc, both };
+/// (Clp); mc: phipack::monte_carlo_compact, annealed hard-particle Monte Carlo; both: mc, then lp;
+/// npt: phipack::piston_compress, mc's anneal with the lid as a piston under a rising pressure.
+enum class Compaction { none, lp, mc, both, npt };
 
 /// The names of an enumeration's values, as the command line and the JSON files spell them.
 template <class E>
@@ -61,8 +63,11 @@ struct EnumNames<Model> {
 };
 template <>
 struct EnumNames<Compaction> {
-  static constexpr std::array<std::pair<Compaction, std::string_view>, 4> values{
-      {{Compaction::none, "none"}, {Compaction::lp, "lp"}, {Compaction::mc, "mc"}, {Compaction::both, "both"}}};
+  static constexpr std::array<std::pair<Compaction, std::string_view>, 5> values{{{Compaction::none, "none"},
+                                                                                  {Compaction::lp, "lp"},
+                                                                                  {Compaction::mc, "mc"},
+                                                                                  {Compaction::both, "both"},
+                                                                                  {Compaction::npt, "npt"}}};
 };
 template <>
 struct EnumNames<DropRule> {
@@ -150,6 +155,16 @@ struct Field {
 
 /// The LP compaction as the pour runs it (units: mean Feret diameters): at most 30 steps of a
 /// trust region of 0.01 per coordinate and 0.02 rad.
+/// The piston as the pour runs it: with gravity, the lid never above the container's top, from a
+/// reduced pressure of 1 (a loose fluid) to 1e6 (jammed).
+inline PistonOptions pour_piston() {
+  PistonOptions p;
+  p.gravity = true;
+  p.capped = true;
+  p.start_pressure = 1;
+  return p;
+}
+
 inline CompactionOptions pour_lp_compaction() {
   CompactionOptions c;
   c.max_steps = 30;
@@ -195,6 +210,9 @@ struct Options {
   /// Each round's LP compaction (`--compact lp`): steps and the trust region; the pour sets the
   /// rest as for Monte Carlo.
   CompactionOptions lp_compaction = pour_lp_compaction();
+  /// Each round's piston (`--compact npt`): the pressure's start and end; the sweeps and the
+  /// anneal are Monte Carlo's, the pour sets the rest as for it.
+  PistonOptions piston = pour_piston();
 };
 
 /// The table of Options' scalar fields: v(field, value) for each, in a fixed order. Works on a
@@ -251,7 +269,8 @@ void describe(O& o, Visitor&& v) {
     o.far_gap);
   v(Field{"compact",
           "once full under the lid, rounds of: lp (every particle at once, sequential LP; needs Clp), mc "
-          "(annealed hard-particle Monte Carlo), both (mc then lp), each followed by more levelling; or none"},
+          "(annealed hard-particle Monte Carlo), both (mc then lp), npt (mc's anneal with the lid as a piston "
+          "under a rising pressure), each followed by more levelling; or none"},
     o.compact);
   v(Field{"compact_rounds", "compaction rounds, each followed by levelling", {1, 1000}}, o.compact_rounds);
   v(Field{"compact_steps", "most LP steps per compaction round", {1, 100000}}, o.lp_compaction.max_steps);
@@ -271,6 +290,12 @@ void describe(O& o, Visitor&& v) {
           "the start temperature)",
           positive},
     o.monte_carlo.final_temperature);
+  v(Field{"compact_pressure",
+          "--compact npt: the piston's reduced pressure (beta P times the mean particle volume) at its start",
+          positive},
+    o.piston.start_pressure);
+  v(Field{"compact_final_pressure", "the piston's reduced pressure at its end, reached geometrically", positive},
+    o.piston.final_pressure);
   v(Field{"compact_window",
           "after the first round, only particles whose centre is this close under the lid move (mean Feret "
           "diameters; the levelling refills the top, the rest is compacted already); 0: every particle in "

@@ -59,9 +59,9 @@ class Pouring;
 /// An LP step of a compaction round, for progress output.
 struct CompactionStepInfo {
   int round;
-  const char* method;  ///< "lp" (an LP step) or "mc" (every 50th sweep)
+  const char* method;  ///< "lp" (an LP step), "mc" or "npt" (every 50th sweep)
   long step;
-  double potential;  ///< volume-weighted mean height of the centres, normalised units
+  double potential;  ///< volume-weighted mean height of the centres (lp, mc) or the lid's (npt), normalised units
 };
 /// A point of the density–time curve: the filling factor (particles wholly inside l × w × h)
 /// when a pour phase or a compaction round ended, and the seconds the algorithms had taken.
@@ -440,6 +440,7 @@ class Pouring {
       after = report.potential_after;
       stats_.compact_sweeps += long(report.sweeps.size());
     }
+    if (o_.compact == Compaction::npt) press(packing, round);
 #if PHIPACK_WITH_CLP
     if (o_.compact == Compaction::lp || o_.compact == Compaction::both) {
       CompactionOptions c = o_.lp_compaction;
@@ -468,6 +469,23 @@ class Pouring {
     stats_.compact_drop += before - after;
     stats_.compact_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     misses_in_row_ = 0;
+  }
+
+  /// The round's piston (phipack::piston_compress): the Monte Carlo anneal under gravity with the
+  /// lid pressing, capped at the room's height; the room it opens is left for the levelling.
+  void press(Packing<Poly>& packing, int round) {
+    PistonOptions o = o_.piston;
+    o.sweeps = o_.monte_carlo.sweeps;
+    o.temperature = o_.monte_carlo.temperature;
+    o.final_temperature = o_.monte_carlo.final_temperature;
+    o.threads = o_.shake_threads;
+    o.margin = o_.compact_margin;
+    o.seed = o_.seed + std::uint64_t(round);
+    const PistonReport report = piston_compress(packing, o, [&](const PistonSweep& w) {
+      if (on_compaction_step && w.sweep % 50 == 0) on_compaction_step({round, "npt", w.sweep, w.lid});
+    });
+    stats_.compact_sweeps += long(report.sweeps.size());
+    packing.set_container(Container{Vec3<double>(room_.L, room_.W, room_.H), true});
   }
 
   /// The particle at `at` as the pile keeps it, by Euler angles. They hold the rotation to
