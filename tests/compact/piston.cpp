@@ -16,6 +16,7 @@ Hulls loose(int count, std::uint64_t seed) {
   const Vec3<double> box{4, 4, 12};
   std::vector<ConvexPolyhedron<double>> shapes;
   std::mt19937_64 rng(seed);
+  shapes.reserve(3);
   for (int k = 0; k < 3; ++k) shapes.push_back(random_convex_polyhedron<double>(rng).scaled_to_mean_width(1.0));
   double r = 0;
   for (const auto& s : shapes) r = std::max(r, s.bounding_radius());
