@@ -403,7 +403,8 @@ TEST_CASE("platform: prisms and polyhedra from scene files, bad ones refused", "
   refuse(R"({"components": [{"shape": "polyhedron"}]})", "points");
   refuse(R"({"components": [{"shape": "polyhedron", "points": [[0,0,0],[1,0,0],[0,1,0]]}]})", "4 points");
   refuse(R"({"components": [{"shape": "blob"}]})", "'blob'");
-  refuse(R"({"components": [{"length": 5, "diameter": 2, "orientations": [[0, 90, 0]]}]})", "prisms, polyhedra and unions");
+  refuse(R"({"components": [{"length": 5, "diameter": 2, "orientations": [[0, 90, 0]]}]})",
+         "prisms, polyhedra and unions");
   refuse(R"({"components": [{"shape": "prism", "orientations": [[0, 90]]}]})", "[a, b, c]");
   refuse(R"({"components": [{"shape": "polyhedron", "points_file": "/nonexistent.xyz"}]})", "cannot read");
 }
