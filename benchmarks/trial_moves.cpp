@@ -20,6 +20,10 @@ int main(int argc, char** argv) {
   const double density = argc > 2 ? std::atof(argv[2]) : 0.6;
   const long sweeps = argc > 3 ? std::atol(argv[3]) : 200;
   const int rounds = argc > 4 ? std::atoi(argv[4]) : 3;
+  if (n < 1 || !(density > 0 && density < 1) || sweeps < 1 || rounds < 1) {
+    std::fprintf(stderr, "usage: phipack-trial-moves [N ≥ 1] [density in (0, 1)] [sweeps ≥ 1] [rounds ≥ 1]\n");
+    return 2;
+  }
   std::vector<Poly> shapes;
   for (std::uint64_t k = 0; k < 12; ++k) {
     phipack::RandomPolyhedronOptions<double> o;
