@@ -153,8 +153,6 @@ struct Field {
   bool changes_result = true;
 };
 
-/// The LP compaction as the pour runs it (units: mean Feret diameters): at most 30 steps of a
-/// trust region of 0.01 per coordinate and 0.02 rad.
 /// The piston as the pour runs it: with gravity, the lid never above the container's top, from a
 /// reduced pressure of 1 (a loose fluid) to 1e6 (jammed).
 inline PistonOptions pour_piston() {
@@ -165,6 +163,8 @@ inline PistonOptions pour_piston() {
   return p;
 }
 
+/// The LP compaction as the pour runs it (units: mean Feret diameters): at most 30 steps of a
+/// trust region of 0.01 per coordinate and 0.02 rad.
 inline CompactionOptions pour_lp_compaction() {
   CompactionOptions c;
   c.max_steps = 30;
@@ -294,7 +294,8 @@ void describe(O& o, Visitor&& v) {
           "--compact npt: the piston's reduced pressure (beta P times the mean particle volume) at its start",
           positive},
     o.piston.start_pressure);
-  v(Field{"compact_final_pressure", "the piston's reduced pressure at its end, reached geometrically", positive},
+  v(Field{"compact_final_pressure", "--compact npt: the piston's reduced pressure at its end, reached geometrically",
+          positive},
     o.piston.final_pressure);
   v(Field{"compact_window",
           "after the first round, only particles whose centre is this close under the lid move (mean Feret "
