@@ -137,12 +137,8 @@ class CellLp {
  public:
   CellLp(const Packing<Shape>& packing, const CellLpOptions& options, ThreadCrew& crew)
       : packing_(packing), options_(options), crew_(crew), n_(packing.size()) {
-    ParticleSizes sizes = particle_sizes(packing);
-    radius_ = std::move(sizes.radius);
-    largest_ = sizes.largest;
-    unit_ = sizes.mean;
-    particle_volume_ = sizes.volume;
-    margin_ = options.margin > 0 ? options.margin : 1e-7 * unit_;
+    sizes_ = particle_sizes(packing);
+    margin_ = options.margin > 0 ? options.margin : 1e-7 * sizes_.mean;
     lattice_ = packing.require_periodic_cell("cell_lp_compress").lattice();
     at_ = packing.placements();
     if (!all_apart(lattice_, at_))
@@ -151,23 +147,23 @@ class CellLp {
                           std::to_string(blocking_.first) + " and " + std::to_string(blocking_.second) + " are not");
   }
 
-  [[nodiscard]] double density() const { return particle_volume_ / std::abs(lattice_.determinant()); }
+  [[nodiscard]] double density() const { return sizes_.volume / std::abs(lattice_.determinant()); }
   [[nodiscard]] const Mat3<double>& lattice() const { return lattice_; }
   [[nodiscard]] const std::vector<Placement<double>>& placements() const { return at_; }
 
   /// The pairs of images a step of trust `scale` can bring within the margin, with the convex
   /// parts' separating planes, and each particle's turn bound from its closest pair.
   std::vector<CellLpPair> measure(double scale) {
-    step_ = scale * options_.step * unit_;
+    step_ = scale * options_.step * sizes_.mean;
     turn_ = scale * options_.turn;
     strain_ = scale * options_.strain;
     // ‖E‖_F ≤ √(3e² + 6(e/2)²) < 2.13 e moves j's image by at most that times the offset.
-    const double reach_most = std::sqrt(3.0) * (step_ + turn_ * largest_);
-    const double cut = (margin_ + 2 * reach_most + 2.13 * strain_ * 2 * largest_) / (1 - 2.13 * strain_);
+    const double reach_most = std::sqrt(3.0) * (step_ + turn_ * sizes_.largest);
+    const double cut = (margin_ + 2 * reach_most + 2.13 * strain_ * 2 * sizes_.largest) / (1 - 2.13 * strain_);
     std::vector<Vec3<double>> centres(n_);
     for (std::size_t i = 0; i < n_; ++i) centres[i] = at_[i].translation;
     const PeriodicCell cell(lattice_);
-    const auto near = periodic_close_pairs(cell, centres, radius_, cut);
+    const auto near = periodic_close_pairs(cell, centres, sizes_.radius, cut);
     std::vector<CellLpPair> pairs(near.size());
     crew_.for_each(near.size(), [&](std::size_t t, int) { pairs[t] = measure_pair(cell, near[t]); });
     // The closest pair of each particle bounds its turn: a turn's error takes at most a quarter of that gap.
@@ -178,7 +174,7 @@ class CellLp {
     turn_of_.assign(n_, 0.0);
     for (std::size_t i = 0; i < n_; ++i) {
       const double room = std::max(0.0, closest[i] - margin_);
-      turn_of_[i] = std::min(turn_, std::sqrt(0.25 * room / (1.5 * radius_[i])));
+      turn_of_[i] = std::min(turn_, std::sqrt(0.25 * room / (1.5 * sizes_.radius[i])));
     }
     // With the particles' own turn bounds a pair's reach is shorter: fewer contacts, fewer points.
     for (CellLpPair& p : pairs) {
@@ -201,8 +197,8 @@ class CellLp {
     const double idle = 1e-6 / double(n_);
     for (std::size_t i = 0; i < n_; ++i) {
       column_of_[i] = program.columns();
-      for (int a = 0; a < 3; ++a) program.add_column(0, -step_ / unit_, step_ / unit_);
-      for (int a = 0; a < 6; ++a) program.add_column(idle * radius_[i] / unit_, 0, turn_of_[i]);
+      for (int a = 0; a < 3; ++a) program.add_column(0, -step_ / sizes_.mean, step_ / sizes_.mean);
+      for (int a = 0; a < 6; ++a) program.add_column(idle * sizes_.radius[i] / sizes_.mean, 0, turn_of_[i]);
     }
     strain_column_ = program.columns();
     for (int a = 0; a < 3; ++a)
@@ -220,7 +216,7 @@ class CellLp {
     for (std::size_t i = 0; i < n_; ++i) {
       const auto first = std::size_t(column_of_[i]);
       for (std::size_t a = 0; a < 3; ++a) {
-        m.dx[i][int(a)] = solution.x[first + a] * unit_;
+        m.dx[i][int(a)] = solution.x[first + a] * sizes_.mean;
         m.dw[i][int(a)] = solution.x[first + 3 + 2 * a] - solution.x[first + 4 + 2 * a];
       }
     }
@@ -252,7 +248,7 @@ class CellLp {
     const PeriodicCell cell(lattice);  // an object's own images are among the pairs
     std::vector<Vec3<double>> centres(n_);
     for (std::size_t i = 0; i < n_; ++i) centres[i] = at[i].translation;
-    const auto near = periodic_close_pairs(cell, centres, radius_, margin_);
+    const auto near = periodic_close_pairs(cell, centres, sizes_.radius, margin_);
     std::vector<char> bad(near.size(), 0);
     crew_.for_each(near.size(), [&](std::size_t t, int) {
       const ImagePair& e = near[t];
@@ -283,7 +279,8 @@ class CellLp {
     Placement<double> pj = at_[j];
     pj.translation = cell.image(pj.translation, e.shift);
     p.offset = pj.translation - at_[i].translation;
-    const double bound = std::sqrt(3.0) * (step_ + turn_ * radius_[i]) + std::sqrt(3.0) * (step_ + turn_ * radius_[j]);
+    const double bound =
+        std::sqrt(3.0) * (step_ + turn_ * sizes_.radius[i]) + std::sqrt(3.0) * (step_ + turn_ * sizes_.radius[j]);
     p.reach = bound + 2.13 * strain_ * p.offset.norm();
     int part = 0;
     for_each_convex(packing_.shape(i), at_[i], [&](const auto& ca, const Placement<double>& wa) {
@@ -317,19 +314,19 @@ class CellLp {
         const CellLpPair::Contact& c = p.contacts[next++];
         const double need = margin_ + second_order(i) + second_order(j);
         const double deficit = std::max(0.0, need - c.gap);
-        const int mu = program.add_column(0, -p.reach / unit_, p.reach / unit_);
-        const int slack = deficit > 0 ? program.add_column(penalty, 0, deficit / unit_) : -1;
+        const int mu = program.add_column(0, -p.reach / sizes_.mean, p.reach / sizes_.mean);
+        const int slack = deficit > 0 ? program.add_column(penalty, 0, deficit / sizes_.mean) : -1;
         const double depth = 0.5 * std::max(c.gap, 0.0) + 2 * p.reach + margin_;
         near_points(ca, wa, c.normal, depth, points_);
         for (const auto& q : points_) {
-          const int row = program.add_row(-lp::infinity, (c.middle - 0.5 * need - c.normal.dot(q)) / unit_);
+          const int row = program.add_row(-lp::infinity, (c.middle - 0.5 * need - c.normal.dot(q)) / sizes_.mean);
           add_point(program, row, i, at_[i].translation, q, c.normal);
           program.add_entry(row, mu, -1);
           if (slack >= 0) program.add_entry(row, slack, -0.5);
         }
         near_points(cb, wb, Vec3<double>(-c.normal), depth, points_);
         for (const auto& q : points_) {
-          const int row = program.add_row((c.middle + 0.5 * need - c.normal.dot(q)) / unit_, lp::infinity);
+          const int row = program.add_row((c.middle + 0.5 * need - c.normal.dot(q)) / sizes_.mean, lp::infinity);
           add_point(program, row, j, pj.translation, q, c.normal);
           add_strain(program, row, p.offset, c.normal);
           program.add_entry(row, mu, -1);
@@ -340,14 +337,16 @@ class CellLp {
   }
 
   /// The farthest any point of particle i moves in a step, the strain's share aside.
-  [[nodiscard]] double reach_of(std::size_t i) const { return std::sqrt(3.0) * (step_ + turn_of_[i] * radius_[i]); }
+  [[nodiscard]] double reach_of(std::size_t i) const {
+    return std::sqrt(3.0) * (step_ + turn_of_[i] * sizes_.radius[i]);
+  }
   /// The bound on the first-order error of particle i's turn at any of its points.
-  [[nodiscard]] double second_order(std::size_t i) const { return 1.5 * turn_of_[i] * turn_of_[i] * radius_[i]; }
+  [[nodiscard]] double second_order(std::size_t i) const { return 1.5 * turn_of_[i] * turn_of_[i] * sizes_.radius[i]; }
 
   /// Row entries for a point q of particle i (centre c) moving along e: e·Δx + ((q − c) × e)·ω, over unit.
   void add_point(lp::LinearProgram& program, int row, std::size_t i, const Vec3<double>& c, const Vec3<double>& q,
                  const Vec3<double>& e) const {
-    const Vec3<double> lever = (q - c).cross(e) / unit_;
+    const Vec3<double> lever = (q - c).cross(e) / sizes_.mean;
     const int first = column_of_[i];
     for (int a = 0; a < 3; ++a) {
       if (e[a] != 0) program.add_entry(row, first + a, e[a]);
@@ -364,7 +363,7 @@ class CellLp {
     for (int a = 0; a < 3; ++a)
       for (int b = a; b < 3; ++b, ++k) {
         const double g = a == b ? e[a] * d[a] : e[a] * d[b] + e[b] * d[a];
-        if (g != 0) program.add_entry(row, k, g / unit_);
+        if (g != 0) program.add_entry(row, k, g / sizes_.mean);
       }
   }
 
@@ -372,8 +371,8 @@ class CellLp {
   const CellLpOptions& options_;
   ThreadCrew& crew_;
   std::size_t n_;
-  std::vector<double> radius_;
-  double largest_ = 0, unit_ = 0, particle_volume_ = 0, margin_ = 0;
+  ParticleSizes sizes_;  ///< bounding radii, their largest and mean (the unit of lengths), the volume
+  double margin_ = 0;
   double step_ = 0, turn_ = 0, strain_ = 0;
   Mat3<double> lattice_;
   std::vector<Placement<double>> at_;

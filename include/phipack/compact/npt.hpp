@@ -200,13 +200,9 @@ class NptRun {
         moves_(types_, 2, 0.05, 1.0, options.acceptance),
         // Cell moves are ten a sweep against one per particle: tuned after every 10 of a kind, from 1 %.
         cell_sizes_(1, 3, 0.01, 0.1, options.cell_acceptance, 10) {
-    ParticleSizes sizes = particle_sizes(packing);
-    radius_ = std::move(sizes.radius);
-    largest_ = sizes.largest;
-    mean_radius_ = sizes.mean;
-    particle_volume_ = sizes.volume;
-    margin_ = options.margin > 0 ? options.margin : 1e-7 * mean_radius_;
-    side_ = 2 * largest_ + margin_;
+    sizes_ = particle_sizes(packing);
+    margin_ = options.margin > 0 ? options.margin : 1e-7 * sizes_.mean;
+    side_ = 2 * sizes_.largest + margin_;
     const PeriodicCell cell = packing.require_periodic_cell("npt_compress");
     if (!wide_enough(cell.lattice()))
       throw invalid_input("phipack: npt_compress: the periodic cell is narrower (" +
@@ -226,7 +222,7 @@ class NptRun {
                           std::to_string(blocking_.first) + " and " + std::to_string(blocking_.second) + " are not");
   }
 
-  [[nodiscard]] double density() const { return particle_volume_ / std::abs(lattice_.determinant()); }
+  [[nodiscard]] double density() const { return sizes_.volume / std::abs(lattice_.determinant()); }
   [[nodiscard]] const Mat3<double>& lattice() const { return lattice_; }
   [[nodiscard]] long pair_tests() const { return pair_tests_; }
   [[nodiscard]] std::pair<long, long> cell_counts() const { return {cell_tried_, cell_kept_}; }
@@ -421,7 +417,7 @@ class NptRun {
   /// cached direction (kept by i).
   bool apart(std::size_t i, const Placement<double>& pi, std::size_t j, const ImageShift& s,
              const Placement<double>& pj, long& tests) {
-    const double reach = radius_[i] + radius_[j] + margin_;
+    const double reach = sizes_.radius[i] + sizes_.radius[j] + margin_;
     if ((pj.translation - pi.translation).squaredNorm() > reach * reach) return true;
     ++tests;
     return parts_apart(packing_.shape(i), pi, packing_.shape(j), pj, margin_, axes_[i].axis(image_key(j, s), sweep_));
@@ -472,7 +468,7 @@ class NptRun {
     Vec3<double> f = f_[i];
     if (kind == 0) {
       Vec3<double> d;
-      for (int a = 0; a < 3; ++a) d[a] = moves_.size(type, 0) * mean_radius_ * (2 * unit_uniform(rng) - 1);
+      for (int a = 0; a < 3; ++a) d[a] = moves_.size(type, 0) * sizes_.mean * (2 * unit_uniform(rng) - 1);
       trial.translation += d;
       f += inverse_transpose_ * d;
     } else {
@@ -509,7 +505,7 @@ class NptRun {
       // Most neighbours are out of reach: their sphere test comes first, on the centre alone (the
       // same arithmetic as image_of's), before j's placement is copied.
       const Vec3<double> centre = at_[j].translation + lattice_.transpose() * Vec3<double>(s[0], s[1], s[2]);
-      const double reach = radius_[i] + radius_[j] + margin_;
+      const double reach = sizes_.radius[i] + sizes_.radius[j] + margin_;
       if ((centre - trial.translation).squaredNorm() > reach * reach) return true;
       if (apart(i, trial, j, s, image_of(j, s, lattice_, at_), work.pair_tests)) return true;
       blocker_[i] = {int(j), s};
@@ -574,7 +570,7 @@ class NptRun {
     const auto kind = std::size_t(std::min(kinds - 1, int(unit_uniform(rng) * kinds)));
     const Mat3<double> trial = trial_lattice(kind, rng);
     const double v = std::abs(lattice_.determinant()), v_new = std::abs(trial.determinant());
-    const double mean_volume = particle_volume_ / double(n_);
+    const double mean_volume = sizes_.volume / double(n_);
     const double m = kind == 0 ? double(n_ + 1) : double(n_);
     const double log_p = -(pressure / mean_volume) * (v_new - v) + m * std::log(v_new / v);
     const double draw = unit_uniform(rng);
@@ -606,7 +602,7 @@ class NptRun {
     if (!(e > 0)) return;
     const Mat3<double> trial = (1 - e) * lattice_;
     const double v = std::abs(lattice_.determinant()), v_new = std::abs(trial.determinant());
-    const double log_p = -(pressure / (particle_volume_ / double(n_))) * (v_new - v) + double(n_) * std::log(v_new / v);
+    const double log_p = -(pressure / (sizes_.volume / double(n_))) * (v_new - v) + double(n_) * std::log(v_new / v);
     if (log_p < 0 || !wide_enough(trial)) return;
     strain_bound_ = (strain_bound_ - e) / (1 + e);
     set_lattice(trial);
@@ -642,7 +638,7 @@ class NptRun {
         if (j < i) return true;
         const Placement<double> pj = image_of(j, s, lattice_, at_);
         const double r = (pj.translation - at_[i].translation).norm();
-        const double spheres = r - radius_[i] - radius_[j];
+        const double spheres = r - sizes_.radius[i] - sizes_.radius[j];
         if (spheres - margin_ >= best * r) return true;
         // The gap along the pair's cached direction is a proven lower bound too, and costs two
         // support scans: only a pair it leaves below the least so far gets the signed distance.
@@ -716,8 +712,8 @@ class NptRun {
   std::size_t types_;
   MoveSizes moves_, cell_sizes_;
   Mat3<double> lattice_, inverse_transpose_;
-  std::vector<double> radius_;
-  double largest_ = 0, mean_radius_ = 0, particle_volume_ = 0, margin_ = 0, side_ = 0;
+  ParticleSizes sizes_;  ///< bounding radii, their largest and mean, the objects' volume
+  double margin_ = 0, side_ = 0;
   std::vector<Vec3<double>> f_;
   std::vector<Placement<double>> at_, trial_at_;
   std::vector<AxisCache> axes_;  ///< per particle
