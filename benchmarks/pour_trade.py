@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The pouring example's speed-accuracy trade and its scaling, measured: runs phipack-pour with one
-setting varied at a time (fraction 1, container 2000³ µm, seed 1) and containers of growing base,
+setting varied at a time (fraction 1, container 2000³ µm, seed 1, `--compact none`) and containers of growing base,
 and prints Markdown tables of filling factor against wall time.
 
     python3 benchmarks/pour_trade.py build/examples/phipack-pour [--scaling 1,4,16,100] [--quick]
@@ -16,7 +16,9 @@ import tempfile
 
 
 def run(exe, args, out):
-    subprocess.run([exe, "--quiet", "--fresh", "--out", out] + args, check=True, stdout=subprocess.DEVNULL)
+    # The pour alone: compaction's own trade is measured in docs/compaction.md.
+    subprocess.run([exe, "--quiet", "--fresh", "--compact", "none", "--out", out] + args, check=True,
+                   stdout=subprocess.DEVNULL)
     return json.load(open(os.path.join(out, "summary.json")))
 
 

@@ -12,9 +12,9 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release > /dev/null
 cmake --build "$build" -j "$(nproc)" --target phipack-pour > /dev/null
 pour="$build/examples/phipack-pour"
 declare -A settings=(
-  [none]=""
+  [none]="--compact none"
   [lp]="--compact lp --compact-rounds 4 --compact-steps 15"
-  [mc]="--compact mc"
+  [mc]="--compact mc --compact-sweeps 14000"
   [both]="--compact both --compact-sweeps 12000 --compact-steps 8"
 )
 for f in $fractions; do

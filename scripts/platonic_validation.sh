@@ -15,7 +15,7 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release > /dev/null
 cmake --build "$build" -j "$(nproc)" --target phipack-pour > /dev/null
 for solid in tetrahedron octahedron dodecahedron icosahedron; do
   "$build/examples/phipack-pour" --classes 100:1 --shapes "$solid:1" --container "$box" \
-    --compact mc --compact-rounds "$rounds" --out "$out/$solid" --fresh --quiet > /dev/null
+    --compact mc --compact-sweeps 14000 --compact-rounds "$rounds" --out "$out/$solid" --fresh --quiet > /dev/null
 done
 python3 - "$out" <<'PY'
 import json, sys

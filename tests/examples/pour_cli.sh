@@ -7,7 +7,8 @@ pour="$1"
 checker="$2"
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-args=(--fraction 3 --container 500 500 400 --trials 5 --seed 3 --quiet)
+base=(--fraction 3 --container 500 500 400 --trials 5 --seed 3 --quiet)
+args=("${base[@]}" --compact none)  # the pour alone (the default compacts: tested below)
 
 "$pour" "${args[@]}" --out "$dir/whole" > /dev/null
 for f in summary.json packing.json packing.ply front.svg top.svg; do test -s "$dir/whole/$f"; done
@@ -53,7 +54,7 @@ PY
 
 # Compaction rounds: certified, the checker agrees, and a run killed after the first round
 # resumes to the very same packing.
-cargs=("${args[@]}" --compact both --compact-rounds 2 --compact-sweeps 60 --compact-steps 4)
+cargs=("${base[@]}" --compact both --compact-rounds 2 --compact-sweeps 60 --compact-steps 4)
 "$pour" "${cargs[@]}" --out "$dir/compact" > /dev/null
 grep -q '"certified": true' "$dir/compact/summary.json"
 python3 "$checker" "$dir/compact/packing.json"
@@ -75,7 +76,7 @@ test "$rc" -eq 3
 cmp "$dir/compact/packing.json" "$dir/compact-killed/packing.json"
 
 # The lid as a piston (--compact npt): certified, and the checker agrees.
-"$pour" "${args[@]}" --compact npt --compact-rounds 1 --compact-sweeps 60 --out "$dir/npt" > /dev/null
+"$pour" "${base[@]}" --compact npt --compact-rounds 1 --compact-sweeps 60 --out "$dir/npt" > /dev/null
 grep -q '"certified": true' "$dir/npt/summary.json"
 python3 "$checker" "$dir/npt/packing.json"
 python3 - "$dir/npt/summary.json" <<'PY'
@@ -85,15 +86,27 @@ assert [g["stage"] for g in s["stages"]] == ["pour", "npt", "level"], s["stages"
 assert s["stats"]["compaction_sweeps"] == 60
 PY
 
+# The default compaction (mc), shortened: certified, and its stages are the compaction's.
+"$pour" "${base[@]}" --compact-rounds 1 --compact-sweeps 40 --out "$dir/default" > /dev/null
+grep -q '"certified": true' "$dir/default/summary.json"
+python3 - "$dir/default/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert [g["stage"] for g in s["stages"]] == ["pour", "mc", "level"], s["stages"]
+PY
+
 # Bad input: a clear message and exit code 2.
 for bad in "--classes 100:0.5,150:0.4" "--container 100" "--shapes sphere:1" "--solver magic" "--far-gap 0" \
-  "--compact magic" "--compact mc --finish cut" "--compact lp --compact-turn 0.7" "--compact mc --compact-final-temperature 0.5" "--compact mc --compact-margin -1" "--compact mc --compact-window -2" "--compact npt --compact-pressure 0" "--container 1e9" "--container 1e300"; do
+  "--compact magic" "--finish cut" "--compact mc --finish cut" "--compact lp --compact-turn 0.7" "--compact mc --compact-final-temperature 0.5" "--compact mc --compact-margin -1" "--compact mc --compact-window -2" "--compact npt --compact-pressure 0" "--container 1e9" "--container 1e300"; do
   set +e
   msg=$("$pour" $bad --out "$dir/bad" 2>&1 > /dev/null)
   rc=$?
   set -e
   test "$rc" -ne 0
   echo "$bad -> $msg"
-  case "$bad" in --container\ 1e*) echo "$msg" | grep -q "too large" ;; esac
+  case "$bad" in
+    --container\ 1e*) echo "$msg" | grep -q "too large" ;;
+    --finish\ cut) echo "$msg" | grep -q -- "--compact none" ;;
+  esac
 done
 echo "pour CLI: all good"

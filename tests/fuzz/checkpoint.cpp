@@ -15,6 +15,7 @@ phipack::pour::Pouring& pour() {
   static phipack::pour::Pouring p = [] {
     phipack::pour::Options o;
     o.container = {600, 600, 600};
+    o.compact = phipack::pour::Compaction::none;  // the options the corpus's states were saved under
     return phipack::pour::Pouring(o);
   }();
   return p;

@@ -8,6 +8,7 @@ int main() {
   o.classes = phipack::pour::duriagina2023_fraction(3);
   o.container = {400, 400, 300};
   o.trials = 5;
+  o.monte_carlo.sweeps = 200;  // the default compaction, shortened: this checks the installation
   const phipack::pour::PourResult r = phipack::pour::pour(o);
   std::printf("installed phipack::pour: %zu particles, filling factor %.4f, certified %s\n", r.kept.size(),
               r.filling_factor, r.certified() ? "yes" : "no");

@@ -14,6 +14,7 @@ pour::Options small_scene() {
   o.container = {500, 500, 400};
   o.trials = 5;
   o.seed = 7;
+  o.compact = pour::Compaction::none;  // the pour alone; the compaction tests ask for theirs
   return o;
 }
 

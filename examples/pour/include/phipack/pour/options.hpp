@@ -45,7 +45,8 @@ enum class Finish { level, cut };
 /// Once the container is full under the lid: compaction rounds, each followed by more
 /// levelling. lp: phipack::compact, every particle at once by sequential linear programming
 /// (Clp); mc: phipack::monte_carlo_compact, annealed hard-particle Monte Carlo; both: mc, then lp;
-/// npt: phipack::piston_compress, mc's anneal with the lid as a piston under a rising pressure.
+/// npt: phipack::piston_compress, mc's anneal with the lid as a piston under a rising pressure;
+/// none: Duriagina 2023's algorithm alone. The default is mc (docs/compaction.md measures them).
 enum class Compaction { none, lp, mc, both, npt };
 
 /// The names of an enumeration's values, as the command line and the JSON files spell them.
@@ -163,6 +164,15 @@ inline PistonOptions pour_piston() {
   return p;
 }
 
+/// Monte Carlo as the pour runs it: the library's anneal (T 0.3 → 1e-4) over 8000 sweeps a round,
+/// which keeps fraction 1's 2000³ µm box within a minute on two cores (docs/compaction.md: the
+/// sweeps against the density).
+inline MonteCarloOptions pour_monte_carlo() {
+  MonteCarloOptions m;
+  m.sweeps = 8000;
+  return m;
+}
+
 /// The LP compaction as the pour runs it (units: mean Feret diameters): at most 30 steps of a
 /// trust region of 0.01 per coordinate and 0.02 rad.
 inline CompactionOptions pour_lp_compaction() {
@@ -200,13 +210,13 @@ struct Options {
   int lid_misses = 100;
   double wall_pull = 0.3;
   double far_gap = 0.05;
-  Compaction compact = Compaction::none;
+  Compaction compact = Compaction::mc;
   int compact_rounds = 2;
   double compact_window = 4;
   double compact_margin = 0;  ///< both methods' margin (mean Feret diameters; 0: each method's own)
   /// Each round's Monte Carlo (`--compact mc`): sweeps and the anneal's start and final
   /// temperature; the pour sets its threads, movable particles, margin and seed.
-  MonteCarloOptions monte_carlo;
+  MonteCarloOptions monte_carlo = pour_monte_carlo();
   /// Each round's LP compaction (`--compact lp`): steps and the trust region; the pour sets the
   /// rest as for Monte Carlo.
   CompactionOptions lp_compaction = pour_lp_compaction();
@@ -270,7 +280,7 @@ void describe(O& o, Visitor&& v) {
   v(Field{"compact",
           "once full under the lid, rounds of: lp (every particle at once, sequential LP; needs Clp), mc "
           "(annealed hard-particle Monte Carlo), both (mc then lp), npt (mc's anneal with the lid as a piston "
-          "under a rising pressure), each followed by more levelling; or none"},
+          "under a rising pressure), each followed by more levelling; or none (Duriagina 2023's algorithm alone)"},
     o.compact);
   v(Field{"compact_rounds", "compaction rounds, each followed by levelling", {1, 1000}}, o.compact_rounds);
   v(Field{"compact_steps", "most LP steps per compaction round", {1, 100000}}, o.lp_compaction.max_steps);

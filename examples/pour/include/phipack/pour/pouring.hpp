@@ -228,7 +228,9 @@ class Pouring {
       throw std::invalid_argument("this build has no Clp: --compact lp and both need it");
 #endif
     if (o_.compact != Compaction::none && o_.finish != Finish::level)
-      throw std::invalid_argument("compaction needs the levelling finish (it refills the room it opens)");
+      throw std::invalid_argument(
+          "compaction needs the levelling finish (it refills the room it opens): --finish cut, Duriagina 2023's "
+          "step 10 alone, goes with --compact none");
     if (o_.monte_carlo.temperature > 0 && o_.monte_carlo.final_temperature > o_.monte_carlo.temperature)
       throw std::invalid_argument("compact_final_temperature: at most compact_temperature (the anneal cools)");
     r_ = 0;
