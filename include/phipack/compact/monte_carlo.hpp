@@ -218,6 +218,7 @@ class MonteCarloRun {
                                               counts_[std::size_t(a)] - 1);
       cells_[cell_index(home_[i])].push_back(int(i));
     }
+    pack_cells();
     sweep_seed_ = master();
     long tried = 0, kept = 0;
     for (int colour = 0; colour < 8; ++colour) {
@@ -285,6 +286,7 @@ class MonteCarloRun {
           !free_of_neighbours(i, trial, work))
         continue;
       c_.at[i] = trial;
+      packed_[cell_index(home_[i])][slot_[i]] = packed_centre(i);
       ++work.kept[k][std::size_t(kind)];
     }
   }
@@ -347,22 +349,49 @@ class MonteCarloRun {
     };
     const int first = blocker_[i] >= 0 && around(blocker_[i]) ? blocker_[i] : -1;
     if (first >= 0 && !apart_from(i, trial, first, work)) return false;
+    const Vec3<double>& t = trial.translation;
     for (long z = std::max(0L, h[2] - 1); z <= std::min(counts_[2] - 1, h[2] + 1); ++z)
       for (long y = std::max(0L, h[1] - 1); y <= std::min(counts_[1] - 1, h[1] + 1); ++y)
-        for (long x = std::max(0L, h[0] - 1); x <= std::min(counts_[0] - 1, h[0] + 1); ++x)
-          for (int j : cells_[cell_index({x, y, z})]) {
+        for (long x = std::max(0L, h[0] - 1); x <= std::min(counts_[0] - 1, h[0] + 1); ++x) {
+          const std::size_t c = cell_index({x, y, z});
+          const auto& packed = packed_[c];
+          for (std::size_t k = 0; k < packed.size(); ++k) {
+            const double far = c_.scene.radius[i] + packed[k][3] + margin_ + packed_slack_;
+            const double dx = packed[k][0] - t[0], dy = packed[k][1] - t[1], dz = packed[k][2] - t[2];
+            if (dx * dx + dy * dy + dz * dz > far * far) continue;
+            const int j = cells_[c][k];
             if (std::size_t(j) == i || j == first) continue;
             if (!apart_from(i, trial, j, work)) {
               blocker_[i] = j;
               return false;
             }
           }
+        }
     return true;
   }
 
  private:
   [[nodiscard]] std::size_t cell_index(const std::array<long, 3>& c) const {
     return std::size_t((c[2] * counts_[1] + c[1]) * counts_[0] + c[0]);
+  }
+  /// Each cell's members' centres and radii side by side, in the members' order: the neighbour
+  /// loop's first sphere test reads them in one stream instead of gathering every placement.
+  void pack_cells() {
+    packed_.resize(cells_.size());
+    slot_.resize(c_.n);
+    for (std::size_t c = 0; c < cells_.size(); ++c) {
+      packed_[c].clear();
+      for (int j : cells_[c]) {
+        slot_[std::size_t(j)] = packed_[c].size();
+        packed_[c].push_back(packed_centre(std::size_t(j)));
+      }
+    }
+    // Far beyond round-off: the packed test only skips a neighbour apart_from's would skip too.
+    packed_slack_ = 1e-9 * (c_.scene.box.size.norm() + c_.scene.largest_radius);
+  }
+  [[nodiscard]] Eigen::Vector4d packed_centre(std::size_t j) const {
+    const Vec3<double>& p = c_.at[j].translation;
+    return {p[0], p[1], p[2], c_.scene.radius[j]};
   }
   [[nodiscard]] double up_lift(std::size_t i, const Placement<double>& trial) const {
     return c_.scene.up.dot(trial.translation - c_.at[i].translation);
@@ -381,6 +410,9 @@ class MonteCarloRun {
   double margin_, mean_volume_, side_;
   std::array<long, 3> counts_{};
   std::vector<std::vector<int>> cells_;
+  std::vector<std::vector<Eigen::Vector4d>> packed_;  ///< per cell, beside cells_ (pack_cells)
+  std::vector<std::size_t> slot_;                     ///< per particle, its place in its cell's lists
+  double packed_slack_ = 0;
   std::vector<AxisCache> axes_;              ///< per particle
   std::vector<int> blocker_;                 ///< per particle, the neighbour that blocked its last rejected move
   std::vector<std::array<double, 2>> size_;  ///< move sizes per shape and kind, tuned as the sweeps go

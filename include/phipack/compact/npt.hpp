@@ -274,6 +274,7 @@ class NptRun {
     std::mt19937_64 master(options_.seed ^ (0x9e3779b97f4a7c15ULL * std::uint64_t(index + 1)));
     wrap_all();
     grid_for(lattice_, master);
+    pack_cells();
     sweep_seed_ = master();
     long tried = 0, kept = 0;
     for (int colour = 0; colour < 8; ++colour) {
@@ -382,11 +383,11 @@ class NptRun {
     }
   }
 
-  /// f(j, s) for every neighbour image: object j shifted by s lattice vectors (relative to the
-  /// fractional coordinates kept) lies in one of the 27 cells around i's. Stops when f is false;
-  /// returns whether it never was.
-  template <class F>
-  bool for_each_neighbour(std::size_t i, F&& f) const {
+  /// g(c, period) for each of the 27 cells around i's, c wrapped into the grid and `period` the
+  /// whole cells of the wrap (so j in c is seen by i through the image shift wrap_j − wrap_i +
+  /// period). Stops when g is false; returns whether it never was.
+  template <class G>
+  bool for_each_cell_around(std::size_t i, G&& g) const {
     const Cell& h = home_[i];
     for (long dz = -1; dz <= 1; ++dz)
       for (long dy = -1; dy <= 1; ++dy)
@@ -397,15 +398,53 @@ class NptRun {
             period[a] = c[a] < 0 ? -1 : (c[a] >= counts_[a] ? 1 : 0);
             c[a] -= period[a] * counts_[a];
           }
-          for (int j : cells_[cell_index(c)]) {
-            const auto jj = std::size_t(j);
-            const ImageShift s{wrap_[jj][0] - wrap_[i][0] + period[0], wrap_[jj][1] - wrap_[i][1] + period[1],
-                               wrap_[jj][2] - wrap_[i][2] + period[2]};
-            if (jj == i) continue;  // itself, or its own image: the cell is wide enough (wide_enough)
-            if (!f(jj, s)) return false;
-          }
+          if (!g(cell_index(c), period)) return false;
         }
     return true;
+  }
+
+  /// The image shift of j seen from i through a cell of the given period.
+  [[nodiscard]] ImageShift shift_between(std::size_t i, std::size_t j, const std::array<int, 3>& period) const {
+    return {wrap_[j][0] - wrap_[i][0] + period[0], wrap_[j][1] - wrap_[i][1] + period[1],
+            wrap_[j][2] - wrap_[i][2] + period[2]};
+  }
+
+  /// f(j, s) for every neighbour image: object j shifted by s lattice vectors (relative to the
+  /// fractional coordinates kept) lies in one of the 27 cells around i's. Stops when f is false;
+  /// returns whether it never was.
+  template <class F>
+  bool for_each_neighbour(std::size_t i, F&& f) const {
+    return for_each_cell_around(i, [&](std::size_t c, const std::array<int, 3>& period) {
+      for (int j : cells_[c]) {
+        const auto jj = std::size_t(j);
+        if (jj == i) continue;  // itself, or its own image: the cell is wide enough (wide_enough)
+        if (!f(jj, shift_between(i, jj, period))) return false;
+      }
+      return true;
+    });
+  }
+
+  /// Each cell's members' centres shifted by their whole-cell wraps, and their radii, side by
+  /// side in the members' order: the sphere test of the neighbour loop reads them in one stream
+  /// instead of gathering every neighbour's placement.
+  void pack_cells() {
+    packed_.resize(cells_.size());
+    slot_.resize(n_);
+    for (std::size_t c = 0; c < cells_.size(); ++c) {
+      packed_[c].clear();
+      for (int j : cells_[c]) {
+        const auto jj = std::size_t(j);
+        slot_[jj] = packed_[c].size();
+        packed_[c].push_back(packed_centre(jj, at_[jj].translation));
+      }
+    }
+    // Far beyond the round-off of either way of computing an image's centre: the packed test only
+    // skips a neighbour that the exact sphere test would skip too.
+    packed_slack_ = 1e-9 * (lattice_.rowwise().norm().sum() + sizes_.largest);
+  }
+  [[nodiscard]] Eigen::Vector4d packed_centre(std::size_t j, const Vec3<double>& centre) const {
+    const Vec3<double> u = centre + lattice_.transpose() * Vec3<double>(wrap_[j][0], wrap_[j][1], wrap_[j][2]);
+    return {u[0], u[1], u[2], sizes_.radius[j]};
   }
 
   /// The cache key of j's image by s (each entry of s is within ±3: two wraps and a period).
@@ -456,6 +495,7 @@ class NptRun {
     if (!stays_home(i, f) || !(soft_ ? no_more_overlaps(i, trial, work) : free_of_neighbours(i, trial, work))) return;
     at_[i] = trial;
     f_[i] = f;
+    packed_[cell_index(home_[i])][slot_[i]] = packed_centre(i, trial.translation);
     ++work.counts[4 * type + 2 * std::size_t(kind) + 1];
   }
 
@@ -500,16 +540,31 @@ class NptRun {
     if (tried_first && !apart(i, trial, std::size_t(first), first_shift,
                               image_of(std::size_t(first), first_shift, lattice_, at_), work.pair_tests))
       return false;
-    return for_each_neighbour(i, [&](std::size_t j, const ImageShift& s) {
-      if (tried_first && int(j) == first && s == first_shift) return true;
-      // Most neighbours are out of reach: their sphere test comes first, on the centre alone (the
-      // same arithmetic as image_of's), before j's placement is copied.
-      const Vec3<double> centre = at_[j].translation + lattice_.transpose() * Vec3<double>(s[0], s[1], s[2]);
-      const double reach = sizes_.radius[i] + sizes_.radius[j] + margin_;
-      if ((centre - trial.translation).squaredNorm() > reach * reach) return true;
-      if (apart(i, trial, j, s, image_of(j, s, lattice_, at_), work.pair_tests)) return true;
-      blocker_[i] = {int(j), s};
-      return false;
+    // Seen from i's wrap: the trial's centre, shifted as the packed centres are.
+    const Vec3<double> q =
+        trial.translation + lattice_.transpose() * Vec3<double>(wrap_[i][0], wrap_[i][1], wrap_[i][2]);
+    return for_each_cell_around(i, [&](std::size_t c, const std::array<int, 3>& period) {
+      const Vec3<double> o = lattice_.transpose() * Vec3<double>(period[0], period[1], period[2]) - q;
+      const auto& members = cells_[c];
+      const auto& packed = packed_[c];
+      for (std::size_t k = 0; k < members.size(); ++k) {
+        const double far = sizes_.radius[i] + packed[k][3] + margin_ + packed_slack_;
+        const double dx = packed[k][0] + o[0], dy = packed[k][1] + o[1], dz = packed[k][2] + o[2];
+        if (dx * dx + dy * dy + dz * dz > far * far) continue;
+        const auto j = std::size_t(members[k]);
+        if (j == i) continue;  // itself, or its own image: the cell is wide enough (wide_enough)
+        const ImageShift s = shift_between(i, j, period);
+        if (tried_first && int(j) == first && s == first_shift) continue;
+        // The exact sphere test, on the centre alone (the same arithmetic as image_of's), before
+        // j's placement is copied.
+        const Vec3<double> centre = at_[j].translation + lattice_.transpose() * Vec3<double>(s[0], s[1], s[2]);
+        const double reach = sizes_.radius[i] + sizes_.radius[j] + margin_;
+        if ((centre - trial.translation).squaredNorm() > reach * reach) continue;
+        if (apart(i, trial, j, s, image_of(j, s, lattice_, at_), work.pair_tests)) continue;
+        blocker_[i] = {int(j), s};
+        return false;
+      }
+      return true;
     });
   }
 
@@ -723,6 +778,9 @@ class NptRun {
   std::array<long, 3> counts_{1, 1, 1};
   Vec3<double> shift_ = Vec3<double>::Zero();
   std::vector<std::vector<int>> cells_;
+  std::vector<std::vector<Eigen::Vector4d>> packed_;  ///< per cell, beside cells_ (pack_cells)
+  std::vector<std::size_t> slot_;                     ///< per object, its place in its cell's lists
+  double packed_slack_ = 0;
   std::vector<Cell> home_;
   std::vector<std::array<int, 3>> wrap_;
   std::vector<Cell> colour_cells_;
