@@ -37,6 +37,12 @@ endif()
 add_executable(phipack-trial-moves trial_moves.cpp)
 target_link_libraries(phipack-trial-moves PRIVATE phipack::phipack phipack_warnings Threads::Threads)
 
+# The NPT sampler against Carnahan & Starling's hard-sphere equation of state, and the pressure
+# the scale distribution function measures.
+add_executable(phipack-hard-sphere-eos hard_sphere_eos.cpp)
+target_include_directories(phipack-hard-sphere-eos PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(phipack-hard-sphere-eos PRIVATE phipack::phipack phipack_warnings Threads::Threads)
+
 # The signed distance's stability at contact (not a test: millions of pairs; a reduced draw runs in
 # tests/distance/stability.cpp).
 add_executable(phipack-stability stability.cpp)

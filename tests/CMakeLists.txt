@@ -15,6 +15,7 @@ add_executable(phipack-tests
   scene/certificate.cpp
   scene/close_pairs.cpp
   scene/periodic_cell.cpp
+  scene/pressure.cpp
   scene/profile.cpp
   scene/shape_set.cpp
   phi/quasi_phi.cpp

@@ -5,12 +5,14 @@
 //
 // Each sweep tries one move per particle (a translation or a turn, as monte_carlo_compact does,
 // kept when the particle is proven apart from every image of every neighbour), then cell moves:
-// the logarithm of the volume (centres scaled with the cell), the length of one lattice vector,
-// or a shear (one lattice vector plus a multiple of another). A cell move is kept with probability
-// min(1, exp(−βP ΔV + M ln(V′/V))), M = N + 1 for ln-volume moves and N for the others, and only
-// when every pair of images is then proven apart. βP·v̄ (the reduced pressure, v̄ the mean particle
-// volume) follows NptOptions::pressure: a geometric ramp, then geometric again to a pressure at
-// which the packing is jammed. Move sizes are tuned per shape type and move kind to an acceptance.
+// the logarithm of the volume (centres scaled with the cell), the logarithm of one lattice
+// vector's length, or a shear (one lattice vector plus a multiple of another, the volume kept). A
+// cell move is kept with probability min(1, exp(−βP ΔV + (N + 1) ln(V′/V))) (both scalings are
+// symmetric in ln V, hence N + 1; a shear has ΔV = 0), and only when every pair of images is then
+// proven apart. Hard spheres sampled so follow Carnahan & Starling's equation of state, and the
+// pressure measured by the scale distribution (scene/pressure.hpp) the one imposed (tested). βP·v̄ (the reduced
+// pressure, v̄ the mean particle volume) follows NptOptions::pressure: a geometric ramp, then geometric again to a
+// pressure at which the packing is jammed. Move sizes are tuned per shape type and move kind to an acceptance.
 //
 // Every kept state is certified: at the end every pair of images is apart by the margin, and the
 // packing's periodic cell is the final lattice. The result is a function of the seed, not of the
@@ -626,8 +628,7 @@ class NptRun {
     const Mat3<double> trial = trial_lattice(kind, rng);
     const double v = std::abs(lattice_.determinant()), v_new = std::abs(trial.determinant());
     const double mean_volume = sizes_.volume / double(n_);
-    const double m = kind == 0 ? double(n_ + 1) : double(n_);
-    const double log_p = -(pressure / mean_volume) * (v_new - v) + m * std::log(v_new / v);
+    const double log_p = -(pressure / mean_volume) * (v_new - v) + double(n_ + 1) * std::log(v_new / v);
     const double draw = unit_uniform(rng);
     ++cell_tried_;
     long kept = 0;
@@ -719,7 +720,9 @@ class NptRun {
     if (kind == 0) return trial * std::cbrt(std::exp(delta * u));
     const int k = std::min(2, int(unit_uniform(rng) * 3));
     if (kind == 1) {
-      trial.row(k) *= 1 + delta * u;
+      // In ln L, as the volume move is in ln V: a step in L proportional to L would not be
+      // symmetric (from L' the reverse step is drawn from a different width).
+      trial.row(k) *= std::exp(delta * u);
     } else {
       const int other = (k + 1 + std::min(1, int(unit_uniform(rng) * 2))) % 3;
       trial.row(k) += delta * u * lattice_.row(other);
