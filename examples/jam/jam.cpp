@@ -79,6 +79,14 @@ nlohmann::json packing_json(const phipack::Packing<Poly>& packing) {
           {"objects", objects}};
 }
 
+/// The pressures measured along the run: imposed beside held.
+nlohmann::json pressures_json(const std::vector<phipack::NptPressure>& pressures) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& p : pressures)
+    out.push_back({{"sweep", p.sweep}, {"imposed", p.imposed}, {"measured", p.measured}, {"density", p.density}});
+  return out;
+}
+
 /// summary.json: the run's figures, its order measures and its certificate.
 nlohmann::json summary_json(const std::string& name, long n, std::uint64_t seed, double density,
                             const phipack::NptReport& report, const phipack::OrderMeasures& order,
@@ -107,6 +115,7 @@ nlohmann::json summary_json(const std::string& name, long n, std::uint64_t seed,
           {"moves", {{"tried", report.tried}, {"kept", report.kept}}},
           {"cell_moves", {{"tried", report.cell_tried}, {"kept", report.cell_kept}}},
           {"pair_tests", report.pair_tests},
+          {"pressures", pressures_json(report.pressures)},
           {"order", {{"bonds", order.bonds}, {"q6", order.q6}, {"face_to_face", order.face_to_face}}},
           {"certificate",
            {{"pairs", certificate.pairs},
@@ -191,6 +200,10 @@ int main(int argc, char** argv) {
   app.add_option("--start-pressure", o.start_pressure, "reduced pressure βP·v̄ of the first NPT sweep (default 100)");
   app.add_option("--ramp-pressure", o.ramp_pressure, "reduced pressure at the end of the ramp (default 1000)");
   app.add_option("--final-pressure", o.final_pressure, "reduced pressure of the last sweep (default 1e6)");
+  app.add_option("--measure-every", o.measure_every,
+                 "measure the pressure the packing holds (scale distribution) every this many NPT sweeps, into "
+                 "summary.json's pressures (default 0: never)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--threads", o.threads, "threads (the result does not depend on them; default 1)")
       ->check(CLI::Range(1, 256));
   app.add_flag(

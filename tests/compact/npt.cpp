@@ -80,6 +80,51 @@ TEST_CASE("npt: compression under a rising pressure is dense, certified and a fu
   }
 }
 
+TEST_CASE("npt: a packing it returns it takes again, run after run at a high pressure", "[npt]") {
+  // Cell moves within the strain bound are not pair-tested; one that used the bound up to the
+  // margin itself left a pair that the next run, rounding the centres anew, could not prove apart
+  // (27 octahedra: refused after 4 of these runs).
+  auto packing = phipack::dilute_packing<Poly>(
+      {octahedron()}, 27, [](std::size_t) { return 0; }, 1);
+  phipack::NptOptions quick;
+  quick.quick_sweeps = 3000;
+  quick.sweeps = 0;
+  quick.squeeze = false;
+  phipack::npt_compress(packing, quick);
+  phipack::NptOptions run;
+  run.quick_sweeps = 0;
+  run.sweeps = 10;
+  run.ramp_sweeps = 0;
+  run.squeeze = false;
+  run.start_pressure = run.ramp_pressure = run.final_pressure = 1e5;
+  for (int k = 0; k < 40; ++k) {
+    run.seed = std::uint64_t(k + 1);
+    REQUIRE_NOTHROW(phipack::npt_compress(packing, run));
+  }
+  CHECK(phipack::certify(packing).holds(0, 0));
+}
+
+TEST_CASE("npt: measuring the pressure along the run leaves the run as it was", "[npt][pressure]") {
+  auto a = phipack::dilute_packing<Poly>(
+      {octahedron()}, 27, [](std::size_t) { return 0; }, 2);
+  auto b = a;
+  auto o = short_run();
+  const auto plain = phipack::npt_compress(a, o);
+  o.measure_every = 25;
+  const auto measured = phipack::npt_compress(b, o);
+  CHECK(plain.pressures.empty());
+  REQUIRE(measured.pressures.size() == 4);
+  for (std::size_t k = 1; k < 4; ++k) CHECK(measured.pressures[k].sweep - measured.pressures[k - 1].sweep == 25);
+  for (const auto& p : measured.pressures) {
+    CHECK(p.imposed > 0);
+    CHECK(p.measured > p.density);  // βP·v̄ = φ (1 + s(0⁺)/6) with contacts: above the ideal gas's φ
+    CHECK(std::isfinite(p.measured));
+  }
+  for (std::size_t i = 0; i < a.size(); ++i) CHECK(b.placement(i).translation == a.placement(i).translation);
+  o.measure_every = -1;
+  CHECK_THROWS_WITH(phipack::npt_compress(b, o), Catch::Contains("measure_every"));
+}
+
 TEST_CASE("npt: bad packings are refused with a sentence", "[npt]") {
   const Poly s = octahedron();
   phipack::Packing<Poly> walled({s}, {0}, {phipack::Placement<double>{}}, phipack::Container{{5, 5, 5}, true});

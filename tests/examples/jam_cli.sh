@@ -18,6 +18,15 @@ python3 "$checker" "$dir/a/packing.json"
 "$jam" "${args[@]}" --threads 2 --out "$dir/b" > /dev/null
 cmp "$dir/a/packing.json" "$dir/b/packing.json"
 
+# The pressure measured along the run: the same packing, and the pressures in the summary.
+"$jam" "${args[@]}" --measure-every 20 --out "$dir/m" > /dev/null
+cmp "$dir/a/packing.json" "$dir/m/packing.json"
+python3 - "$dir/m/summary.json" <<'PY'
+import json, sys
+p = json.load(open(sys.argv[1]))["pressures"]
+assert len(p) == 3 and all(q["measured"] > 0 and q["imposed"] > 0 for q in p), p
+PY
+
 # Going on from the packing file with LP steps: denser, certified, and the checker agrees.
 "$jam" --from "$dir/a/packing.json" --quick-sweeps 0 --sweeps 0 --lp-steps 3 --quiet --out "$dir/lp" > /dev/null
 grep -q '"holds": true' "$dir/lp/summary.json"

@@ -10,9 +10,11 @@
 // cell move is kept with probability min(1, exp(−βP ΔV + (N + 1) ln(V′/V))) (both scalings are
 // symmetric in ln V, hence N + 1; a shear has ΔV = 0), and only when every pair of images is then
 // proven apart. Hard spheres sampled so follow Carnahan & Starling's equation of state, and the
-// pressure measured by the scale distribution (scene/pressure.hpp) the one imposed (tested). βP·v̄ (the reduced
-// pressure, v̄ the mean particle volume) follows NptOptions::pressure: a geometric ramp, then geometric again to a
-// pressure at which the packing is jammed. Move sizes are tuned per shape type and move kind to an acceptance.
+// pressure measured by the scale distribution (scene/pressure.hpp) is the one imposed (tested).
+// βP·v̄ (the reduced pressure, v̄ the mean particle volume) follows NptOptions::pressure: a
+// geometric ramp, then geometric again to a pressure at which the packing is jammed. Move sizes
+// are tuned per shape type and move kind to an acceptance. Near jamming the packing falls behind
+// the pressure it is given (NptOptions::measure_every measures what it holds; docs/compaction.md).
 //
 // Every kept state is certified: at the end every pair of images is apart by the margin, and the
 // packing's periodic cell is the final lattice. The result is a function of the seed, not of the
@@ -31,6 +33,7 @@
 #include "phipack/core/rotation.hpp"
 #include "phipack/core/thread_crew.hpp"
 #include "phipack/scene/packing.hpp"
+#include "phipack/scene/pressure.hpp"
 
 #include <algorithm>
 #include <array>
@@ -71,6 +74,10 @@ struct NptOptions {
   long quick_relax = 100;        ///< soft sweeps a step may take (default 100)
   double quick_density = 1;      ///< quick compression stops at this density (default 1: none)
   bool squeeze = true;           ///< end with the largest isotropic compression that stays apart (default true)
+  /// Every this many NPT sweeps, the pressure the packing holds is measured by the scale
+  /// distribution (scale_histogram) into NptReport::pressures; 0 (default): never. It reads the
+  /// state only: the run is the same with or without it.
+  long measure_every = 0;
   /// The gap every pair of images keeps; 0 (default): 1e-7 of the mean bounding radius.
   double margin = 0;
   double seconds = std::numeric_limits<double>::infinity();  ///< wall-time limit (default none)
@@ -102,6 +109,7 @@ struct NptOptions {
     if (!(margin >= 0) || !std::isfinite(margin)) throw invalid_input(who + "margin must be finite and ≥ 0");
     if (!(seconds >= 0)) throw invalid_input(who + "seconds must be ≥ 0");
     if (threads < 1) throw invalid_input(who + "threads must be ≥ 1");
+    if (measure_every < 0) throw invalid_input(who + "measure_every must be ≥ 0");
   }
 
   /// The reduced pressure of sweep k (0-based): geometric from start to ramp over ramp_sweeps,
@@ -124,6 +132,14 @@ struct NptSweep {
   double seconds = 0;          ///< since the compression began
 };
 
+/// The pressure a packing holds, measured after an NPT sweep, beside the one imposed.
+struct NptPressure {
+  long sweep = 0;       ///< numbered as NptSweep::sweep (quick compression's sweeps first)
+  double imposed = 0;   ///< βP·v̄ of the sweep
+  double measured = 0;  ///< βP·v̄ by the scale distribution
+  double density = 0;
+};
+
 enum class NptStop { sweeps, time };
 
 struct NptReport {
@@ -135,8 +151,9 @@ struct NptReport {
   double extrapolated_density = std::numeric_limits<double>::quiet_NaN();
   double extrapolation_slope = std::numeric_limits<double>::quiet_NaN();
   double final_pressure = 0;
-  std::vector<NptSweep> sweeps;  ///< the NPT sweeps
-  std::vector<NptSweep> quick;   ///< after each quick-compression step (pressure infinite)
+  std::vector<NptSweep> sweeps;        ///< the NPT sweeps
+  std::vector<NptSweep> quick;         ///< after each quick-compression step (pressure infinite)
+  std::vector<NptPressure> pressures;  ///< every measure_every sweeps
   long quick_steps = 0, quick_kept = 0;
   double density_after_quick = 0;
   long tried = 0, kept = 0, cell_tried = 0, cell_kept = 0, pair_tests = 0;
@@ -678,9 +695,12 @@ class NptRun {
     return (trial.transpose() * inverse_transpose_ - Mat3<double>::Identity()).norm();
   }
 
-  /// The least proven (gap − margin) / distance over every pair of images, at most `cap`: a
+  /// The least proven (gap − 1.5·margin) / distance over every pair of images, at most `cap`: a
   /// lattice change of strain e below it keeps every pair apart, since a gap shrinks by at most
-  /// as much as the pair's centres move (rigid shapes), e·r. Each pair's gap is the larger of
+  /// as much as the pair's centres move (rigid shapes), e·r. Half a margin is kept in reserve:
+  /// moves within the bound are not tested, and a pair they leave exactly at the margin would not
+  /// be proven apart again once its centres are rounded anew (the next npt_compress refused such a
+  /// packing). Each pair's gap is the larger of
   /// its bounding spheres' and the signed distance's proven lower bound, and a pair whose spheres
   /// already prove more than the least found so far is not measured; so the answer is the same
   /// for any order of pairs and number of threads.
@@ -695,15 +715,16 @@ class NptRun {
         const Placement<double> pj = image_of(j, s, lattice_, at_);
         const double r = (pj.translation - at_[i].translation).norm();
         const double spheres = r - sizes_.radius[i] - sizes_.radius[j];
-        if (spheres - margin_ >= best * r) return true;
+        const double kept = 1.5 * margin_;
+        if (spheres - kept >= best * r) return true;
         // The gap along the pair's cached direction is a proven lower bound too, and costs two
         // support scans: only a pair it leaves below the least so far gets the signed distance.
         const double cached = std::max(spheres, cached_gap(i, j, s, pj));
-        if (cached - margin_ >= best * r) return true;
+        if (cached - kept >= best * r) return true;
         for_each_convex(packing_.shape(i), at_[i], [&](const auto& ca, const Placement<double>& wa) {
           for_each_convex(packing_.shape(j), pj, [&](const auto& cb, const Placement<double>& wb) {
             const double gap = std::max(cached, double(signed_distance(ca, wa, cb, wb).lower));
-            best = std::min(best, std::max(0.0, (gap - margin_) / r));
+            best = std::min(best, std::max(0.0, (gap - kept) / r));
           });
         });
         return true;
@@ -712,7 +733,7 @@ class NptRun {
     return *std::min_element(bound_per_worker_.begin(), bound_per_worker_.end());
   }
 
-  /// Kind 0: the volume scaled by exp(δ u); 1: one lattice vector's length by 1 + δ u; 2: one
+  /// Kind 0: the volume scaled by exp(δ u); 1: one lattice vector's length by exp(δ u); 2: one
   /// lattice vector plus δ u times another (u uniform in [−1, 1], δ the kind's move size).
   Mat3<double> trial_lattice(std::size_t kind, std::mt19937_64& rng) const {
     const double u = 2 * unit_uniform(rng) - 1, delta = cell_sizes_.size(0, kind);
@@ -818,6 +839,28 @@ inline std::pair<double, double> jamming_fit(const std::vector<NptSweep>& sweeps
 
 }  // namespace detail
 
+namespace detail {
+
+/// The pressure the run's packing holds after the sweep `info`. The scale distribution's range
+/// follows the last measurement (ten times its 1 / s(0⁺), where the pairs' density is near its
+/// value at 0), from 0.05 at first.
+template <class Shape>
+NptPressure measured_pressure(const Packing<Shape>& packing, const NptRun<Shape>& run, const NptSweep& info,
+                              const std::vector<NptPressure>& before) {
+  Packing<Shape> now = packing;
+  now.set_placements(run.placements());
+  now.set_periodic_cell(PeriodicCell(run.lattice()));
+  double range = 0.05;
+  if (!before.empty()) {
+    const double s0 = 6 * (before.back().measured / before.back().density - 1);
+    if (s0 > 0 && std::isfinite(s0)) range = std::clamp(10 / s0, 1e-9, 0.05);
+  }
+  const double measured = scale_histogram(now, range, 40).reduced_pressure();
+  return {info.sweep, info.pressure, measured, info.density};
+}
+
+}  // namespace detail
+
 /// A dilute start for npt_compress: `count` objects, shape `shape_of(k)` of `shapes` for object
 /// k, on a simple cubic lattice of spacing `spacing` × the largest bounding diameter (at least 1,
 /// so no two can touch), in random orientations, the lattice sites left empty spread at random;
@@ -903,6 +946,8 @@ NptReport npt_compress(Packing<Shape>& packing, const NptOptions& options,
                         cell_tried ? double(cell_kept) / double(cell_tried) : 0.0,
                         clock.seconds()};
     report.sweeps.push_back(info);
+    if (options.measure_every > 0 && (sweep + 1) % options.measure_every == 0)
+      report.pressures.push_back(detail::measured_pressure(packing, run, info, report.pressures));
     if (progress) progress(info);
   }
   report.density_before_squeeze = run.density();
