@@ -147,3 +147,22 @@ TEST_CASE("Monte Carlo rejects bad input with a clear error, naming the field", 
   CHECK(r.stopped == MonteCarloStop::time);
   CHECK(r.sweeps.empty());
 }
+
+TEST_CASE("Monte Carlo: the same run whichever compiler built it", "[compact]") {
+  // 27 unit cubes on a lattice in a 6 × 6 × 6 box, 40 sweeps with turns: the turns' random axes
+  // are drawn in a fixed order, so this trajectory is the same under GCC and Clang (the CI runs
+  // it under both) and the value below is one any build must reproduce.
+  const auto cube = platonic_solid<double>(PlatonicSolid::cube, 1.0);
+  std::vector<Placement<double>> at;
+  for (int x = 0; x < 3; ++x)
+    for (int y = 0; y < 3; ++y)
+      for (int z = 0; z < 3; ++z) at.push_back(Placement<double>::translated({1 + 2.0 * x, 1 + 2.0 * y, 1 + 2.0 * z}));
+  Packing<ConvexPolyhedron<double>> p({cube}, std::vector<int>(27, 0), at, Container{{6, 6, 6}});
+  MonteCarloOptions o;
+  o.sweeps = 40;
+  o.seed = 11;
+  const auto report = monte_carlo_compact(p, o);
+  require_certified(p);
+  // Clang, with the axis drawn as a constructor's arguments in its order, gave 2.4661476.
+  CHECK(report.potential_after == Approx(2.4565846456286664).epsilon(1e-9));
+}

@@ -300,7 +300,10 @@ class MonteCarloRun {
     if (kind == 0) {
       for (int a = 0; a < 3; ++a) trial.translation[a] += size_[k][0] * (2 * unit_uniform(rng) - 1);
     } else {
-      Vec3<double> w(gauss(rng), gauss(rng), gauss(rng));
+      // Drawn in a fixed order (a constructor's arguments have none: compilers differ), z first:
+      // the order GCC gave, so the documented trajectories stand.
+      const double z = gauss(rng), y = gauss(rng), x = gauss(rng);
+      Vec3<double> w(x, y, z);
       w *= size_[k][1] * unit_uniform(rng) / std::max(w.norm(), 1e-300);
       trial = moved(c_.at[i], Vec3<double>::Zero(), w, 1.0);
     }
