@@ -84,6 +84,7 @@ import json, sys
 s = json.load(open(sys.argv[1]))
 assert [g["stage"] for g in s["stages"]] == ["pour", "npt", "level"], s["stages"]
 assert s["stats"]["compaction_sweeps"] == 60
+assert s["stats"]["compaction_drop"] != 0, s["stats"]  # the piston's change of height is counted (60 hot sweeps may raise it)
 PY
 
 # The default compaction (mc), shortened: certified, and its stages are the compaction's.

@@ -442,7 +442,11 @@ class Pouring {
       after = report.potential_after;
       stats_.compact_sweeps += long(report.sweeps.size());
     }
-    if (o_.compact == Compaction::npt) press(packing, round);
+    if (o_.compact == Compaction::npt) {
+      before = mean_height(packing);
+      press(packing, round);
+      after = mean_height(packing);
+    }
 #if PHIPACK_WITH_CLP
     if (o_.compact == Compaction::lp || o_.compact == Compaction::both) {
       CompactionOptions c = o_.lp_compaction;
@@ -471,6 +475,18 @@ class Pouring {
     stats_.compact_drop += before - after;
     stats_.compact_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     misses_in_row_ = 0;
+  }
+
+  /// The volume-weighted mean height of the centres: what a compaction lowers (the potential of
+  /// monte_carlo_compact and compact, for the piston too).
+  static double mean_height(const Packing<Poly>& packing) {
+    double weighted = 0, volume = 0;
+    for (std::size_t i = 0; i < packing.size(); ++i) {
+      const double v = packing.shape(i).volume();
+      weighted += v * packing.placement(i).translation[2];
+      volume += v;
+    }
+    return volume > 0 ? weighted / volume : 0.0;
   }
 
   /// The round's piston (phipack::piston_compress): the Monte Carlo anneal under gravity with the
