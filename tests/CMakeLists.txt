@@ -11,6 +11,7 @@ add_executable(phipack-tests
   shapes/round_shapes.cpp
   shapes/shape_union.cpp
   shapes/user_shape.cpp
+  io/point_file.cpp
   scene/cell_grid.cpp
   scene/certificate.cpp
   scene/close_pairs.cpp

@@ -11,6 +11,7 @@
 
 #include <phipack/compact/cell_lp.hpp>
 #include <phipack/compact/npt.hpp>
+#include <phipack/io/point_file.hpp>
 #include <phipack/lp/clp_backend.hpp>
 #include <phipack/scene/order.hpp>
 
@@ -29,14 +30,7 @@ using Poly = phipack::ConvexPolyhedron<double>;
 
 /// The solid named, or the hull of a file of "x y z" lines; mean width 1.
 Poly solid_named(const std::string& solid, const std::string& hull) {
-  if (!hull.empty()) {
-    std::ifstream in(hull);
-    if (!in) throw std::invalid_argument("cannot read hull file " + hull);
-    std::vector<phipack::Vec3<double>> points;
-    double x, y, z;
-    while (in >> x >> y >> z) points.emplace_back(x, y, z);
-    return Poly::from_points(points).centered().scaled_to_mean_width(1.0);
-  }
+  if (!hull.empty()) return Poly::from_points(phipack::read_point_file(hull)).centered().scaled_to_mean_width(1.0);
   static const std::map<std::string, phipack::PlatonicSolid> solids{
       {"tetrahedron", phipack::PlatonicSolid::tetrahedron},
       {"cube", phipack::PlatonicSolid::cube},

@@ -51,7 +51,8 @@ json.dump(p, open(sys.argv[2], "w"))
 PY
 if python3 "$checker" "$dir/bad.json" > /dev/null; then echo "checker missed an overlap across the cell"; exit 1; fi
 
-for bad in "--solid sphere" "--n 0" "--final-pressure -1" "--solid cube --hull x.txt" "--from no-such.json" \
+printf '0 0 0\n1 0 0\n0 1 0\n0 0 one\n' > "$dir/typo.txt"
+for bad in "--solid sphere" "--n 0" "--final-pressure -1" "--solid cube --hull x.txt" "--from no-such.json" "--hull $dir/typo.txt" \
   "--from $dir/bad.json --sweeps 0" "--lp-strain 0.2"; do
   set +e
   msg=$("$jam" $bad --out "$dir/bad" 2>&1)

@@ -6,9 +6,9 @@
 
 #include "phipack/pour/options.hpp"
 
+#include <phipack/io/point_file.hpp>
 #include <phipack/shapes/generators.hpp>
 
-#include <fstream>
 #include <map>
 #include <random>
 #include <sstream>
@@ -40,12 +40,7 @@ inline ShapeType platonic_type(PlatonicSolid solid, std::string name, double sha
 
 /// The convex hull of a text file of "x y z" lines as a shape type.
 inline ShapeType hull_type(const std::string& path, double share) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot read hull file " + path);
-  std::vector<Vec3<double>> pts;
-  double x, y, z;
-  while (in >> x >> y >> z) pts.emplace_back(x, y, z);
-  return {"hull=" + path, Poly::from_points(pts).centered().scaled_to_mean_width(1.0), share};
+  return {"hull=" + path, Poly::from_points(read_point_file(path)).centered().scaled_to_mean_width(1.0), share};
 }
 
 /// How irregular prototypes are drawn when a shape list names "irregular".
