@@ -43,7 +43,7 @@ TEST_CASE("pressure: the contact scale of spheres and of cubes face to face is e
   CHECK(phipack::scale_histogram(cubes, 0.1, 10).counts == std::vector<long>(10, 0));
 }
 
-TEST_CASE("pressure: walls, a bad range and unlike histograms are refused", "[pressure]") {
+TEST_CASE("pressure: walls, shared owners, a bad range and unlike histograms are refused", "[pressure]") {
   const phipack::Sphere<double> ball(1.0);
   const phipack::Packing<phipack::Sphere<double>> walled({ball}, {0}, {Placement<double>::translated({5, 5, 5})},
                                                          phipack::Container{{10, 10, 10}});
@@ -52,6 +52,10 @@ TEST_CASE("pressure: walls, a bad range and unlike histograms are refused", "[pr
   CHECK_THROWS_AS(phipack::scale_histogram(p, 0.0), phipack::invalid_input);
   CHECK_THROWS_AS(phipack::scale_histogram(p, 1.0), phipack::invalid_input);
   CHECK_THROWS_AS(phipack::scale_histogram(p, 0.1, 2), phipack::invalid_input);
+  const phipack::Packing<phipack::Sphere<double>> owned(
+      {ball}, {0, 0}, {Placement<double>::translated({0, 0, 0}), Placement<double>::translated({2.5, 0, 0})},
+      phipack::PeriodicCell(20 * Eigen::Matrix3d::Identity()), {7, 7});
+  CHECK_THROWS_WITH(phipack::scale_histogram(owned), Catch::Contains("ShapeUnion"));
   auto h = phipack::scale_histogram(p, 0.1, 10);
   CHECK_THROWS_AS(h.add(phipack::scale_histogram(p, 0.1, 20)), phipack::invalid_input);
 }

@@ -127,6 +127,12 @@ ScaleHistogram scale_histogram(const Packing<Shape>& packing, double max_scale =
   if (!packing.periodic_cell())
     throw invalid_input(
         "phipack: scale_histogram needs a periodic cell (against walls the virial has their contacts too)");
+  auto owners = packing.owner();
+  std::sort(owners.begin(), owners.end());
+  if (std::adjacent_find(owners.begin(), owners.end()) != owners.end())
+    throw invalid_input(
+        "phipack: scale_histogram scales every object's centre, so objects that share an owner would not move as "
+        "one body: give a composed object as one ShapeUnion");
   ScaleHistogram h;
   h.max_scale = max_scale;
   h.counts.assign(std::size_t(bins), 0);
