@@ -1,6 +1,8 @@
 #include <phipack/compact/npt.hpp>
 #include <phipack/phipack.hpp>
 
+#include "support/hard_spheres.hpp"
+
 #include <catch2/catch.hpp>
 
 namespace {
@@ -91,12 +93,7 @@ TEST_CASE("npt: a packing it returns it takes again, run after run at a high pre
   quick.sweeps = 0;
   quick.squeeze = false;
   phipack::npt_compress(packing, quick);
-  phipack::NptOptions run;
-  run.quick_sweeps = 0;
-  run.sweeps = 10;
-  run.ramp_sweeps = 0;
-  run.squeeze = false;
-  run.start_pressure = run.ramp_pressure = run.final_pressure = 1e5;
+  auto run = ref::fixed_pressure(1e5, 10);
   for (int k = 0; k < 40; ++k) {
     run.seed = std::uint64_t(k + 1);
     REQUIRE_NOTHROW(phipack::npt_compress(packing, run));

@@ -1,6 +1,7 @@
 // Hard spheres as the reference fluid of the NPT sampler: Carnahan & Starling's equation of state
 // (J. Chem. Phys. 51, 635, 1969) and the protocol that samples it with npt_compress, shared by
-// tests/scene/pressure.cpp and benchmarks/hard_sphere_eos.cpp.
+// tests/scene/pressure.cpp and benchmarks/hard_sphere_eos.cpp; and the fixed-pressure runs the
+// NPT tests chain.
 #pragma once
 
 #include <phipack/compact/npt.hpp>
@@ -27,6 +28,18 @@ inline double carnahan_starling_density(double pressure) {
   return 0.5 * (lo + hi);
 }
 
+/// NPT sweeps at one fixed reduced pressure, no quick compression and no squeeze: the runs the
+/// tests chain (greedy compression left on; sampling the equation of state turns it off).
+inline phipack::NptOptions fixed_pressure(double pressure, long sweeps) {
+  phipack::NptOptions run;
+  run.quick_sweeps = 0;
+  run.sweeps = sweeps;
+  run.ramp_sweeps = 0;
+  run.squeeze = false;
+  run.start_pressure = run.ramp_pressure = run.final_pressure = pressure;
+  return run;
+}
+
 /// N spheres of diameter 1 on a simple cubic lattice at 0.21, quick-compressed to
 /// `start_density`, then npt_compress at the fixed reduced pressure (greedy compression and
 /// squeeze off) in runs of 20 sweeps: `settle` runs, then `measured` runs each followed by
@@ -42,13 +55,8 @@ inline phipack::Packing<phipack::Sphere<double>> sample_hard_spheres(
   quick.sweeps = 0;
   quick.squeeze = false;
   phipack::npt_compress(packing, quick);
-  phipack::NptOptions run;
-  run.quick_sweeps = 0;
-  run.sweeps = 20;
-  run.ramp_sweeps = 0;
-  run.start_pressure = run.ramp_pressure = run.final_pressure = pressure;
-  run.greedy = false;
-  run.squeeze = false;
+  phipack::NptOptions run = fixed_pressure(pressure, 20);
+  run.greedy = false;  // a compression by the strain bound is not a move of the ensemble
   for (int k = 0; k < settle + measured; ++k) {
     run.seed = std::uint64_t(k + 1);
     phipack::npt_compress(packing, run);
