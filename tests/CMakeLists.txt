@@ -34,6 +34,7 @@ add_executable(phipack-tests
   distance/extremes.cpp
   compact/monte_carlo.cpp
   compact/npt.cpp
+  compact/event_chain.cpp
   compact/piston.cpp
   compact/stages.cpp)
 if(PHIPACK_WITH_NLOPT)

@@ -109,6 +109,12 @@ nlohmann::json summary_json(const std::string& name, long n, std::uint64_t seed,
           {"moves", {{"tried", report.tried}, {"kept", report.kept}}},
           {"cell_moves", {{"tried", report.cell_tried}, {"kept", report.cell_kept}}},
           {"pair_tests", report.pair_tests},
+          {"chains",
+           {{"chains", report.chains.chains},
+            {"events", report.chains.events},
+            {"lifts", report.chains.lifts},
+            {"shortened", report.chains.shortened},
+            {"travel", report.chains.travel}}},
           {"pressures", pressures_json(report.pressures)},
           {"order", {{"bonds", order.bonds}, {"q6", order.q6}, {"face_to_face", order.face_to_face}}},
           {"certificate",
@@ -186,6 +192,8 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--quick-sweeps", o.quick_sweeps, "sweeps of quick compression at most (default 40000)")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--quick-relax", o.quick_relax, "soft sweeps a quick step may take (default 100)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--quick-density", o.quick_density, "quick compression stops at this density (default: none)")
       ->check(CLI::PositiveNumber);
   app.add_option("--sweeps", o.sweeps, "NPT sweeps after it (default 40000)")->check(CLI::NonNegativeNumber);
@@ -204,6 +212,10 @@ int main(int argc, char** argv) {
       "--no-shear", [&](std::int64_t) { o.shear = false; }, "cell moves without shears");
   app.add_option("--cell-moves", o.cell_moves, "cell moves after each NPT sweep (default 10)")
       ->check(CLI::Range(0, 1000));
+  app.add_option("--chains", o.chains, "event chains after each NPT sweep's particle moves (default 0)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--chain-length", o.chain_length, "each event chain's travel, mean radii (default 2)")
+      ->check(CLI::PositiveNumber);
   app.add_flag(
       "--no-greedy", [&](std::int64_t) { o.greedy = false; },
       "no greedy compression by the proven strain bound after each NPT sweep");

@@ -27,6 +27,16 @@ p = json.load(open(sys.argv[1]))["pressures"]
 assert len(p) == 3 and all(q["measured"] > 0 and q["imposed"] > 0 for q in p), p
 PY
 
+# Event chains: certified, the checker agrees, and they are counted in the summary.
+"$jam" "${args[@]}" --chains 5 --chain-length 1 --out "$dir/c" > /dev/null
+grep -q '"holds": true' "$dir/c/summary.json"
+python3 "$checker" "$dir/c/packing.json"
+python3 - "$dir/c/summary.json" <<'PY'
+import json, sys
+c = json.load(open(sys.argv[1]))["chains"]
+assert c["chains"] == 300 and c["lifts"] > 0 and c["shortened"] == 0, c
+PY
+
 # Going on from the packing file with LP steps: denser, certified, and the checker agrees.
 "$jam" --from "$dir/a/packing.json" --quick-sweeps 0 --sweeps 0 --lp-steps 3 --quiet --out "$dir/lp" > /dev/null
 grep -q '"holds": true' "$dir/lp/summary.json"
@@ -53,7 +63,7 @@ if python3 "$checker" "$dir/bad.json" > /dev/null; then echo "checker missed an 
 
 printf '0 0 0\n1 0 0\n0 1 0\n0 0 one\n' > "$dir/typo.txt"
 for bad in "--solid sphere" "--n 0" "--final-pressure -1" "--solid cube --hull x.txt" "--from no-such.json" "--hull $dir/typo.txt" \
-  "--from $dir/bad.json --sweeps 0" "--lp-strain 0.2"; do
+  "--from $dir/bad.json --sweeps 0" "--lp-strain 0.2" "--chains -1" "--chain-length 0" "--quick-relax 0"; do
   set +e
   msg=$("$jam" $bad --out "$dir/bad" 2>&1)
   rc=$?

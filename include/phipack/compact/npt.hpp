@@ -28,6 +28,7 @@
 #pragma once
 
 #include "phipack/compact/compaction_scene.hpp"
+#include "phipack/compact/event_chain.hpp"
 #include "phipack/compact/monte_carlo.hpp"
 #include "phipack/core/random.hpp"
 #include "phipack/core/rotation.hpp"
@@ -78,6 +79,13 @@ struct NptOptions {
   /// distribution (scale_histogram) into NptReport::pressures; 0 (default): never. It reads the
   /// state only: the run is the same with or without it.
   long measure_every = 0;
+  /// Event chains after each NPT sweep's particle moves (compact/event_chain.hpp): a random
+  /// object travels along a random direction, handing the rest of the travel on to each object
+  /// it meets, chain_length mean radii in all. Collective and never rejected, where a particle
+  /// move waits for its closest neighbour. Counts and the pressure they measure go to
+  /// NptReport::chains. 0 (default): none.
+  long chains = 0;
+  double chain_length = 2;  ///< each chain's travel, mean radii (default 2)
   /// The gap every pair of images keeps; 0 (default): 1e-7 of the mean bounding radius.
   double margin = 0;
   double seconds = std::numeric_limits<double>::infinity();  ///< wall-time limit (default none)
@@ -110,6 +118,8 @@ struct NptOptions {
     if (!(seconds >= 0)) throw invalid_input(who + "seconds must be ≥ 0");
     if (threads < 1) throw invalid_input(who + "threads must be ≥ 1");
     if (measure_every < 0) throw invalid_input(who + "measure_every must be ≥ 0");
+    if (chains < 0) throw invalid_input(who + "chains must be ≥ 0");
+    positive(chain_length, "chain_length");
   }
 
   /// The reduced pressure of sweep k (0-based): geometric from start to ramp over ramp_sweeps,
@@ -157,6 +167,9 @@ struct NptReport {
   long quick_steps = 0, quick_kept = 0;
   double density_after_quick = 0;
   long tried = 0, kept = 0, cell_tried = 0, cell_kept = 0, pair_tests = 0;
+  /// The event chains' counts; at a fixed density (no cell moves) βP·v̄ is
+  /// density_after · chains.pressure_over_density().
+  ChainCounts chains;
   double seconds = 0;
   NptStop stopped = NptStop::sweeps;
 };
@@ -244,6 +257,7 @@ class NptRun {
   [[nodiscard]] double density() const { return sizes_.volume / std::abs(lattice_.determinant()); }
   [[nodiscard]] const Mat3<double>& lattice() const { return lattice_; }
   [[nodiscard]] long pair_tests() const { return pair_tests_; }
+  [[nodiscard]] const ChainCounts& chain_counts() const { return chain_counts_; }
   [[nodiscard]] std::pair<long, long> cell_counts() const { return {cell_tried_, cell_kept_}; }
 
   /// The placements, centres wrapped into the cell.
@@ -253,6 +267,7 @@ class NptRun {
   /// Returns particle moves tried and kept.
   std::pair<long, long> sweep(long index, double pressure) {
     const auto moves = particle_sweep(index, false);
+    if (options_.chains > 0) event_chains(index);
     strain_bound_ = options_.cell_moves > 0 ? strain_bound(0.05) : 0.0;
     if (options_.greedy) greedy_compression(pressure);
     std::mt19937_64 rng(options_.seed ^ (0x94d049bb133111ebULL * std::uint64_t(index + 1)));
@@ -322,6 +337,31 @@ class NptRun {
     return {tried, kept};
   }
 
+  /// The sweep's event chains, one after another from the sweep's own stream, on a grid whose
+  /// cells are wider than a pair's reach by a stretch's search range: every object a stretch
+  /// can meet then lies in the 27 cells around the mover's.
+  void event_chains(long index) {
+    sweep_ = index;
+    wrap_all();
+    std::mt19937_64 rng(options_.seed ^ (0xd6e8feb86659fd93ULL * std::uint64_t(index + 1)));
+    grid_for(lattice_, rng, true, side_ + std::min(options_.chain_length, 1.0) * sizes_.mean);
+    pack_cells();
+    const Vec3<double> widths = PeriodicCell(lattice_).widths();
+    double range = std::numeric_limits<double>::infinity();
+    for (std::size_t a = 0; a < 3; ++a)
+      range = std::min(range, widths[long(a)] / double(counts_[a]) - side_ - 3 * margin_ - packed_slack_);
+    std::normal_distribution<double> gauss;
+    for (long c = 0; c < options_.chains; ++c) {
+      const auto i = std::min(n_ - 1, std::size_t(unit_uniform(rng) * double(n_)));
+      Vec3<double> e;
+      for (int a = 0; a < 3; ++a) e[a] = gauss(rng);  // in order: a call's arguments have none
+      if (!(e.norm() > 0)) continue;
+      run_chain(i, e.normalized(), options_.chain_length * sizes_.mean, range);
+    }
+    pair_tests_ += chain_work_.pair_tests;
+    chain_work_.pair_tests = 0;
+  }
+
   /// The largest isotropic compression, by bisection on the scale, at which every pair of
   /// images is still proven apart. Returns the density gained.
   double squeeze() {
@@ -347,6 +387,114 @@ class NptRun {
     std::vector<int> order;  ///< scratch: a cell's members in the order they move
   };
   using Cell = std::array<long, 3>;
+
+  /// One chain from object i along the unit direction e, `length` in all, in stretches of at
+  /// most `range`. Each stretch ends where the mover meets another (which moves on) or at its
+  /// range; its end is proven free of every neighbour before it is taken, and halved up to four
+  /// times when the proof fails (then the chain ends).
+  void run_chain(std::size_t i, const Vec3<double>& e, double length, double range) {
+    ++chain_counts_.chains;
+    double left = length;
+    long standstill = 0;  // lifts without travel in a row: a ring of touching images ends the chain
+    while (left > 1e-12 * length && standstill < long(n_)) {
+      const Event ev = next_event(i, e, std::min(left, range));
+      double step = ev.travel;
+      Placement<double> trial = at_[i];
+      trial.translation += step * e;
+      bool whole = true;
+      for (int k = 0; step > 0 && !free_of_neighbours(i, trial, chain_work_); ++k) {
+        ++chain_counts_.shortened;
+        whole = false;
+        step = k < 4 ? 0.5 * step : 0.0;
+        trial.translation = at_[i].translation + step * e;
+      }
+      ++chain_counts_.events;
+      if (!whole && step == 0) return;
+      if (step > 0) {
+        at_[i] = trial;
+        f_[i] += inverse_transpose_ * (step * e);
+        rehome(i);
+      }
+      left -= step;
+      chain_counts_.travel += step;
+      standstill = step > 0 ? 0 : standstill + 1;
+      if (whole && ev.met >= 0) {
+        const Placement<double> pj = image_of(std::size_t(ev.met), ev.shift, lattice_, at_);
+        chain_counts_.lifted += (pj.translation - at_[i].translation).dot(e);
+        ++chain_counts_.lifts;
+        i = std::size_t(ev.met);
+      }
+    }
+  }
+
+  struct Event {
+    double travel;
+    int met;  ///< the object met at the end of the stretch, −1 for none
+    ImageShift shift;
+  };
+  /// The stretch of object i along e, at most `limit`: neighbour images in the order their
+  /// bounding spheres are entered, each tried by first_contact until the next sphere lies
+  /// beyond the nearest contact found.
+  Event next_event(std::size_t i, const Vec3<double>& e, double limit) {
+    candidates_.clear();
+    const Vec3<double> q =
+        at_[i].translation + lattice_.transpose() * Vec3<double>(wrap_[i][0], wrap_[i][1], wrap_[i][2]);
+    for_each_cell_around(i, [&](std::size_t c, const std::array<int, 3>& period) {
+      const Vec3<double> o = lattice_.transpose() * Vec3<double>(period[0], period[1], period[2]) - q;
+      const auto& members = cells_[c];
+      const auto& packed = packed_[c];
+      for (std::size_t k = 0; k < members.size(); ++k) {
+        const auto j = std::size_t(members[k]);
+        if (j == i) continue;  // its own image moves with it
+        const Vec3<double> r(packed[k][0] + o[0], packed[k][1] + o[1], packed[k][2] + o[2]);
+        const double entry = detail::sphere_entry(r, e, sizes_.radius[i] + packed[k][3] + 3 * margin_ + packed_slack_);
+        if (entry < limit) candidates_.push_back({entry, int(j), shift_between(i, j, period)});
+      }
+      return true;
+    });
+    std::sort(candidates_.begin(), candidates_.end(), [](const Event& a, const Event& b) {
+      return a.travel < b.travel || (a.travel == b.travel && a.met < b.met);
+    });
+    Event best{limit, -1, {0, 0, 0}};
+    for (const Event& c : candidates_) {
+      if (c.travel >= best.travel) break;
+      const auto j = std::size_t(c.met);
+      bool met = false;
+      const double t = detail::first_contact(packing_.shape(i), at_[i], packing_.shape(j),
+                                             image_of(j, c.shift, lattice_, at_), e, margin_, best.travel, met);
+      if (t < best.travel) best = {t, met ? c.met : -1, c.shift};
+    }
+    return best;
+  }
+
+  /// Object i back in the cell its fractional centre now lies in (a chain moves it across cells).
+  void rehome(std::size_t i) {
+    Cell h{};
+    std::array<int, 3> w{};
+    for (std::size_t a = 0; a < 3; ++a) {
+      double g = f_[i][long(a)] + shift_[long(a)];
+      w[a] = -int(std::floor(g));
+      g += w[a];
+      h[a] = std::clamp(long(std::floor(g * double(counts_[a]))), 0L, counts_[a] - 1);
+    }
+    if (h != home_[i] || w != wrap_[i]) {
+      const std::size_t from = cell_index(home_[i]), s = slot_[i];
+      const auto last = std::size_t(cells_[from].back());
+      cells_[from][s] = int(last);
+      packed_[from][s] = packed_[from].back();
+      slot_[last] = s;
+      cells_[from].pop_back();
+      packed_[from].pop_back();
+      home_[i] = h;
+      wrap_[i] = w;
+      const std::size_t to = cell_index(h);
+      slot_[i] = cells_[to].size();
+      cells_[to].push_back(int(i));
+      packed_[to].push_back(packed_centre(i, at_[i].translation));
+      return;
+    }
+    packed_[cell_index(h)][slot_[i]] = packed_centre(i, at_[i].translation);
+  }
 
   /// 1 + the largest shape index used.
   static std::size_t shape_types(const Packing<Shape>& packing) {
@@ -378,10 +526,10 @@ class NptRun {
 
   /// The grid of a lattice, shifted by a random fraction of a cell (none without a stream), every
   /// particle in its cell; `wrap_` is the whole-cell shift that puts f + shift in [0, 1).
-  void grid_for(const Mat3<double>& lattice, std::mt19937_64& rng, bool shifted = true) {
+  void grid_for(const Mat3<double>& lattice, std::mt19937_64& rng, bool shifted = true, double side = 0) {
     const Vec3<double> w = PeriodicCell(lattice).widths();
     for (int a = 0; a < 3; ++a) {
-      long n = std::max(1L, long(std::floor(w[a] / side_)));
+      long n = std::max(1L, long(std::floor(w[a] / std::max(side, side_))));
       if (n > 1 && n % 2 == 1) --n;
       counts_[std::size_t(a)] = n;
       shift_[a] = shifted ? unit_uniform(rng) / double(n) : 0.0;
@@ -817,6 +965,9 @@ class NptRun {
   double strain_bound_ = 0;  ///< what cell moves may still strain the lattice by without a pair test
   std::vector<double> bound_per_worker_;
   std::uint64_t sweep_seed_ = 0;
+  ChainCounts chain_counts_;
+  Work chain_work_;
+  std::vector<Event> candidates_;
 };
 
 /// The free-volume fit of density against density / pressure over the sweeps at pressure ≥ 100:
@@ -956,6 +1107,7 @@ NptReport npt_compress(Packing<Shape>& packing, const NptOptions& options,
   std::tie(report.extrapolated_density, report.extrapolation_slope) = detail::jamming_fit(report.sweeps);
   std::tie(report.cell_tried, report.cell_kept) = run.cell_counts();
   report.pair_tests = run.pair_tests();
+  report.chains = run.chain_counts();
   packing.set_placements(run.placements());
   packing.set_periodic_cell(PeriodicCell(run.lattice()));
   report.seconds = clock.seconds();
