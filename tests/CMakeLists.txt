@@ -28,6 +28,7 @@ add_executable(phipack-tests
   distance/detail_gjk.cpp
   distance/detail_epa.cpp
   distance/contact_along.cpp
+  distance/ray_cast.cpp
   distance/separation.cpp
   distance/stability.cpp
   distance/signed_distance.cpp

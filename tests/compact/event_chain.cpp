@@ -43,11 +43,11 @@ TEST_CASE("event chain: the first contact along a line, for spheres and for cube
   const double gap = 1e-6;
   const phipack::Vec3<double> x(1, 0, 0);
   bool met = false;
-  // Spheres of radius 0.5, centres 3 apart: they meet after 2 (less the gap kept, 2 to 3 gaps).
+  // Spheres of radius 0.5, centres 3 apart: they meet after 2, less the gap kept (2 to 2.5 gaps).
   const double t = phipack::detail::first_contact(Ball(0.5), at(0, 0, 0), Ball(0.5), at(3, 0, 0), x, gap, 10.0, met);
   CHECK(met);
-  CHECK(t >= 2 - 3 * gap);
-  CHECK(t <= 2 - 2 * gap);
+  CHECK(t >= 2 - 2.5 * gap);
+  CHECK(t <= 2 - 2 * gap + 1e-12);
   // Moving away, or passing beside it: the limit, not met.
   CHECK(phipack::detail::first_contact(Ball(0.5), at(0, 0, 0), Ball(0.5), at(3, 0, 0), -x, gap, 10.0, met) == 10.0);
   CHECK_FALSE(met);
@@ -62,7 +62,7 @@ TEST_CASE("event chain: the first contact along a line, for spheres and for cube
   const Poly cube = phipack::platonic_solid<double>(phipack::PlatonicSolid::cube, 1.0).centered();
   const double c = phipack::detail::first_contact(cube, at(0, 0, 0), cube, at(1.5, 0.2, 0), x, gap, 10.0, met);
   CHECK(met);
-  CHECK(c == Approx(0.5).margin(3 * gap));
+  CHECK(c == Approx(0.5 - 2 * gap).margin(0.5 * gap));
   CHECK(c <= 0.5 - 2 * gap + 1e-12);
   // The sphere test that orders the candidates.
   CHECK(phipack::detail::sphere_entry(phipack::Vec3<double>(3, 0, 0), x, 1.0) == Approx(2));

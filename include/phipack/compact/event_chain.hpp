@@ -11,6 +11,8 @@
 #pragma once
 
 #include "phipack/distance/contact_along.hpp"
+#include "phipack/distance/ray_cast.hpp"
+#include "phipack/distance/signed_distance.hpp"
 #include "phipack/scene/objects.hpp"
 
 #include <algorithm>
@@ -43,11 +45,12 @@ namespace detail {
 
 /// The travel t in [0, limit] at which object a (at pa), moving along the unit direction u,
 /// first comes within `gap` of object b (at pb): the least over their convex parts' pairs, each
-/// by contact_along aiming at 2·gap (so the place reached keeps a gap a proof by `gap` can
-/// certify). `limit` when they do not meet before it. A pair already closer than 2·gap counts
-/// as met at 0 only while it approaches: a chain must not hand on to an object behind it.
-/// `met` tells whether the answer is a contact (rather than the limit, or a point short of a
-/// contact where Newton's iterations ran out, which is feasible and ends the stretch).
+/// by a GJK ray cast aiming at 2·gap with half a gap of head-room (so the place reached keeps a
+/// gap a proof by `gap` can certify), and by contact_along where the cast stalls. `limit` when they do not meet before
+/// it. A pair already closer than 2·gap counts as met at 0 only while it approaches: a chain must not hand on to an
+/// object behind it. `met` tells whether the answer is a contact (rather than the limit, or a
+/// point short of a contact where the cast's iterations ran out, which is feasible and ends the
+/// stretch).
 template <class SA, class SB>
 double first_contact(const SA& a, const Placement<double>& pa, const SB& b, const Placement<double>& pb,
                      const Vec3<double>& u, double gap, double limit, bool& met) {
@@ -55,18 +58,30 @@ double first_contact(const SA& a, const Placement<double>& pa, const SB& b, cons
   double best = limit;
   for_each_convex(a, pa, [&](const auto& ca, const Placement<double>& wa) {
     for_each_convex(b, pb, [&](const auto& cb, const Placement<double>& wb) {
-      ContactAlongOptions<double> o;
-      o.target = 2 * gap;
-      o.slack = gap;
-      o.limit = best;
-      const auto c = contact_along(ca, wa, cb, wb, u, o);
-      if (c.status == ContactStatus::none_before_limit || !(c.travel < best)) return;
-      if (c.status == ContactStatus::contact && c.travel == 0) {
+      const auto c = ray_cast(ca, wa, cb, wb, u, 2 * gap, 0.5 * gap, best);
+      if (c.status == RayCastStatus::none || c.status == RayCastStatus::beyond_limit) return;
+      double travel = c.travel;
+      bool contact = c.status != RayCastStatus::iteration_limit;
+      if (!contact) {
+        // The cast stalls in round-off where a pair starts within a few gaps (mostly at its
+        // start): Newton on the certified signed distance goes on from the feasible point.
+        ContactAlongOptions<double> o;
+        o.target = 2 * gap;
+        o.slack = 0.5 * gap;
+        o.start = travel;
+        o.limit = best;
+        const auto k = contact_along(ca, wa, cb, wb, u, o);
+        if (k.status == ContactStatus::none_before_limit) return;
+        travel = k.travel;
+        contact = k.status == ContactStatus::contact;
+      }
+      if (!(travel < best)) return;
+      if (contact && travel == 0) {
         const auto d = signed_distance(ca, wa, cb, wb);
         if (!(d.normal.dot(u) > 0)) return;  // moving away from it (or along its face)
       }
-      best = c.travel;
-      met = c.status == ContactStatus::contact;
+      best = travel;
+      met = contact;
     });
   });
   return best;

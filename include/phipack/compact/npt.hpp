@@ -344,12 +344,13 @@ class NptRun {
     sweep_ = index;
     wrap_all();
     std::mt19937_64 rng(options_.seed ^ (0xd6e8feb86659fd93ULL * std::uint64_t(index + 1)));
-    grid_for(lattice_, rng, true, side_ + std::min(options_.chain_length, 1.0) * sizes_.mean);
+    grid_for(lattice_, rng, true, side_ + std::min(options_.chain_length, 0.1) * sizes_.mean);
     pack_cells();
     const Vec3<double> widths = PeriodicCell(lattice_).widths();
     double range = std::numeric_limits<double>::infinity();
     for (std::size_t a = 0; a < 3; ++a)
       range = std::min(range, widths[long(a)] / double(counts_[a]) - side_ - 3 * margin_ - packed_slack_);
+    if (!(range > 0)) return;  // a cell barely wider than two objects: no room to search ahead
     std::normal_distribution<double> gauss;
     for (long c = 0; c < options_.chains; ++c) {
       const auto i = std::min(n_ - 1, std::size_t(unit_uniform(rng) * double(n_)));
@@ -396,8 +397,12 @@ class NptRun {
     ++chain_counts_.chains;
     double left = length;
     long standstill = 0;  // lifts without travel in a row: a ring of touching images ends the chain
+    // The object that handed the chain on lies behind the mover, which moves away from it along
+    // e (their gap never shrinks again: it is convex in the travel): not a candidate until the
+    // next hand-on.
+    Event behind{0.0, -1, {0, 0, 0}};
     while (left > 1e-12 * length && standstill < long(n_)) {
-      const Event ev = next_event(i, e, std::min(left, range));
+      const Event ev = next_event(i, e, std::min(left, range), behind);
       double step = ev.travel;
       Placement<double> trial = at_[i];
       trial.translation += step * e;
@@ -422,6 +427,7 @@ class NptRun {
         const Placement<double> pj = image_of(std::size_t(ev.met), ev.shift, lattice_, at_);
         chain_counts_.lifted += (pj.translation - at_[i].translation).dot(e);
         ++chain_counts_.lifts;
+        behind = {0.0, int(i), {-ev.shift[0], -ev.shift[1], -ev.shift[2]}};
         i = std::size_t(ev.met);
       }
     }
@@ -433,9 +439,9 @@ class NptRun {
     ImageShift shift;
   };
   /// The stretch of object i along e, at most `limit`: neighbour images in the order their
-  /// bounding spheres are entered, each tried by first_contact until the next sphere lies
-  /// beyond the nearest contact found.
-  Event next_event(std::size_t i, const Vec3<double>& e, double limit) {
+  /// bounding spheres are entered (but `behind`), each tried by first_contact until the next
+  /// sphere lies beyond the nearest contact found.
+  Event next_event(std::size_t i, const Vec3<double>& e, double limit, const Event& behind) {
     candidates_.clear();
     const Vec3<double> q =
         at_[i].translation + lattice_.transpose() * Vec3<double>(wrap_[i][0], wrap_[i][1], wrap_[i][2]);
@@ -446,6 +452,7 @@ class NptRun {
       for (std::size_t k = 0; k < members.size(); ++k) {
         const auto j = std::size_t(members[k]);
         if (j == i) continue;  // its own image moves with it
+        if (int(j) == behind.met && shift_between(i, j, period) == behind.shift) continue;
         const Vec3<double> r(packed[k][0] + o[0], packed[k][1] + o[1], packed[k][2] + o[2]);
         const double entry = detail::sphere_entry(r, e, sizes_.radius[i] + packed[k][3] + 3 * margin_ + packed_slack_);
         if (entry < limit) candidates_.push_back({entry, int(j), shift_between(i, j, period)});
