@@ -9,7 +9,7 @@ seconds=${1:-60}
 shift || true
 build=${BUILD_DIR:-build-sanitize}
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(signed_distance from_points scene_file checkpoint)
+[ ${#targets[@]} -gt 0 ] || targets=(signed_distance ray_cast from_points scene_file checkpoint)
 cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHIPACK_SANITIZE=ON \
   -DPHIPACK_BUILD_FUZZERS=ON -DPHIPACK_BUILD_EXAMPLES=OFF -DPHIPACK_BUILD_BENCHMARKS=OFF > /dev/null
 cmake --build "$build" -j "$(nproc)" --target "${targets[@]/#/phipack-fuzz-}"

@@ -47,6 +47,20 @@ TEST_CASE("ray_cast: spheres and cubes meet where their gap reaches the target",
   CHECK(f.normal.dot(x) == Approx(1).margin(1e-9));
 }
 
+TEST_CASE("ray_cast: bad input is refused with a sentence", "[distance][ray_cast]") {
+  const phipack::Sphere<double> a(1.0);
+  const auto pb = Placement<double>::translated({5, 0, 0});
+  const Vec3<double> x(1, 0, 0);
+  const double nan = std::nan("");
+  CHECK_THROWS_AS(phipack::ray_cast(a, Placement<double>{}, a, pb, Vec3<double>(Vec3<double>::Zero()), 0.1, 1e-9),
+                  phipack::invalid_input);
+  CHECK_THROWS_AS(phipack::ray_cast(a, Placement<double>{}, a, pb, Vec3<double>(nan, 0, 0), 0.1, 1e-9),
+                  phipack::invalid_input);
+  CHECK_THROWS_AS(phipack::ray_cast(a, Placement<double>{}, a, pb, x, -0.1, 1e-9), phipack::invalid_input);
+  CHECK_THROWS_AS(phipack::ray_cast(a, Placement<double>{}, a, pb, x, 0.1, 0.0), phipack::invalid_input);
+  CHECK_THROWS_AS(phipack::ray_cast(a, Placement<double>{}, a, pb, x, 0.1, 1e-9, nan), phipack::invalid_input);
+}
+
 TEST_CASE("ray_cast: on random polyhedra it finds contact_along's contacts, within the gap's band",
           "[distance][ray_cast]") {
   std::mt19937_64 rng(3);

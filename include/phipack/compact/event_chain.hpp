@@ -61,7 +61,7 @@ double first_contact(const SA& a, const Placement<double>& pa, const SB& b, cons
       const auto c = ray_cast(ca, wa, cb, wb, u, 2 * gap, 0.5 * gap, best);
       if (c.status == RayCastStatus::none || c.status == RayCastStatus::beyond_limit) return;
       double travel = c.travel;
-      bool contact = c.status != RayCastStatus::iteration_limit;
+      bool contact = c.status != RayCastStatus::iteration_limit && c.status != RayCastStatus::undecided;
       if (!contact) {
         // The cast stalls in round-off where a pair starts within a few gaps (mostly at its
         // start): Newton on the certified signed distance goes on from the feasible point.

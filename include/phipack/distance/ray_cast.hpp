@@ -9,7 +9,9 @@
 // of that set each time the plane separates x from it, so every travel it reports keeps the gap;
 // it stops when x is within `tolerance` of the set (a contact: the gap is then at most gap +
 // tolerance), when a plane shows the line passes the set by (none), or at an iteration limit
-// (the travel reached is feasible, the contact lies beyond it).
+// (the travel reached is feasible, the contact lies beyond it). A cast that stalls before any
+// plane has separated the start from the set says so (undecided): near contact at the start,
+// round-off can leave GJK unable to tell inside from a hair outside.
 #pragma once
 
 #include "phipack/distance/detail/minkowski.hpp"
@@ -26,6 +28,7 @@ enum class RayCastStatus {
   beyond_limit,     ///< they would, but after the limit (travel = limit)
   iteration_limit,  ///< travel keeps the gap; the contact lies further on
   start_within,     ///< already within gap + tolerance at the start (travel = 0)
+  undecided,        ///< stalled at the start in round-off: the start is not proven either way (travel = 0)
 };
 
 template <class S>
@@ -87,9 +90,16 @@ unsigned nearest_of_hull(const std::array<Vec3<S>, 4>& y, int count, Vec3<S>& ne
 /// The travel t in [0, limit] at which convex A (at pa), travelling along u, first comes within
 /// `gap` of convex B (at pb); u need not be unit (travel is in units of |u|). See the top of the
 /// file for the statuses. `tolerance` > 0 is the head-room a contact may leave above the gap.
+/// Throws invalid_input for a zero or non-finite direction, a negative or non-finite gap, a
+/// tolerance that is not finite and positive, a negative or NaN limit, or placements too far
+/// apart for the scalar type.
 template <ConvexShape A, ConvexShape B, class S>
 RayCast<S> ray_cast(const A& a, const Placement<S>& pa, const B& b, const Placement<S>& pb, const Vec3<S>& u, S gap,
                     S tolerance, S limit = std::numeric_limits<S>::infinity(), int max_iterations = 64) {
+  if (!detail::all_finite(u) || !(u.squaredNorm() > S(0)))
+    throw invalid_input("phipack: ray_cast needs a finite, non-zero direction");
+  if (!(gap >= S(0)) || !(tolerance > S(0)) || !std::isfinite(gap) || !std::isfinite(tolerance) || !(limit >= S(0)))
+    throw invalid_input("phipack: ray_cast needs a finite gap ≥ 0, a finite tolerance > 0 and a limit ≥ 0");
   using detail::core_of;
   using detail::inflation_of;
   const auto& ca = core_of(a);
@@ -113,6 +123,7 @@ RayCast<S> ray_cast(const A& a, const Placement<S>& pa, const B& b, const Placem
   Vec3<S> x = Vec3<S>::Zero();
   Vec3<S> v = x - p[0];
   Vec3<S> plane = Vec3<S>::Zero();  // the last separating plane's normal
+  bool separated = false;           // whether a plane has separated x from the set: then x keeps the gap
   for (int it = 0; it < max_iterations; ++it) {
     out.iterations = it + 1;
     if (v.squaredNorm() <= tolerance * tolerance) {
@@ -132,6 +143,7 @@ RayCast<S> ray_cast(const A& a, const Placement<S>& pa, const B& b, const Placem
       x = t * r;
       plane = v;
       advanced = true;
+      separated = true;
     }
     bool known = false;
     for (int k = 0; k < count; ++k) known = known || p[std::size_t(k)] == w;
@@ -149,7 +161,7 @@ RayCast<S> ray_cast(const A& a, const Placement<S>& pa, const B& b, const Placem
     v = nearest;
   }
   out.travel = t;
-  out.status = RayCastStatus::iteration_limit;
+  out.status = separated ? RayCastStatus::iteration_limit : RayCastStatus::undecided;
   return out;
 }
 
