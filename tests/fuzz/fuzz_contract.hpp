@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -71,6 +72,25 @@ inline Shape shape(FuzzedDataProvider& in, double unit) {
     default:
       return phipack::Sphere<double>(unit);
   }
+}
+
+/// Two shapes of the families at sizes 1e-9 … 1e9 (B up to 1e3 times A's unit either way), the
+/// sum of their bounding radii, and A placed at an offset of 1e-3 … 1e8 of that sum.
+struct ShapePair {
+  Shape a, b;
+  double size;
+  Placement<double> pa;
+};
+
+inline ShapePair shape_pair(FuzzedDataProvider& in) {
+  const double unit = log_uniform(in, -9, 9);
+  Shape a = shape(in, unit);
+  Shape b = shape(in, unit * log_uniform(in, -3, 3));
+  const double size = std::visit([](const auto& s) { return double(s.bounding_radius()); }, a) +
+                      std::visit([](const auto& s) { return double(s.bounding_radius()); }, b);
+  const Vec3<double> offset = rotation(in).col(0) * size * log_uniform(in, -3, 8);
+  const Placement<double> pa{offset, rotation(in)};
+  return {std::move(a), std::move(b), size, pa};
 }
 
 inline std::string describe(const Placement<double>& p) {

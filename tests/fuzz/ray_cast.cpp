@@ -50,14 +50,13 @@ void check(const A& a, const Placement<double>& pa, const B& b, const Placement<
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider in(data, size);
-  const double unit = fuzz::log_uniform(in, -9, 9);
   try {
-    const fuzz::Shape a = fuzz::shape(in, unit);
-    const fuzz::Shape b = fuzz::shape(in, unit * fuzz::log_uniform(in, -3, 3));
-    const double pair = std::visit([](const auto& s) { return double(s.bounding_radius()); }, a) +
-                        std::visit([](const auto& s) { return double(s.bounding_radius()); }, b);
-    const Vec3<double> offset = fuzz::rotation(in).col(0) * pair * fuzz::log_uniform(in, -3, 8);
-    const Placement<double> pa{offset, fuzz::rotation(in)};
+    const fuzz::ShapePair drawn = fuzz::shape_pair(in);  // not a structured binding: lambdas use it (Clang 14)
+    const fuzz::Shape& a = drawn.a;
+    const fuzz::Shape& b = drawn.b;
+    const double pair = drawn.size;
+    const Placement<double>& pa = drawn.pa;
+    const Vec3<double> offset = pa.translation;
     const Placement<double> pb{offset + fuzz::rotation(in).col(2) * pair * in.ConsumeFloatingPointInRange(0.0, 3.0),
                                fuzz::rotation(in)};
     const Vec3<double> towards = pb.translation - pa.translation;

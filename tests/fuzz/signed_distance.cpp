@@ -71,14 +71,13 @@ phipack::SignedDistance<double> check(const fuzz::Shape& va, const A& a, const P
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider in(data, size);
-  const double unit = fuzz::log_uniform(in, -9, 9);
   try {
-    const fuzz::Shape a = fuzz::shape(in, unit);
-    const fuzz::Shape b = fuzz::shape(in, unit * fuzz::log_uniform(in, -3, 3));
-    const double pair = std::visit([](const auto& s) { return double(s.bounding_radius()); }, a) +
-                        std::visit([](const auto& s) { return double(s.bounding_radius()); }, b);
-    const Vec3<double> offset = fuzz::rotation(in).col(0) * pair * fuzz::log_uniform(in, -3, 8);
-    const Placement<double> pa{offset, fuzz::rotation(in)};
+    const fuzz::ShapePair drawn = fuzz::shape_pair(in);  // not a structured binding: lambdas use it (Clang 14)
+    const fuzz::Shape& a = drawn.a;
+    const fuzz::Shape& b = drawn.b;
+    const double pair = drawn.size;
+    const Placement<double>& pa = drawn.pa;
+    const Vec3<double> offset = pa.translation;
     Placement<double> pb{offset + fuzz::rotation(in).col(2) * pair * in.ConsumeFloatingPointInRange(0.0, 1.2),
                          fuzz::rotation(in)};
     const bool to_contact = in.ConsumeBool();
