@@ -26,6 +26,7 @@ add_executable(phipack-tests
   distance/proven_bounds.cpp
   distance/detail_proven_bounds.cpp
   distance/detail_gjk.cpp
+  distance/detail_separating_gjk.cpp
   distance/detail_epa.cpp
   distance/contact_along.cpp
   distance/ray_cast.cpp

@@ -385,7 +385,8 @@ class NptRun {
   struct alignas(64) Work {
     std::vector<long> counts;  ///< per (type, kind): tried, kept
     long pair_tests = 0;
-    std::vector<int> order;  ///< scratch: a cell's members in the order they move
+    std::vector<int> order;           ///< scratch: a cell's members in the order they move
+    std::vector<std::uint32_t> near;  ///< scratch: a cell's members whose spheres reach a trial's
   };
   using Cell = std::array<long, 3>;
 
@@ -636,6 +637,15 @@ class NptRun {
     return parts_apart(packing_.shape(i), pi, packing_.shape(j), pj, margin_, axes_[i].axis(image_key(j, s), sweep_));
   }
 
+  /// apart's own bounding-sphere test of i at `centre` and j's image by s, made on j's centre
+  /// alone (image_of's arithmetic), before j's placement is copied: most neighbours fail it.
+  [[nodiscard]] bool spheres_meet(std::size_t i, const Vec3<double>& centre, std::size_t j, const ImageShift& s,
+                                  const Mat3<double>& lattice, const std::vector<Placement<double>>& at) const {
+    const Vec3<double> cj = at[j].translation + lattice.transpose() * Vec3<double>(s[0], s[1], s[2]);
+    const double reach = sizes_.radius[i] + sizes_.radius[j] + margin_;
+    return (cj - centre).squaredNorm() <= reach * reach;
+  }
+
   /// The placement of j's image by s (relative to the kept fractional coordinates) in `lattice`.
   [[nodiscard]] Placement<double> image_of(std::size_t j, const ImageShift& s, const Mat3<double>& lattice,
                                            const std::vector<Placement<double>>& at) const {
@@ -705,6 +715,36 @@ class NptRun {
     return true;
   }
 
+  /// Calls f(j, s) for each neighbour image whose bounding sphere may reach object i's at
+  /// `centre`, by the cells' packed centres (a test a little wider than the exact one, which f
+  /// makes), in the order of for_each_neighbour; stops when f returns false. Each cell's members
+  /// are first tested side by side without a branch: most are too far.
+  template <class F>
+  bool for_each_near(std::size_t i, const Vec3<double>& centre, std::vector<std::uint32_t>& near, F&& f) const {
+    // Seen from i's wrap: the centre, shifted as the packed centres are.
+    const Vec3<double> q = centre + lattice_.transpose() * Vec3<double>(wrap_[i][0], wrap_[i][1], wrap_[i][2]);
+    const double reach_i = sizes_.radius[i] + margin_ + packed_slack_;
+    return for_each_cell_around(i, [&](std::size_t c, const std::array<int, 3>& period) {
+      const Vec3<double> o = lattice_.transpose() * Vec3<double>(period[0], period[1], period[2]) - q;
+      const auto& members = cells_[c];
+      const auto& packed = packed_[c];
+      near.resize(members.size());
+      std::size_t hits = 0;
+      for (std::size_t k = 0; k < members.size(); ++k) {
+        const double far = reach_i + packed[k][3];
+        const double dx = packed[k][0] + o[0], dy = packed[k][1] + o[1], dz = packed[k][2] + o[2];
+        near[hits] = std::uint32_t(k);
+        hits += dx * dx + dy * dy + dz * dz > far * far ? 0 : 1;
+      }
+      for (std::size_t h = 0; h < hits; ++h) {
+        const auto j = std::size_t(members[near[h]]);
+        if (j == i) continue;  // itself, or its own image: the cell is wide enough (wide_enough)
+        if (!f(j, shift_between(i, j, period))) return false;
+      }
+      return true;
+    });
+  }
+
   /// Whether the trial is proven apart from every image of every neighbour; the neighbour that
   /// blocked the particle's last rejected move is tried first.
   bool free_of_neighbours(std::size_t i, const Placement<double>& trial, Work& work) {
@@ -714,31 +754,12 @@ class NptRun {
     if (tried_first && !apart(i, trial, std::size_t(first), first_shift,
                               image_of(std::size_t(first), first_shift, lattice_, at_), work.pair_tests))
       return false;
-    // Seen from i's wrap: the trial's centre, shifted as the packed centres are.
-    const Vec3<double> q =
-        trial.translation + lattice_.transpose() * Vec3<double>(wrap_[i][0], wrap_[i][1], wrap_[i][2]);
-    return for_each_cell_around(i, [&](std::size_t c, const std::array<int, 3>& period) {
-      const Vec3<double> o = lattice_.transpose() * Vec3<double>(period[0], period[1], period[2]) - q;
-      const auto& members = cells_[c];
-      const auto& packed = packed_[c];
-      for (std::size_t k = 0; k < members.size(); ++k) {
-        const double far = sizes_.radius[i] + packed[k][3] + margin_ + packed_slack_;
-        const double dx = packed[k][0] + o[0], dy = packed[k][1] + o[1], dz = packed[k][2] + o[2];
-        if (dx * dx + dy * dy + dz * dz > far * far) continue;
-        const auto j = std::size_t(members[k]);
-        if (j == i) continue;  // itself, or its own image: the cell is wide enough (wide_enough)
-        const ImageShift s = shift_between(i, j, period);
-        if (tried_first && int(j) == first && s == first_shift) continue;
-        // The exact sphere test, on the centre alone (the same arithmetic as image_of's), before
-        // j's placement is copied.
-        const Vec3<double> centre = at_[j].translation + lattice_.transpose() * Vec3<double>(s[0], s[1], s[2]);
-        const double reach = sizes_.radius[i] + sizes_.radius[j] + margin_;
-        if ((centre - trial.translation).squaredNorm() > reach * reach) continue;
-        if (apart(i, trial, j, s, image_of(j, s, lattice_, at_), work.pair_tests)) continue;
-        blocker_[i] = {int(j), s};
-        return false;
-      }
-      return true;
+    return for_each_near(i, trial.translation, work.near, [&](std::size_t j, const ImageShift& s) {
+      if (tried_first && int(j) == first && s == first_shift) return true;
+      if (!spheres_meet(i, trial.translation, j, s, lattice_, at_)) return true;  // the exact test
+      if (apart(i, trial, j, s, image_of(j, s, lattice_, at_), work.pair_tests)) return true;
+      blocker_[i] = {int(j), s};
+      return false;
     });
   }
 
@@ -757,7 +778,8 @@ class NptRun {
   std::pair<int, double> overlaps(std::size_t i, const Placement<double>& p, int limit, Work& work) {
     int count = 0;
     double distance = 0;
-    for_each_neighbour(i, [&](std::size_t j, const ImageShift& s) {
+    for_each_near(i, p.translation, work.near, [&](std::size_t j, const ImageShift& s) {
+      if (!spheres_meet(i, p.translation, j, s, lattice_, at_)) return true;
       const Placement<double> pj = image_of(j, s, lattice_, at_);
       if (!apart(i, p, j, s, pj, work.pair_tests)) {
         ++count;
@@ -771,10 +793,11 @@ class NptRun {
   long mark_overlapping() {
     std::mt19937_64 none;
     grid_for(lattice_, none, false);
+    pack_cells();
     overlapping_.assign(n_, 0);
-    crew_.for_each(n_, [&](std::size_t i, int) {
-      Work w;
-      overlapping_[i] = overlaps(i, at_[i], 0, w).first > 0 ? 1 : 0;
+    std::vector<Work> work(std::size_t(crew_.size()));  // its pair tests are not counted
+    crew_.for_each(n_, [&](std::size_t i, int worker) {
+      overlapping_[i] = overlaps(i, at_[i], 0, work[std::size_t(worker)]).first > 0 ? 1 : 0;
     });
     long count = 0;
     for (char c : overlapping_) count += c;
@@ -867,11 +890,13 @@ class NptRun {
       double& best = bound_per_worker_[std::size_t(worker)];
       for_each_neighbour(i, [&](std::size_t j, const ImageShift& s) {
         if (j < i) return true;
-        const Placement<double> pj = image_of(j, s, lattice_, at_);
-        const double r = (pj.translation - at_[i].translation).norm();
+        // The spheres first, on the centre alone (image_of's arithmetic), before j is copied.
+        const Vec3<double> centre = at_[j].translation + lattice_.transpose() * Vec3<double>(s[0], s[1], s[2]);
+        const double r = (centre - at_[i].translation).norm();
         const double spheres = r - sizes_.radius[i] - sizes_.radius[j];
         const double kept = 1.5 * margin_;
         if (spheres - kept >= best * r) return true;
+        const Placement<double> pj = image_of(j, s, lattice_, at_);
         // The gap along the pair's cached direction is a proven lower bound too, and costs two
         // support scans: only a pair it leaves below the least so far gets the signed distance.
         const double cached = std::max(spheres, cached_gap(i, j, s, pj));
@@ -927,6 +952,7 @@ class NptRun {
     const auto test = [&](std::size_t i) {
       return for_each_neighbour(i, [&](std::size_t j, const ImageShift& s) {
         if (j < i) return true;  // each pair once
+        if (!spheres_meet(i, trial_at_[i].translation, j, s, lattice, trial_at_)) return true;
         if (apart(i, trial_at_[i], j, s, image_of(j, s, lattice, trial_at_), pair_tests_)) return true;
         blocking_ = {int(i), int(j)};
         return false;

@@ -5,9 +5,10 @@
 // vertex of a polytope scanned and less a bound on its round-off, exceeds the margin (the same
 // proof as the signed distance's lower bound). The test tries the pair's cached direction first:
 // after a small move the last separating direction usually still separates, and one support
-// evaluation per shape answers. Otherwise GJK runs until a gap exceeds the margin (apart), or its
-// closest point comes within the margin or the origin is enclosed (not apart), and the cache is
-// updated with the direction that proved it.
+// evaluation per shape answers. Otherwise the yes/no form of GJK (separating_gjk.hpp) runs until
+// a gap exceeds the margin (apart), or the origin is enclosed or its simplex comes within the
+// margin (not apart); the few pairs it is unsure of go to the distance GJK, with the same ends.
+// The cache is updated with the direction that proved it.
 //
 // `false` means "not proven apart by the margin": overlapping, closer than the margin, or closer
 // than the round-off can decide. A Monte Carlo move it rejects is one it cannot certify.
@@ -15,6 +16,7 @@
 
 #include "phipack/distance/detail/gjk.hpp"
 #include "phipack/distance/detail/proven_bounds.hpp"
+#include "phipack/distance/detail/separating_gjk.hpp"
 #include "phipack/distance/signed_distance.hpp"
 
 namespace phipack {
@@ -33,6 +35,16 @@ bool proven_apart_of_cores(const A& a, const Placement<S>& pa, const B& b, const
     if (proven_gap(n) > needed) return true;
   }
   const MinkowskiDifference<A, B, S> support{{a}, pa.rotation, {b}, pb.rotation, tb};
+  // The yes/no search settles nearly every pair; the distance GJK only those it is unsure of.
+  const Vec3<S> from = axis.squaredNorm() > S(0) ? axis : tb.squaredNorm() > S(0) ? tb : Vec3<S>(Vec3<S>::UnitX());
+  Vec3<S> n;
+  const SeparationSearch search =
+      separating_direction(support, from, needed, margin + inflation, noise, std::min(max_iterations, 32), n);
+  if (search == SeparationSearch::enclosed) return false;
+  if (search == SeparationSearch::separated && proven_gap(n) > needed) {
+    axis = n;
+    return true;
+  }
   BestGap<S> gaps;
   const S tol = default_relative_tolerance<S>() * size;
   const auto g =
