@@ -101,6 +101,34 @@ TEST_CASE("npt: a packing it returns it takes again, run after run at a high pre
   CHECK(phipack::certify(packing).holds(0, 0));
 }
 
+TEST_CASE("npt: many cell moves a sweep, decided by the pairs' strain budgets, keep every pair apart", "[npt]") {
+  // After the particle moves every pair a strain below the cap could close is recorded with its
+  // proven gap; the cell moves of that sweep test only those whose gap the strain could use up.
+  // Each run starts by testing every pair (it refuses a packing that is not apart).
+  auto packing = phipack::dilute_packing<Poly>(
+      {octahedron()}, 64, [](std::size_t) { return 0; }, 1);
+  phipack::NptOptions quick;
+  quick.quick_sweeps = 3000;
+  quick.sweeps = 0;
+  quick.squeeze = false;
+  phipack::npt_compress(packing, quick);
+  const double start = phipack::density(packing);
+  auto run = ref::fixed_pressure(1e4, 5);
+  run.cell_moves = 40;
+  run.shear = true;
+  long cell_kept = 0;
+  for (int k = 0; k < 20; ++k) {
+    run.seed = std::uint64_t(k + 1);
+    run.threads = 1 + k % 2;
+    phipack::NptReport report;
+    REQUIRE_NOTHROW(report = phipack::npt_compress(packing, run));
+    cell_kept += report.cell_kept;
+    CHECK(phipack::certify(packing).holds(0, 0));
+  }
+  CHECK(cell_kept > 40);  // 73 of the 4000 tried here
+  CHECK(phipack::density(packing) > start);
+}
+
 TEST_CASE("npt: measuring the pressure along the run leaves the run as it was", "[npt][pressure]") {
   auto a = phipack::dilute_packing<Poly>(
       {octahedron()}, 27, [](std::size_t) { return 0; }, 2);

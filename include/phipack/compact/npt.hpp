@@ -42,6 +42,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -272,6 +273,7 @@ class NptRun {
     if (options_.greedy) greedy_compression(pressure);
     std::mt19937_64 rng(options_.seed ^ (0x94d049bb133111ebULL * std::uint64_t(index + 1)));
     for (int m = 0; m < options_.cell_moves; ++m) cell_move(pressure, rng);
+    budgets_valid_ = false;  // the particles move next
     cell_sizes_.tune();
     return moves;
   }
@@ -882,34 +884,56 @@ class NptRun {
   /// its bounding spheres' and the signed distance's proven lower bound, and a pair whose spheres
   /// already prove more than the least found so far is not measured; so the answer is the same
   /// for any order of pairs and number of threads.
+  ///
+  /// On the way it records, per pair that a strain below `cap` could bring within the margin, its
+  /// distance and the proven gap it found (the budgets all_apart reads until the particles move).
   double strain_bound(double cap) {
     std::mt19937_64 none;
     grid_for(lattice_, none, false);
     bound_per_worker_.assign(std::size_t(crew_.size()), cap);
+    budgets_.resize(n_);
+    budget_cap_ = cap;
+    budget_inverse_transpose_ = inverse_transpose_;
+    const Vec3<double> widths = PeriodicCell(lattice_).widths();
+    budget_cell_width_ =
+        std::min({widths[0] / double(counts_[0]), widths[1] / double(counts_[1]), widths[2] / double(counts_[2])});
     crew_.for_each(n_, [&](std::size_t i, int worker) {
       double& best = bound_per_worker_[std::size_t(worker)];
+      auto& budgets = budgets_[i];
+      budgets.clear();
       for_each_neighbour(i, [&](std::size_t j, const ImageShift& s) {
         if (j < i) return true;
+        double gap = 0;
+        const auto record = [&](double r, bool within) {
+          if (within) budgets.push_back({j, s, r, gap});
+          return true;
+        };
         // The spheres first, on the centre alone (image_of's arithmetic), before j is copied.
         const Vec3<double> centre = at_[j].translation + lattice_.transpose() * Vec3<double>(s[0], s[1], s[2]);
         const double r = (centre - at_[i].translation).norm();
         const double spheres = r - sizes_.radius[i] - sizes_.radius[j];
         const double kept = 1.5 * margin_;
-        if (spheres - kept >= best * r) return true;
+        const bool within = spheres - kept < cap * r;  // else no strain below the cap can matter
+        gap = spheres;
+        if (spheres - kept >= best * r) return record(r, within);
         const Placement<double> pj = image_of(j, s, lattice_, at_);
         // The gap along the pair's cached direction is a proven lower bound too, and costs two
         // support scans: only a pair it leaves below the least so far gets the signed distance.
         const double cached = std::max(spheres, cached_gap(i, j, s, pj));
-        if (cached - kept >= best * r) return true;
+        gap = cached;
+        if (cached - kept >= best * r) return record(r, within);
+        gap = std::numeric_limits<double>::infinity();  // the least over the pairs of parts
         for_each_convex(packing_.shape(i), at_[i], [&](const auto& ca, const Placement<double>& wa) {
           for_each_convex(packing_.shape(j), pj, [&](const auto& cb, const Placement<double>& wb) {
-            const double gap = std::max(cached, double(signed_distance(ca, wa, cb, wb).lower));
-            best = std::min(best, std::max(0.0, (gap - kept) / r));
+            const double part = std::max(cached, double(signed_distance(ca, wa, cb, wb).lower));
+            gap = std::min(gap, part);
+            best = std::min(best, std::max(0.0, (part - kept) / r));
           });
         });
-        return true;
+        return record(r, within);
       });
     });
+    budgets_valid_ = true;
     return *std::min_element(bound_per_worker_.begin(), bound_per_worker_.end());
   }
 
@@ -943,12 +967,13 @@ class NptRun {
   /// Whether every pair of images is proven apart with the centres scaled into `lattice`
   /// (fractional coordinates kept). The pair that failed last time is tried first.
   bool all_apart(const Mat3<double>& lattice) {
-    std::mt19937_64 none;
-    grid_for(lattice, none, false);
     for (std::size_t i = 0; i < n_; ++i) {
       trial_at_[i] = at_[i];
       trial_at_[i].translation = lattice.transpose() * f_[i];
     }
+    if (const auto budgeted = apart_within_budgets(lattice)) return *budgeted;
+    std::mt19937_64 none;
+    grid_for(lattice, none, false);
     const auto test = [&](std::size_t i) {
       return for_each_neighbour(i, [&](std::size_t j, const ImageShift& s) {
         if (j < i) return true;  // each pair once
@@ -965,6 +990,42 @@ class NptRun {
     return true;
   }
 
+  /// all_apart by the budgets strain_bound recorded, when they still hold: the particles have not
+  /// moved since, and `lattice` is within their strain e (relative to the lattice they were
+  /// recorded at) of it. A pair whose recorded gap exceeds e times its distance by 1.5 margins
+  /// stays apart (a gap shrinks by at most as much as the centres move); the others are tested.
+  /// A pair not recorded either had spheres apart by more than the cap's strain, or lay outside
+  /// the 27 cells around, at least a cell's width away, which stays wider than any reach.
+  /// Nothing when the budgets do not hold.
+  std::optional<bool> apart_within_budgets(const Mat3<double>& lattice) {
+    if (!budgets_valid_) return std::nullopt;
+    const double e = (lattice.transpose() * budget_inverse_transpose_ - Mat3<double>::Identity()).norm();
+    const double kept = 1.5 * margin_;
+    if (!(e < budget_cap_) || !(budget_cell_width_ * (1 - e) > 2 * sizes_.largest + kept)) return std::nullopt;
+    const auto test = [&](std::size_t i) {
+      for (const Budget& b : budgets_[i]) {
+        if (b.gap - e * b.r > kept) continue;
+        if (apart(i, trial_at_[i], b.j, b.shift, image_of(b.j, b.shift, lattice, trial_at_), pair_tests_)) continue;
+        blocking_ = {int(i), int(b.j)};
+        return false;
+      }
+      return true;
+    };
+    const auto first = std::size_t(std::max(0, blocking_.first));
+    if (first < n_ && !test(first)) return false;
+    for (std::size_t i = 0; i < n_; ++i)
+      if (i != first && !test(i)) return false;
+    return true;
+  }
+
+  /// A pair (i, j's image by `shift`) as strain_bound found it: the centres' distance and a proven
+  /// lower bound on the gap.
+  struct Budget {
+    std::size_t j;
+    ImageShift shift;
+    double r, gap;
+  };
+
   const Packing<Shape>& packing_;
   const NptOptions& options_;
   ThreadCrew& crew_;
@@ -977,6 +1038,12 @@ class NptRun {
   std::vector<Vec3<double>> f_;
   std::vector<Placement<double>> at_, trial_at_;
   std::vector<AxisCache> axes_;  ///< per particle
+  /// Per particle, its pairs (with the later objects) that a strain below budget_cap_ could bring
+  /// within the margin; valid from strain_bound until the particles move (apart_within_budgets).
+  std::vector<std::vector<Budget>> budgets_;
+  bool budgets_valid_ = false;
+  double budget_cap_ = 0, budget_cell_width_ = 0;
+  Mat3<double> budget_inverse_transpose_ = Mat3<double>::Identity();
   /// Per particle, the neighbour image that blocked its last rejected move (tested first next time).
   std::vector<std::pair<int, ImageShift>> blocker_;
   std::pair<int, int> blocking_{0, 0};
