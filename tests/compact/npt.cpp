@@ -129,6 +129,34 @@ TEST_CASE("npt: many cell moves a sweep, decided by the pairs' strain budgets, k
   CHECK(phipack::density(packing) > start);
 }
 
+TEST_CASE("npt: the cell moves' strain budgets are the same on any number of threads", "[npt]") {
+  // strain_bound measures each pair only as far as the least bound found so far needs, and which
+  // pairs a worker has seen depends on the threads; the gap a budget records must not.
+  auto start = phipack::dilute_packing<Poly>(
+      {octahedron()}, 64, [](std::size_t) { return 0; }, 2);
+  phipack::NptOptions quick;
+  quick.quick_sweeps = 3000;
+  quick.sweeps = 0;
+  quick.squeeze = false;
+  phipack::npt_compress(start, quick);
+  auto run = ref::fixed_pressure(1e4, 40);
+  run.cell_moves = 40;
+  std::vector<phipack::Packing<Poly>> packings;
+  std::vector<long> tests;
+  for (int threads : {1, 2, 3, 2}) {
+    auto p = start;
+    run.threads = threads;
+    tests.push_back(phipack::npt_compress(p, run).pair_tests);
+    packings.push_back(p);
+  }
+  for (std::size_t k = 1; k < packings.size(); ++k) {
+    CHECK(tests[k] == tests[0]);
+    CHECK(packings[k].periodic_cell()->lattice() == packings[0].periodic_cell()->lattice());
+    for (std::size_t i = 0; i < start.size(); ++i)
+      CHECK(packings[k].placement(i).translation == packings[0].placement(i).translation);
+  }
+}
+
 TEST_CASE("npt: measuring the pressure along the run leaves the run as it was", "[npt][pressure]") {
   auto a = phipack::dilute_packing<Poly>(
       {octahedron()}, 27, [](std::size_t) { return 0; }, 2);

@@ -886,7 +886,8 @@ class NptRun {
   /// for any order of pairs and number of threads.
   ///
   /// On the way it records, per pair that a strain below `cap` could bring within the margin, its
-  /// distance and the proven gap it found (the budgets all_apart reads until the particles move).
+  /// distance and the larger of its spheres' gap and its gap along the cached direction (the
+  /// budgets all_apart reads until the particles move).
   double strain_bound(double cap) {
     std::mt19937_64 none;
     grid_for(lattice_, none, false);
@@ -903,34 +904,28 @@ class NptRun {
       budgets.clear();
       for_each_neighbour(i, [&](std::size_t j, const ImageShift& s) {
         if (j < i) return true;
-        double gap = 0;
-        const auto record = [&](double r, bool within) {
-          if (within) budgets.push_back({j, s, r, gap});
-          return true;
-        };
         // The spheres first, on the centre alone (image_of's arithmetic), before j is copied.
         const Vec3<double> centre = at_[j].translation + lattice_.transpose() * Vec3<double>(s[0], s[1], s[2]);
         const double r = (centre - at_[i].translation).norm();
         const double spheres = r - sizes_.radius[i] - sizes_.radius[j];
         const double kept = 1.5 * margin_;
-        const bool within = spheres - kept < cap * r;  // else no strain below the cap can matter
-        gap = spheres;
-        if (spheres - kept >= best * r) return record(r, within);
+        if (spheres - kept >= cap * r) return true;  // no strain below the cap can matter (nor the bound, ≤ cap)
         const Placement<double> pj = image_of(j, s, lattice_, at_);
         // The gap along the pair's cached direction is a proven lower bound too, and costs two
-        // support scans: only a pair it leaves below the least so far gets the signed distance.
+        // support scans. It is the budget's gap whatever the bound found so far, which depends on
+        // the pairs a worker has seen: so the budgets, and the pairs all_apart tests, do not
+        // depend on the threads. Only a pair it leaves below the least so far gets the signed
+        // distance, for the bound alone.
         const double cached = std::max(spheres, cached_gap(i, j, s, pj));
-        gap = cached;
-        if (cached - kept >= best * r) return record(r, within);
-        gap = std::numeric_limits<double>::infinity();  // the least over the pairs of parts
+        budgets.push_back({j, s, r, cached});
+        if (cached - kept >= best * r) return true;
         for_each_convex(packing_.shape(i), at_[i], [&](const auto& ca, const Placement<double>& wa) {
           for_each_convex(packing_.shape(j), pj, [&](const auto& cb, const Placement<double>& wb) {
             const double part = std::max(cached, double(signed_distance(ca, wa, cb, wb).lower));
-            gap = std::min(gap, part);
             best = std::min(best, std::max(0.0, (part - kept) / r));
           });
         });
-        return record(r, within);
+        return true;
       });
     });
     budgets_valid_ = true;
