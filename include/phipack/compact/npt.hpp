@@ -720,12 +720,15 @@ class NptRun {
   /// Calls f(j, s) for each neighbour image whose bounding sphere may reach object i's at
   /// `centre`, by the cells' packed centres (a test a little wider than the exact one, which f
   /// makes), in the order of for_each_neighbour; stops when f returns false. Each cell's members
-  /// are first tested side by side without a branch: most are too far.
+  /// are first tested side by side without a branch: most are too far. With `stretch` > 1 and
+  /// `margins` the reach is (r_i + r_j + margins·margin)·stretch: the pairs a strain of
+  /// 1 − 1/stretch could bring within that many margins.
   template <class F>
-  bool for_each_near(std::size_t i, const Vec3<double>& centre, std::vector<std::uint32_t>& near, F&& f) const {
+  bool for_each_near(std::size_t i, const Vec3<double>& centre, std::vector<std::uint32_t>& near, F&& f,
+                     double stretch = 1, double margins = 1) const {
     // Seen from i's wrap: the centre, shifted as the packed centres are.
     const Vec3<double> q = centre + lattice_.transpose() * Vec3<double>(wrap_[i][0], wrap_[i][1], wrap_[i][2]);
-    const double reach_i = sizes_.radius[i] + margin_ + packed_slack_;
+    const double reach_i = (sizes_.radius[i] + margins * margin_) * stretch + packed_slack_;
     return for_each_cell_around(i, [&](std::size_t c, const std::array<int, 3>& period) {
       const Vec3<double> o = lattice_.transpose() * Vec3<double>(period[0], period[1], period[2]) - q;
       const auto& members = cells_[c];
@@ -733,7 +736,7 @@ class NptRun {
       near.resize(members.size());
       std::size_t hits = 0;
       for (std::size_t k = 0; k < members.size(); ++k) {
-        const double far = reach_i + packed[k][3];
+        const double far = reach_i + packed[k][3] * stretch;
         const double dx = packed[k][0] + o[0], dy = packed[k][1] + o[1], dz = packed[k][2] + o[2];
         near[hits] = std::uint32_t(k);
         hits += dx * dx + dy * dy + dz * dz > far * far ? 0 : 1;
@@ -891,6 +894,8 @@ class NptRun {
   double strain_bound(double cap) {
     std::mt19937_64 none;
     grid_for(lattice_, none, false);
+    pack_cells();
+    work_.resize(std::size_t(crew_.size()));
     bound_per_worker_.assign(std::size_t(crew_.size()), cap);
     budgets_.resize(n_);
     budget_cap_ = cap;
@@ -902,31 +907,36 @@ class NptRun {
       double& best = bound_per_worker_[std::size_t(worker)];
       auto& budgets = budgets_[i];
       budgets.clear();
-      for_each_neighbour(i, [&](std::size_t j, const ImageShift& s) {
-        if (j < i) return true;
-        // The spheres first, on the centre alone (image_of's arithmetic), before j is copied.
-        const Vec3<double> centre = at_[j].translation + lattice_.transpose() * Vec3<double>(s[0], s[1], s[2]);
-        const double r = (centre - at_[i].translation).norm();
-        const double spheres = r - sizes_.radius[i] - sizes_.radius[j];
-        const double kept = 1.5 * margin_;
-        if (spheres - kept >= cap * r) return true;  // no strain below the cap can matter (nor the bound, ≤ cap)
-        const Placement<double> pj = image_of(j, s, lattice_, at_);
-        // The gap along the pair's cached direction is a proven lower bound too, and costs two
-        // support scans. It is the budget's gap whatever the bound found so far, which depends on
-        // the pairs a worker has seen: so the budgets, and the pairs all_apart tests, do not
-        // depend on the threads. Only a pair it leaves below the least so far gets the signed
-        // distance, for the bound alone.
-        const double cached = std::max(spheres, cached_gap(i, j, s, pj));
-        budgets.push_back({j, s, r, cached});
-        if (cached - kept >= best * r) return true;
-        for_each_convex(packing_.shape(i), at_[i], [&](const auto& ca, const Placement<double>& wa) {
-          for_each_convex(packing_.shape(j), pj, [&](const auto& cb, const Placement<double>& wb) {
-            const double part = std::max(cached, double(signed_distance(ca, wa, cb, wb).lower));
-            best = std::min(best, std::max(0.0, (part - kept) / r));
-          });
-        });
-        return true;
-      });
+      // The packed test passes only pairs whose spheres a strain below the cap could bring
+      // within the 1.5 margins kept.
+      const double kept = 1.5 * margin_;
+      for_each_near(
+          i, at_[i].translation, work_[std::size_t(worker)].near,
+          [&](std::size_t j, const ImageShift& s) {
+            if (j < i) return true;
+            // The spheres first, on the centre alone (image_of's arithmetic), before j is copied.
+            const Vec3<double> centre = at_[j].translation + lattice_.transpose() * Vec3<double>(s[0], s[1], s[2]);
+            const double r = (centre - at_[i].translation).norm();
+            const double spheres = r - sizes_.radius[i] - sizes_.radius[j];
+            if (spheres - kept >= cap * r) return true;  // no strain below the cap can matter (nor the bound, ≤ cap)
+            const Placement<double> pj = image_of(j, s, lattice_, at_);
+            // The gap along the pair's cached direction is a proven lower bound too, and costs two
+            // support scans. It is the budget's gap whatever the bound found so far, which depends on
+            // the pairs a worker has seen: so the budgets, and the pairs all_apart tests, do not
+            // depend on the threads. Only a pair it leaves below the least so far gets the signed
+            // distance, for the bound alone.
+            const double cached = std::max(spheres, cached_gap(i, j, s, pj));
+            budgets.push_back({j, s, r, cached});
+            if (cached - kept >= best * r) return true;
+            for_each_convex(packing_.shape(i), at_[i], [&](const auto& ca, const Placement<double>& wa) {
+              for_each_convex(packing_.shape(j), pj, [&](const auto& cb, const Placement<double>& wb) {
+                const double part = std::max(cached, double(signed_distance(ca, wa, cb, wb).lower));
+                best = std::min(best, std::max(0.0, (part - kept) / r));
+              });
+            });
+            return true;
+          },
+          1 / (1 - cap), 1.5);
     });
     budgets_valid_ = true;
     return *std::min_element(bound_per_worker_.begin(), bound_per_worker_.end());
