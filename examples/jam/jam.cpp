@@ -23,6 +23,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <thread>
 
 namespace {
 
@@ -206,8 +207,9 @@ int main(int argc, char** argv) {
                  "measure the pressure the packing holds (scale distribution) every this many NPT sweeps, into "
                  "summary.json's pressures (default 0: never)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--threads", o.threads, "threads (the result does not depend on them; default 1)")
-      ->check(CLI::Range(1, 256));
+  int threads = 0;
+  app.add_option("--threads", threads, "threads, 0 for every core (the result does not depend on them; default 0)")
+      ->check(CLI::Range(0, 256));
   app.add_flag(
       "--no-shear", [&](std::int64_t) { o.shear = false; }, "cell moves without shears");
   app.add_option("--cell-moves", o.cell_moves, "cell moves after each NPT sweep (default 10)")
@@ -233,6 +235,7 @@ int main(int argc, char** argv) {
   }
 
   std::optional<phipack::Packing<Poly>> start;
+  o.threads = threads > 0 ? threads : int(std::max(1U, std::thread::hardware_concurrency()));
   try {
     o.validate();
     lp.validate();
@@ -274,6 +277,7 @@ int main(int argc, char** argv) {
                    {"seconds", lp_report.seconds},
                    {"stopped", lp_report.steps.empty() ? "none" : phipack::to_string(lp_report.stopped)}};
   summary["seconds"] = report.seconds + lp_report.seconds;
+  summary["threads"] = o.threads;
   phipack_examples::write_atomically((std::filesystem::path(out) / "summary.json").string(), summary.dump(2));
   fmt::print(
       "{} {}: density {:.4f} ({:.4f} extrapolated) after {} sweeps in {:.0f} s; Q6 {:.3f}, face-to-face {:.3f}; "

@@ -10,7 +10,7 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 args=(--solid cube --n 40 --seed 2 --quick-sweeps 300 --sweeps 60 --ramp-sweeps 0 --quiet)
 
-"$jam" "${args[@]}" --out "$dir/a" > /dev/null
+"$jam" "${args[@]}" --threads 1 --out "$dir/a" > /dev/null
 for f in summary.json packing.json packing.ply curve.csv; do test -s "$dir/a/$f"; done
 grep -q '"holds": true' "$dir/a/summary.json"
 grep -q '"type":"periodic"' "$dir/a/packing.json"

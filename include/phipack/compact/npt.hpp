@@ -292,10 +292,10 @@ class NptRun {
     if (!wide_enough(trial)) return {false, 0};
     set_lattice(trial);
     for (long k = 0; k < relax; ++k) {
-      if (mark_overlapping() == 0) return {true, k};
+      if (mark_overlapping(k == 0) == 0) return {true, k};
       particle_sweep(index + k, true);
     }
-    if (mark_overlapping() == 0) return {true, relax};
+    if (mark_overlapping(relax == 0) == 0) return {true, relax};
     f_ = saved_f_;
     at_ = saved_at_;
     set_lattice(saved_lattice);
@@ -682,6 +682,7 @@ class NptRun {
     at_[i] = trial;
     f_[i] = f;
     packed_[cell_index(home_[i])][slot_[i]] = packed_centre(i, trial.translation);
+    if (soft_ && overlapping_[i]) moved_[i] = 1;
     ++work.counts[4 * type + 2 * std::size_t(kind) + 1];
   }
 
@@ -794,14 +795,35 @@ class NptRun {
     });
     return {count, distance};
   }
-  /// Marks the objects not proven apart from some neighbour image; returns how many.
-  long mark_overlapping() {
+  /// Marks the objects not proven apart from some neighbour image; returns how many. After a
+  /// soft sweep (not `all`) only the objects marked before and those whose spheres meet one that
+  /// was marked and moved are tested again: an unmarked object keeps only moves free of overlaps,
+  /// so only a marked one can have moved into another.
+  long mark_overlapping(bool all) {
     std::mt19937_64 none;
     grid_for(lattice_, none, false);
     pack_cells();
-    overlapping_.assign(n_, 0);
+    if (all || overlapping_.size() != n_) {
+      recheck_.resize(n_);
+      for (std::size_t i = 0; i < n_; ++i) recheck_[i] = i;
+    } else {
+      std::vector<char> check(overlapping_);
+      std::vector<std::uint32_t> near;
+      for (std::size_t i = 0; i < n_; ++i)
+        if (moved_[i])
+          for_each_near(i, at_[i].translation, near, [&](std::size_t j, const ImageShift& s) {
+            if (spheres_meet(i, at_[i].translation, j, s, lattice_, at_)) check[j] = 1;
+            return true;
+          });
+      recheck_.clear();
+      for (std::size_t i = 0; i < n_; ++i)
+        if (check[i]) recheck_.push_back(i);
+    }
+    overlapping_.resize(n_);
+    moved_.assign(n_, 0);
     std::vector<Work> work(std::size_t(crew_.size()));  // its pair tests are not counted
-    crew_.for_each(n_, [&](std::size_t i, int worker) {
+    crew_.for_each(recheck_.size(), [&](std::size_t k, int worker) {
+      const std::size_t i = recheck_[k];
       overlapping_[i] = overlaps(i, at_[i], 0, work[std::size_t(worker)]).first > 0 ? 1 : 0;
     });
     long count = 0;
@@ -1065,6 +1087,8 @@ class NptRun {
   long sweep_ = 0, pair_tests_ = 0, cell_tried_ = 0, cell_kept_ = 0;
   bool soft_ = false;
   std::vector<char> overlapping_;  ///< per object, in a soft sweep: overlapping at its start
+  std::vector<char> moved_;        ///< per object: moved in a soft sweep while marked overlapping
+  std::vector<std::size_t> recheck_;
   std::vector<Vec3<double>> saved_f_;
   std::vector<Placement<double>> saved_at_;
   double strain_bound_ = 0;  ///< what cell moves may still strain the lattice by without a pair test
