@@ -4,6 +4,7 @@
 #include <atomic>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 TEST_CASE("a thread crew runs every index of every loop exactly once", "[core][threads]") {
@@ -40,4 +41,22 @@ TEST_CASE("a thread crew passes on an exception and stays usable", "[core][threa
     crew.for_each(100, [&](std::size_t k, int) { sum += long(k); });
     CHECK(sum == 4950);
   }
+}
+
+TEST_CASE("a thread crew's workers that fell asleep between loops are woken for the next", "[core][threads]") {
+  // Between loops a worker spins for ThreadCrew::spin, then sleeps; both ways must see the loop.
+  phipack::ThreadCrew crew(3);
+  std::vector<int> seen(3, 0);
+  for (int loop = 0; loop < 12; ++loop) {
+    if (loop % 2 == 1) std::this_thread::sleep_for(4 * phipack::ThreadCrew::spin);
+    std::vector<std::atomic<int>> hits(64);
+    crew.for_each(hits.size(), [&](std::size_t k, int worker) {
+      ++hits[k];
+      if (k == 0) ++seen[std::size_t(worker)];
+    });
+    int wrong = 0;
+    for (const auto& h : hits) wrong += h != 1;
+    CHECK(wrong == 0);
+  }
+  CHECK(seen[0] + seen[1] + seen[2] == 12);
 }

@@ -389,6 +389,7 @@ class NptRun {
     long pair_tests = 0;
     std::vector<int> order;           ///< scratch: a cell's members in the order they move
     std::vector<std::uint32_t> near;  ///< scratch: a cell's members whose spheres reach a trial's
+    double bound = 0;                 ///< strain_bound's least so far, on this thread
   };
   using Cell = std::array<long, 3>;
 
@@ -822,7 +823,7 @@ class NptRun {
     overlapping_.resize(n_);
     moved_.assign(n_, 0);
     std::vector<Work> work(std::size_t(crew_.size()));  // its pair tests are not counted
-    crew_.for_each(recheck_.size(), [&](std::size_t k, int worker) {
+    crew_.for_each_block(recheck_.size(), 64, [&](std::size_t k, int worker) {
       const std::size_t i = recheck_[k];
       overlapping_[i] = overlaps(i, at_[i], 0, work[std::size_t(worker)]).first > 0 ? 1 : 0;
     });
@@ -918,15 +919,15 @@ class NptRun {
     grid_for(lattice_, none, false);
     pack_cells();
     work_.resize(std::size_t(crew_.size()));
-    bound_per_worker_.assign(std::size_t(crew_.size()), cap);
     budgets_.resize(n_);
     budget_cap_ = cap;
     budget_inverse_transpose_ = inverse_transpose_;
     const Vec3<double> widths = PeriodicCell(lattice_).widths();
     budget_cell_width_ =
         std::min({widths[0] / double(counts_[0]), widths[1] / double(counts_[1]), widths[2] / double(counts_[2])});
-    crew_.for_each(n_, [&](std::size_t i, int worker) {
-      double& best = bound_per_worker_[std::size_t(worker)];
+    for (auto& w : work_) w.bound = cap;
+    crew_.for_each_block(n_, 16, [&](std::size_t i, int worker) {
+      double& best = work_[std::size_t(worker)].bound;
       auto& budgets = budgets_[i];
       budgets.clear();
       // The packed test passes only pairs whose spheres a strain below the cap could bring
@@ -961,7 +962,9 @@ class NptRun {
           1 / (1 - cap), 1.5);
     });
     budgets_valid_ = true;
-    return *std::min_element(bound_per_worker_.begin(), bound_per_worker_.end());
+    double bound = cap;
+    for (const auto& w : work_) bound = std::min(bound, w.bound);
+    return bound;
   }
 
   /// Kind 0: the volume scaled by exp(δ u); 1: one lattice vector's length by exp(δ u); 2: one
@@ -1092,7 +1095,6 @@ class NptRun {
   std::vector<Vec3<double>> saved_f_;
   std::vector<Placement<double>> saved_at_;
   double strain_bound_ = 0;  ///< what cell moves may still strain the lattice by without a pair test
-  std::vector<double> bound_per_worker_;
   std::uint64_t sweep_seed_ = 0;
   ChainCounts chain_counts_;
   Work chain_work_;

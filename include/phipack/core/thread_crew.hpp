@@ -1,14 +1,18 @@
 // A fixed team of worker threads that runs one loop after another. Compaction sweeps and the
 // pour's parallel drops run thousands of short loops (a colour of a Monte Carlo sweep takes well
 // under a millisecond); starting threads for each of them cost as much as the work on a virtual
-// machine, so the crew starts them once and wakes them per loop.
+// machine, so the crew starts them once and wakes them per loop. Waking a sleeping thread costs
+// tens of microseconds there too, so between loops a worker first spins for a short while
+// (`spin`) on the loop counter, and sleeps only when no loop came.
 //
 // Loop indices are handed out from a shared counter, so the thread that runs index k is not fixed:
 // a loop whose iterations write only their own outputs gives the same result on any number of
 // threads.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
@@ -19,8 +23,38 @@
 
 namespace phipack {
 
+namespace detail {
+
+/// A hint to the core that this thread is spinning (x86's pause), else a yield.
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#else
+  std::this_thread::yield();
+#endif
+}
+
+/// Spins until `done()` or `limit` has passed; returns done().
+template <class Done>
+bool spin_until(Done&& done, std::chrono::microseconds limit) {
+  const auto until = std::chrono::steady_clock::now() + limit;
+  for (;;) {
+    for (int k = 0; k < 64; ++k) {
+      if (done()) return true;
+      cpu_relax();
+    }
+    if (std::chrono::steady_clock::now() >= until) return done();
+  }
+}
+
+}  // namespace detail
+
 class ThreadCrew {
  public:
+  /// How long a worker spins for the next loop, and the caller for the workers to finish, before
+  /// sleeping.
+  static constexpr std::chrono::microseconds spin{200};
+
   /// `threads` counts the calling thread, which takes part in every loop; 1 (or less) runs loops
   /// on the caller alone.
   explicit ThreadCrew(int threads) {
@@ -61,9 +95,9 @@ class ThreadCrew {
     {
       const std::lock_guard<std::mutex> lock(mutex_);
       job_ = &job;
-      busy_ = int(workers_.size());
-      ++generation_;
       error_ = nullptr;
+      busy_.store(int(workers_.size()));
+      generation_.fetch_add(1, std::memory_order_release);  // publishes job_ to the spinning workers
     }
     wake_.notify_all();
     std::exception_ptr mine;
@@ -72,23 +106,45 @@ class ThreadCrew {
     } catch (...) {
       mine = std::current_exception();
     }
-    std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [&] { return busy_ == 0; });
-    job_ = nullptr;
+    const auto finished = [&] { return busy_.load(std::memory_order_acquire) == 0; };
+    if (!detail::spin_until(finished, spin)) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      done_.wait(lock, finished);
+    }
+    std::exception_ptr theirs;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      job_ = nullptr;
+      theirs = error_;
+    }
     if (mine) std::rethrow_exception(mine);
-    if (error_) std::rethrow_exception(error_);
+    if (theirs) std::rethrow_exception(theirs);
+  }
+
+  /// for_each over blocks of `block` consecutive indices, each block on one thread: outputs per
+  /// index that lie side by side in memory are then not written by two cores in turn.
+  template <class F>
+  void for_each_block(std::size_t n, std::size_t block, F&& f) {
+    for_each((n + block - 1) / block, [&](std::size_t b, int worker) {
+      const std::size_t end = std::min(n, (b + 1) * block);
+      for (std::size_t k = b * block; k < end; ++k) f(k, worker);
+    });
   }
 
  private:
   void work(int worker) {
     unsigned long seen = 0;
     for (;;) {
+      const auto next_loop = [&] {
+        return stop_.load(std::memory_order_acquire) || generation_.load(std::memory_order_acquire) != seen;
+      };
       const std::function<void(int)>* job = nullptr;
+      detail::spin_until(next_loop, spin);
       {
         std::unique_lock<std::mutex> lock(mutex_);
-        wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+        wake_.wait(lock, next_loop);
         if (stop_) return;
-        seen = generation_;
+        seen = generation_.load();
         job = job_;
       }
       std::exception_ptr failed;
@@ -97,11 +153,9 @@ class ThreadCrew {
       } catch (...) {
         failed = std::current_exception();
       }
-      {
-        const std::lock_guard<std::mutex> lock(mutex_);
-        if (failed && !error_) error_ = failed;
-        --busy_;
-      }
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (failed && !error_) error_ = failed;
+      busy_.fetch_sub(1, std::memory_order_release);
       done_.notify_one();
     }
   }
@@ -110,9 +164,9 @@ class ThreadCrew {
   std::mutex mutex_;
   std::condition_variable wake_, done_;
   const std::function<void(int)>* job_ = nullptr;
-  unsigned long generation_ = 0;
-  int busy_ = 0;
-  bool stop_ = false;
+  std::atomic<unsigned long> generation_{0};
+  std::atomic<int> busy_{0};
+  std::atomic<bool> stop_{false};
   std::exception_ptr error_;
 };
 
