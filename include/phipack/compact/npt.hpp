@@ -324,8 +324,10 @@ class NptRun {
         w.counts.assign(types_ * 4, 0);
         w.pair_tests = 0;
       }
-      crew_.for_each(colour_cells_.size(),
-                     [&](std::size_t m, int worker) { sweep_cell(colour_cells_[m], work_[std::size_t(worker)]); });
+      // In ranges: colour after colour, a thread moves the particles of the same slab of cells.
+      crew_.for_each_in_ranges(colour_cells_.size(), [&](std::size_t m, int worker) {
+        sweep_cell(colour_cells_[m], work_[std::size_t(worker)]);
+      });
       for (const auto& w : work_) {
         pair_tests_ += w.pair_tests;
         for (std::size_t k = 0; k < w.counts.size() / 2; ++k) {
@@ -926,45 +928,52 @@ class NptRun {
     budget_cell_width_ =
         std::min({widths[0] / double(counts_[0]), widths[1] / double(counts_[1]), widths[2] / double(counts_[2])});
     for (auto& w : work_) w.bound = cap;
-    crew_.for_each_block(n_, 16, [&](std::size_t i, int worker) {
-      double& best = work_[std::size_t(worker)].bound;
-      auto& budgets = budgets_[i];
-      budgets.clear();
-      // The packed test passes only pairs whose spheres a strain below the cap could bring
-      // within the 1.5 margins kept.
-      const double kept = 1.5 * margin_;
-      for_each_near(
-          i, at_[i].translation, work_[std::size_t(worker)].near,
-          [&](std::size_t j, const ImageShift& s) {
-            if (j < i) return true;
-            // The spheres first, on the centre alone (image_of's arithmetic), before j is copied.
-            const Vec3<double> centre = at_[j].translation + lattice_.transpose() * Vec3<double>(s[0], s[1], s[2]);
-            const double r = (centre - at_[i].translation).norm();
-            const double spheres = r - sizes_.radius[i] - sizes_.radius[j];
-            if (spheres - kept >= cap * r) return true;  // no strain below the cap can matter (nor the bound, ≤ cap)
-            const Placement<double> pj = image_of(j, s, lattice_, at_);
-            // The gap along the pair's cached direction is a proven lower bound too, and costs two
-            // support scans. It is the budget's gap whatever the bound found so far, which depends on
-            // the pairs a worker has seen: so the budgets, and the pairs all_apart tests, do not
-            // depend on the threads. Only a pair it leaves below the least so far gets the signed
-            // distance, for the bound alone.
-            const double cached = std::max(spheres, cached_gap(i, j, s, pj));
-            budgets.push_back({j, s, r, cached});
-            if (cached - kept >= best * r) return true;
-            for_each_convex(packing_.shape(i), at_[i], [&](const auto& ca, const Placement<double>& wa) {
-              for_each_convex(packing_.shape(j), pj, [&](const auto& cb, const Placement<double>& wb) {
-                const double part = std::max(cached, double(signed_distance(ca, wa, cb, wb).lower));
-                best = std::min(best, std::max(0.0, (part - kept) / r));
-              });
-            });
-            return true;
-          },
-          1 / (1 - cap), 1.5);
+    // Cell by cell, in ranges: a thread reads the particles it moved last.
+    crew_.for_each_in_ranges(cells_.size(), [&](std::size_t c, int worker) {
+      for (int member : cells_[c]) bound_pairs_of(std::size_t(member), cap, work_[std::size_t(worker)]);
     });
     budgets_valid_ = true;
     double bound = cap;
     for (const auto& w : work_) bound = std::min(bound, w.bound);
     return bound;
+  }
+
+  /// strain_bound's pairs of object i with the later ones: their budgets, and the least bound
+  /// into work.bound.
+  void bound_pairs_of(std::size_t i, double cap, Work& work) {
+    double& best = work.bound;
+    auto& budgets = budgets_[i];
+    budgets.clear();
+    // The packed test passes only pairs whose spheres a strain below the cap could bring
+    // within the 1.5 margins kept.
+    const double kept = 1.5 * margin_;
+    for_each_near(
+        i, at_[i].translation, work.near,
+        [&](std::size_t j, const ImageShift& s) {
+          if (j < i) return true;
+          // The spheres first, on the centre alone (image_of's arithmetic), before j is copied.
+          const Vec3<double> centre = at_[j].translation + lattice_.transpose() * Vec3<double>(s[0], s[1], s[2]);
+          const double r = (centre - at_[i].translation).norm();
+          const double spheres = r - sizes_.radius[i] - sizes_.radius[j];
+          if (spheres - kept >= cap * r) return true;  // no strain below the cap can matter (nor the bound, ≤ cap)
+          const Placement<double> pj = image_of(j, s, lattice_, at_);
+          // The gap along the pair's cached direction is a proven lower bound too, and costs two
+          // support scans. It is the budget's gap whatever the bound found so far, which depends on
+          // the pairs a worker has seen: so the budgets, and the pairs all_apart tests, do not
+          // depend on the threads. Only a pair it leaves below the least so far gets the signed
+          // distance, for the bound alone.
+          const double cached = std::max(spheres, cached_gap(i, j, s, pj));
+          budgets.push_back({j, s, r, cached});
+          if (cached - kept >= best * r) return true;
+          for_each_convex(packing_.shape(i), at_[i], [&](const auto& ca, const Placement<double>& wa) {
+            for_each_convex(packing_.shape(j), pj, [&](const auto& cb, const Placement<double>& wb) {
+              const double part = std::max(cached, double(signed_distance(ca, wa, cb, wb).lower));
+              best = std::min(best, std::max(0.0, (part - kept) / r));
+            });
+          });
+          return true;
+        },
+        1 / (1 - cap), 1.5);
   }
 
   /// Kind 0: the volume scaled by exp(δ u); 1: one lattice vector's length by exp(δ u); 2: one

@@ -84,14 +84,63 @@ class ThreadCrew {
       return;
     }
     std::atomic<std::size_t> next{0};
-    const std::function<void(int)> job = [&](int worker) {
+    run_on_every_thread([&](int worker) {
       try {
         for (std::size_t k = next++; k < n; k = next++) f(k, worker);
       } catch (...) {
         next = n;  // the others stop at their next index
         throw;
       }
+    });
+  }
+
+  /// for_each where thread w first runs its own share of the indices, the w-th of size() equal
+  /// ranges in order, and then helps the others with theirs from where they are. Loop after loop
+  /// a thread then mostly runs the same indices: where an index stands for a region of space (a
+  /// cell of a grid), its data stays in that core's cache.
+  template <class F>
+  void for_each_in_ranges(std::size_t n, F&& f) {
+    if (workers_.empty() || n <= 1) {
+      for (std::size_t k = 0; k < n; ++k) f(k, 0);
+      return;
+    }
+    struct alignas(64) Range {
+      std::atomic<std::size_t> next;
+      std::size_t end;
     };
+    const auto threads = std::size_t(size());
+    std::vector<Range> ranges(threads);
+    for (std::size_t w = 0; w < threads; ++w) {
+      ranges[w].next = w * n / threads;
+      ranges[w].end = (w + 1) * n / threads;
+    }
+    run_on_every_thread([&](int worker) {
+      try {
+        for (std::size_t v = 0; v < threads; ++v) {
+          Range& r = ranges[(std::size_t(worker) + v) % threads];
+          for (std::size_t k = r.next++; k < r.end; k = r.next++) f(k, worker);
+        }
+      } catch (...) {
+        for (auto& r : ranges) r.next = r.end;  // the others stop at their next index
+        throw;
+      }
+    });
+  }
+
+  /// for_each over blocks of `block` consecutive indices, each block on one thread: outputs per
+  /// index that lie side by side in memory are then not written by two cores in turn.
+  template <class F>
+  void for_each_block(std::size_t n, std::size_t block, F&& f) {
+    for_each((n + block - 1) / block, [&](std::size_t b, int worker) {
+      const std::size_t end = std::min(n, (b + 1) * block);
+      for (std::size_t k = b * block; k < end; ++k) f(k, worker);
+    });
+  }
+
+ private:
+  /// job(worker) once on every thread, the caller's as worker 0; returns when all are done and
+  /// rethrows the first exception.
+  void run_on_every_thread(const std::function<void(int)>& job) {
     {
       const std::lock_guard<std::mutex> lock(mutex_);
       job_ = &job;
@@ -121,17 +170,6 @@ class ThreadCrew {
     if (theirs) std::rethrow_exception(theirs);
   }
 
-  /// for_each over blocks of `block` consecutive indices, each block on one thread: outputs per
-  /// index that lie side by side in memory are then not written by two cores in turn.
-  template <class F>
-  void for_each_block(std::size_t n, std::size_t block, F&& f) {
-    for_each((n + block - 1) / block, [&](std::size_t b, int worker) {
-      const std::size_t end = std::min(n, (b + 1) * block);
-      for (std::size_t k = b * block; k < end; ++k) f(k, worker);
-    });
-  }
-
- private:
   void work(int worker) {
     unsigned long seen = 0;
     for (;;) {
