@@ -23,6 +23,18 @@ phipack::NptOptions short_run() {
   return o;
 }
 
+/// n octahedra from their dilute start (seed), quick-compressed for 3000 sweeps without a squeeze.
+phipack::Packing<Poly> quick_compressed(std::size_t n, std::uint64_t seed) {
+  auto packing = phipack::dilute_packing<Poly>(
+      {octahedron()}, n, [](std::size_t) { return 0; }, seed);
+  phipack::NptOptions quick;
+  quick.quick_sweeps = 3000;
+  quick.sweeps = 0;
+  quick.squeeze = false;
+  phipack::npt_compress(packing, quick);
+  return packing;
+}
+
 }  // namespace
 
 TEST_CASE("npt: the options name their bad field", "[npt]") {
@@ -86,13 +98,7 @@ TEST_CASE("npt: a packing it returns it takes again, run after run at a high pre
   // Cell moves within the strain bound are not pair-tested; one that used the bound up to the
   // margin itself left a pair that the next run, rounding the centres anew, could not prove apart
   // (27 octahedra: refused after 4 of these runs).
-  auto packing = phipack::dilute_packing<Poly>(
-      {octahedron()}, 27, [](std::size_t) { return 0; }, 1);
-  phipack::NptOptions quick;
-  quick.quick_sweeps = 3000;
-  quick.sweeps = 0;
-  quick.squeeze = false;
-  phipack::npt_compress(packing, quick);
+  auto packing = quick_compressed(27, 1);
   auto run = ref::fixed_pressure(1e5, 10);
   for (int k = 0; k < 40; ++k) {
     run.seed = std::uint64_t(k + 1);
@@ -105,13 +111,7 @@ TEST_CASE("npt: many cell moves a sweep, decided by the pairs' strain budgets, k
   // After the particle moves every pair a strain below the cap could close is recorded with its
   // proven gap; the cell moves of that sweep test only those whose gap the strain could use up.
   // Each run starts by testing every pair (it refuses a packing that is not apart).
-  auto packing = phipack::dilute_packing<Poly>(
-      {octahedron()}, 64, [](std::size_t) { return 0; }, 1);
-  phipack::NptOptions quick;
-  quick.quick_sweeps = 3000;
-  quick.sweeps = 0;
-  quick.squeeze = false;
-  phipack::npt_compress(packing, quick);
+  auto packing = quick_compressed(64, 1);
   const double start = phipack::density(packing);
   auto run = ref::fixed_pressure(1e4, 5);
   run.cell_moves = 40;
@@ -132,13 +132,7 @@ TEST_CASE("npt: many cell moves a sweep, decided by the pairs' strain budgets, k
 TEST_CASE("npt: the cell moves' strain budgets are the same on any number of threads", "[npt]") {
   // strain_bound measures each pair only as far as the least bound found so far needs, and which
   // pairs a worker has seen depends on the threads; the gap a budget records must not.
-  auto start = phipack::dilute_packing<Poly>(
-      {octahedron()}, 64, [](std::size_t) { return 0; }, 2);
-  phipack::NptOptions quick;
-  quick.quick_sweeps = 3000;
-  quick.sweeps = 0;
-  quick.squeeze = false;
-  phipack::npt_compress(start, quick);
+  auto start = quick_compressed(64, 2);
   auto run = ref::fixed_pressure(1e4, 40);
   run.cell_moves = 40;
   std::vector<phipack::Packing<Poly>> packings;
