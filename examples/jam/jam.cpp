@@ -181,9 +181,23 @@ int main(int argc, char** argv) {
   std::string solid = "octahedron", hull, from, out = "jam-out";
   long n = 1000;
   bool quiet = false;
+  // The slow ramp: quick compression only into the fluid, then the pressure held under
+  // βP·v̄ = 200 for 40 000 sweeps, where the fluid still rearranges, before the climb to 10⁶.
+  // Denser than jamming quickly and compressing from there (NptOptions' own defaults): octahedra
+  // 0.687 against 0.661 (docs/compaction.md).
   phipack::NptOptions o;
+  o.quick_density = 0.55;
+  o.start_pressure = 20;
+  o.ramp_pressure = 200;
+  o.ramp_sweeps = 40000;
+  o.sweeps = 80000;
   phipack::CellLpOptions lp;
   lp.max_steps = 0;
+  std::string protocol = "slow";
+  app.add_option("--protocol", protocol,
+                 "slow (default): the ramp above; quick: NptOptions' own defaults, jammed in quick compression, then "
+                 "βP·v̄ 100 → 1000 over 1000 sweeps and on to 1e6 over 40000 (explicit options still apply)")
+      ->check(CLI::IsMember({"slow", "quick"}));
   app.add_option("--solid", solid, "tetrahedron, cube, octahedron (default), dodecahedron or icosahedron");
   app.add_option("--hull", hull, "instead of --solid: the convex hull of a file of 'x y z' lines");
   app.add_option("--from", from, "instead of --solid: go on from this packing file (periodic, polyhedra)");
@@ -195,13 +209,14 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--quick-relax", o.quick_relax, "soft sweeps a quick step may take (default 100)")
       ->check(CLI::PositiveNumber);
-  app.add_option("--quick-density", o.quick_density, "quick compression stops at this density (default: none)")
+  app.add_option("--quick-density", o.quick_density, "quick compression stops at this density (default 0.55; 1: none)")
       ->check(CLI::PositiveNumber);
-  app.add_option("--sweeps", o.sweeps, "NPT sweeps after it (default 40000)")->check(CLI::NonNegativeNumber);
-  app.add_option("--ramp-sweeps", o.ramp_sweeps, "sweeps of the first ramp, to --ramp-pressure (default 1000)")
+  app.add_option("--sweeps", o.sweeps, "NPT sweeps after it, the ramp's included (default 80000)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--start-pressure", o.start_pressure, "reduced pressure βP·v̄ of the first NPT sweep (default 100)");
-  app.add_option("--ramp-pressure", o.ramp_pressure, "reduced pressure at the end of the ramp (default 1000)");
+  app.add_option("--ramp-sweeps", o.ramp_sweeps, "sweeps of the first ramp, to --ramp-pressure (default 40000)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--start-pressure", o.start_pressure, "reduced pressure βP·v̄ of the first NPT sweep (default 20)");
+  app.add_option("--ramp-pressure", o.ramp_pressure, "reduced pressure at the end of the ramp (default 200)");
   app.add_option("--final-pressure", o.final_pressure, "reduced pressure of the last sweep (default 1e6)");
   app.add_option("--measure-every", o.measure_every,
                  "measure the pressure the packing holds (scale distribution) every this many NPT sweeps, into "
@@ -234,6 +249,14 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
 
+  if (protocol == "quick") {  // NptOptions' defaults where the command line gave no value
+    const phipack::NptOptions quick;
+    if (!app.count("--quick-density")) o.quick_density = quick.quick_density;
+    if (!app.count("--start-pressure")) o.start_pressure = quick.start_pressure;
+    if (!app.count("--ramp-pressure")) o.ramp_pressure = quick.ramp_pressure;
+    if (!app.count("--ramp-sweeps")) o.ramp_sweeps = quick.ramp_sweeps;
+    if (!app.count("--sweeps")) o.sweeps = quick.sweeps;
+  }
   std::optional<phipack::Packing<Poly>> start;
   o.threads = threads > 0 ? threads : int(std::max(1U, std::thread::hardware_concurrency()));
   try {
@@ -278,6 +301,7 @@ int main(int argc, char** argv) {
                    {"stopped", lp_report.steps.empty() ? "none" : phipack::to_string(lp_report.stopped)}};
   summary["seconds"] = report.seconds + lp_report.seconds;
   summary["threads"] = o.threads;
+  summary["protocol"] = protocol;
   phipack_examples::write_atomically((std::filesystem::path(out) / "summary.json").string(), summary.dump(2));
   fmt::print(
       "{} {}: density {:.4f} ({:.4f} extrapolated) after {} sweeps in {:.0f} s; Q6 {:.3f}, face-to-face {:.3f}; "

@@ -18,6 +18,12 @@ python3 "$checker" "$dir/a/packing.json"
 "$jam" "${args[@]}" --threads 2 --out "$dir/b" > /dev/null
 cmp "$dir/a/packing.json" "$dir/b/packing.json"
 
+# --protocol quick is NptOptions' defaults where the command line gives none.
+"$jam" "${args[@]}" --protocol quick --out "$dir/q" > /dev/null
+"$jam" "${args[@]}" --quick-density 1 --start-pressure 100 --ramp-pressure 1000 --out "$dir/q2" > /dev/null
+cmp "$dir/q/packing.json" "$dir/q2/packing.json"
+if cmp -s "$dir/a/packing.json" "$dir/q/packing.json"; then echo "--protocol quick changed nothing"; exit 1; fi
+
 # The pressure measured along the run: the same packing, and the pressures in the summary.
 "$jam" "${args[@]}" --measure-every 20 --out "$dir/m" > /dev/null
 cmp "$dir/a/packing.json" "$dir/m/packing.json"
@@ -63,7 +69,7 @@ if python3 "$checker" "$dir/bad.json" > /dev/null; then echo "checker missed an 
 
 printf '0 0 0\n1 0 0\n0 1 0\n0 0 one\n' > "$dir/typo.txt"
 for bad in "--solid sphere" "--n 0" "--final-pressure -1" "--solid cube --hull x.txt" "--from no-such.json" "--hull $dir/typo.txt" \
-  "--from $dir/bad.json --sweeps 0" "--lp-strain 0.2" "--chains -1" "--chain-length 0" "--quick-relax 0"; do
+  "--from $dir/bad.json --sweeps 0" "--lp-strain 0.2" "--chains -1" "--chain-length 0" "--quick-relax 0" "--protocol fast"; do
   set +e
   msg=$("$jam" $bad --out "$dir/bad" 2>&1)
   rc=$?
