@@ -174,6 +174,30 @@ void write_ply_of(const phipack::Packing<Poly>& packing, const std::string& path
   phipack_examples::write_ply(path, meshes, colours);
 }
 
+/// phipack-jam's defaults, the slow ramp: quick compression only into the fluid, then the
+/// pressure held under βP·v̄ = 200 for 40 000 sweeps, where the fluid still rearranges, before the
+/// climb to 10⁶. Denser than jamming in quick compression and compressing from there (NptOptions'
+/// own defaults, --protocol quick): octahedra 0.687 against 0.661 (docs/compaction.md).
+phipack::NptOptions slow_protocol() {
+  phipack::NptOptions o;
+  o.quick_density = 0.55;
+  o.start_pressure = 20;
+  o.ramp_pressure = 200;
+  o.ramp_sweeps = 40000;
+  o.sweeps = 80000;
+  return o;
+}
+
+/// --protocol quick: NptOptions' own defaults wherever the command line gave no value.
+void take_quick_protocol(const CLI::App& app, phipack::NptOptions& o) {
+  const phipack::NptOptions quick;
+  if (!app.count("--quick-density")) o.quick_density = quick.quick_density;
+  if (!app.count("--start-pressure")) o.start_pressure = quick.start_pressure;
+  if (!app.count("--ramp-pressure")) o.ramp_pressure = quick.ramp_pressure;
+  if (!app.count("--ramp-sweeps")) o.ramp_sweeps = quick.ramp_sweeps;
+  if (!app.count("--sweeps")) o.sweeps = quick.sweeps;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -181,22 +205,14 @@ int main(int argc, char** argv) {
   std::string solid = "octahedron", hull, from, out = "jam-out";
   long n = 1000;
   bool quiet = false;
-  // The slow ramp: quick compression only into the fluid, then the pressure held under
-  // βP·v̄ = 200 for 40 000 sweeps, where the fluid still rearranges, before the climb to 10⁶.
-  // Denser than jamming quickly and compressing from there (NptOptions' own defaults): octahedra
-  // 0.687 against 0.661 (docs/compaction.md).
-  phipack::NptOptions o;
-  o.quick_density = 0.55;
-  o.start_pressure = 20;
-  o.ramp_pressure = 200;
-  o.ramp_sweeps = 40000;
-  o.sweeps = 80000;
+  phipack::NptOptions o = slow_protocol();
   phipack::CellLpOptions lp;
   lp.max_steps = 0;
   std::string protocol = "slow";
   app.add_option("--protocol", protocol,
-                 "slow (default): the ramp above; quick: NptOptions' own defaults, jammed in quick compression, then "
-                 "βP·v̄ 100 → 1000 over 1000 sweeps and on to 1e6 over 40000 (explicit options still apply)")
+                 "slow (default): quick compression only to 0.55, then βP·v̄ 20 → 200 over 40000 sweeps and on to 1e6 "
+                 "over 40000 more; quick: NptOptions' own defaults, jammed in quick compression, then 100 → 1000 over "
+                 "1000 sweeps and on to 1e6 over 39000 (explicit options apply to either)")
       ->check(CLI::IsMember({"slow", "quick"}));
   app.add_option("--solid", solid, "tetrahedron, cube, octahedron (default), dodecahedron or icosahedron");
   app.add_option("--hull", hull, "instead of --solid: the convex hull of a file of 'x y z' lines");
@@ -249,14 +265,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
 
-  if (protocol == "quick") {  // NptOptions' defaults where the command line gave no value
-    const phipack::NptOptions quick;
-    if (!app.count("--quick-density")) o.quick_density = quick.quick_density;
-    if (!app.count("--start-pressure")) o.start_pressure = quick.start_pressure;
-    if (!app.count("--ramp-pressure")) o.ramp_pressure = quick.ramp_pressure;
-    if (!app.count("--ramp-sweeps")) o.ramp_sweeps = quick.ramp_sweeps;
-    if (!app.count("--sweeps")) o.sweeps = quick.sweeps;
-  }
+  if (protocol == "quick") take_quick_protocol(app, o);
   std::optional<phipack::Packing<Poly>> start;
   o.threads = threads > 0 ? threads : int(std::max(1U, std::thread::hardware_concurrency()));
   try {
