@@ -908,10 +908,11 @@ class NptRun {
   /// as much as the pair's centres move (rigid shapes), e·r. Half a margin is kept in reserve:
   /// moves within the bound are not tested, and a pair they leave exactly at the margin would not
   /// be proven apart again once its centres are rounded anew (the next npt_compress refused such a
-  /// packing). Each pair's gap is the larger of
-  /// its bounding spheres' and the signed distance's proven lower bound, and a pair whose spheres
-  /// already prove more than the least found so far is not measured; so the answer is the same
-  /// for any order of pairs and number of threads.
+  /// packing). Each pair's gap is the largest of
+  /// its bounding spheres', its gap along the cached direction and the signed distance's proven
+  /// lower bound, and a pair whose spheres or cached direction already prove more than the least
+  /// found so far gets no signed distance; so the answer is the same for any order of pairs and
+  /// number of threads.
   ///
   /// On the way it records, per pair that a strain below `cap` could bring within the margin, its
   /// distance and the larger of its spheres' gap and its gap along the cached direction (the
