@@ -45,16 +45,32 @@ Poly solid_named(const std::string& solid, const std::string& hull) {
   return phipack::platonic_solid<double>(it->second).centered().scaled_to_mean_width(1.0);
 }
 
-/// The dilute lattice of N copies of the solid or hull, or the packing of a file.
+/// A walled packing (a pour's) in a periodic cell `dilate` > 1 times its box, the centres scaled
+/// with it from the floor's corner. Scaling a pair's offset by s > 1 keeps it outside the pair's
+/// Minkowski difference, a convex set around the origin, and no gap shrinks; across the cell's
+/// faces each pair is at least s times as far apart along the axis as the walls kept it.
+void into_periodic_cell(phipack::Packing<Poly>& packing, double dilate) {
+  const phipack::Vec3<double> box = packing.container()->size;
+  for (std::size_t i = 0; i < packing.size(); ++i) {
+    auto p = packing.placement(i);
+    p.translation *= dilate;
+    packing.set_placement(i, p);
+  }
+  packing.set_periodic_cell(phipack::PeriodicCell::box(dilate * box));
+}
+
+/// The dilute lattice of N copies of the solid or hull, or the packing of a file: periodic, or
+/// walled and taken into a periodic cell `dilate` times its box.
 phipack::Packing<Poly> starting_packing(const std::string& solid, const std::string& hull, const std::string& from,
-                                        std::size_t n, std::uint64_t seed) {
+                                        std::size_t n, std::uint64_t seed, double dilate) {
   if (from.empty())
     return phipack::dilute_packing<Poly>(
         {solid_named(solid, hull)}, n, [](std::size_t) { return 0; }, seed);
   std::ifstream in(from);
   if (!in) throw std::invalid_argument("cannot read packing file " + from);
-  auto packing = phipack_examples::periodic_polyhedra_from_json(nlohmann::json::parse(in));
+  auto packing = phipack_examples::polyhedra_from_json(nlohmann::json::parse(in));
   if (packing.empty()) throw std::invalid_argument("the packing file " + from + " holds no objects");
+  if (packing.container()) into_periodic_cell(packing, dilate);
   return packing;
 }
 
@@ -198,27 +214,8 @@ void take_quick_protocol(const CLI::App& app, phipack::NptOptions& o) {
   if (!app.count("--sweeps")) o.sweeps = quick.sweeps;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app("Jam hard polyhedra in a periodic cell under a rising pressure (NPT Monte Carlo)");
-  std::string solid = "octahedron", hull, from, out = "jam-out";
-  long n = 1000;
-  bool quiet = false;
-  phipack::NptOptions o = slow_protocol();
-  phipack::CellLpOptions lp;
-  lp.max_steps = 0;
-  std::string protocol = "slow";
-  app.add_option("--protocol", protocol,
-                 "slow (default): quick compression only to 0.55, then βP·v̄ 20 → 200 over 40000 sweeps and on to 1e6 "
-                 "over 40000 more; quick: NptOptions' own defaults, jammed in quick compression, then 100 → 1000 over "
-                 "1000 sweeps and on to 1e6 over 39000 (explicit options apply to either)")
-      ->check(CLI::IsMember({"slow", "quick"}));
-  app.add_option("--solid", solid, "tetrahedron, cube, octahedron (default), dodecahedron or icosahedron");
-  app.add_option("--hull", hull, "instead of --solid: the convex hull of a file of 'x y z' lines");
-  app.add_option("--from", from, "instead of --solid: go on from this packing file (periodic, polyhedra)");
-  app.add_option("--n", n, "particles (default 1000)")->check(CLI::Range(1L, 10000000L));
-  app.add_option("--seed", o.seed, "random seed (default 1)");
+/// The options of the NPT run itself, on top of the protocol's.
+void add_npt_options(CLI::App& app, phipack::NptOptions& o) {
   app.add_option("--seconds", o.seconds, "wall-time limit; the run stops early at it (default none)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--quick-sweeps", o.quick_sweeps, "sweeps of quick compression at most (default 40000)")
@@ -238,9 +235,6 @@ int main(int argc, char** argv) {
                  "measure the pressure the packing holds (scale distribution) every this many NPT sweeps, into "
                  "summary.json's pressures (default 0: never)")
       ->check(CLI::NonNegativeNumber);
-  int threads = 0;
-  app.add_option("--threads", threads, "threads, 0 for every core (the result does not depend on them; default 0)")
-      ->check(CLI::Range(0, 256));
   app.add_flag(
       "--no-shear", [&](std::int64_t) { o.shear = false; }, "cell moves without shears");
   app.add_option("--cell-moves", o.cell_moves, "cell moves after each NPT sweep (default 10)")
@@ -252,6 +246,38 @@ int main(int argc, char** argv) {
   app.add_flag(
       "--no-greedy", [&](std::int64_t) { o.greedy = false; },
       "no greedy compression by the proven strain bound after each NPT sweep");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("Jam hard polyhedra in a periodic cell under a rising pressure (NPT Monte Carlo)");
+  std::string solid = "octahedron", hull, from, out = "jam-out";
+  long n = 1000;
+  bool quiet = false;
+  phipack::NptOptions o = slow_protocol();
+  phipack::CellLpOptions lp;
+  lp.max_steps = 0;
+  std::string protocol = "slow";
+  app.add_option("--protocol", protocol,
+                 "slow (default): quick compression only to 0.55, then βP·v̄ 20 → 200 over 40000 sweeps and on to 1e6 "
+                 "over 40000 more; quick: NptOptions' own defaults, jammed in quick compression, then 100 → 1000 over "
+                 "1000 sweeps and on to 1e6 over 39000 (explicit options apply to either)")
+      ->check(CLI::IsMember({"slow", "quick"}));
+  app.add_option("--solid", solid, "tetrahedron, cube, octahedron (default), dodecahedron or icosahedron");
+  app.add_option("--hull", hull, "instead of --solid: the convex hull of a file of 'x y z' lines");
+  app.add_option("--from", from,
+                 "instead of --solid: go on from this packing file of polyhedra (periodic, or walled: see --dilate)");
+  double dilate = 1.5;
+  app.add_option("--dilate", dilate,
+                 "a walled --from packing goes into a periodic cell this many times its box (default 1.5)")
+      ->check(CLI::Range(1.0 + 1e-9, 1e6));
+  app.add_option("--n", n, "particles (default 1000)")->check(CLI::Range(1L, 10000000L));
+  app.add_option("--seed", o.seed, "random seed (default 1)");
+  int threads = 0;
+  app.add_option("--threads", threads, "threads, 0 for every core (the result does not depend on them; default 0)")
+      ->check(CLI::Range(0, 256));
+  add_npt_options(app, o);
   app.add_option("--lp-steps", lp.max_steps, "LP steps after the Monte Carlo (cell_lp_compress; default 0)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--lp-strain", lp.strain, "the LP's strain bound a step (default 0.003)");
@@ -273,7 +299,7 @@ int main(int argc, char** argv) {
     lp.validate();
     if (int(!hull.empty()) + int(!from.empty()) + int(app.count("--solid") > 0) > 1)
       throw std::invalid_argument("give one of --solid, --hull and --from");
-    start = starting_packing(solid, hull, from, std::size_t(n), o.seed);
+    start = starting_packing(solid, hull, from, std::size_t(n), o.seed, dilate);
   } catch (const std::exception& e) {
     fmt::print(stderr, "phipack-jam: {}\n", e.what());
     return 2;

@@ -54,6 +54,25 @@ assert b["lp"]["steps"] == 3, b["lp"]
 assert b["density"] > a["density"], (a["density"], b["density"])
 PY
 
+# A walled packing (a pour's): unit cubes touching each other and the walls of a 2 x 2 x 2 box,
+# taken into a periodic cell 1.5 times the box, jammed, certified, and the checker agrees.
+python3 - "$dir/box.json" <<'PY'
+import json, sys
+cube = {"type": "convex_polyhedron",
+        "vertices": [[x, y, z] for x in (-0.5, 0.5) for y in (-0.5, 0.5) for z in (-0.5, 0.5)],
+        "faces": [[0, 1, 3, 2], [4, 6, 7, 5], [0, 4, 5, 1], [2, 3, 7, 6], [0, 2, 6, 4], [1, 5, 7, 3]]}
+eye = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
+objects = [{"shape": 0, "position": [x + 0.5, y + 0.5, z + 0.5], "rotation": eye}
+           for x in (0, 1) for y in (0, 1) for z in (0, 1)]
+json.dump({"format": "phipack-packing", "version": 1, "units": "um",
+           "container": {"type": "cuboid", "size": [2, 2, 2]}, "shapes": [cube], "objects": objects},
+          open(sys.argv[1], "w"))
+PY
+"$jam" --from "$dir/box.json" --quick-sweeps 50 --sweeps 20 --ramp-sweeps 0 --quiet --out "$dir/w" > /dev/null
+grep -q '"holds": true' "$dir/w/summary.json"
+grep -q '"type":"periodic"' "$dir/w/packing.json"
+python3 "$checker" "$dir/w/packing.json"
+
 # Plant an overlap through the periodic boundary: object 1 half a cell face beyond object 0's
 # image, which only the images can see.
 python3 - "$dir/a/packing.json" "$dir/bad.json" <<'PY'
@@ -69,7 +88,8 @@ if python3 "$checker" "$dir/bad.json" > /dev/null; then echo "checker missed an 
 
 printf '0 0 0\n1 0 0\n0 1 0\n0 0 one\n' > "$dir/typo.txt"
 for bad in "--solid sphere" "--n 0" "--final-pressure -1" "--solid cube --hull x.txt" "--from no-such.json" "--hull $dir/typo.txt" \
-  "--from $dir/bad.json --sweeps 0" "--lp-strain 0.2" "--chains -1" "--chain-length 0" "--quick-relax 0" "--protocol fast"; do
+  "--from $dir/bad.json --sweeps 0" "--lp-strain 0.2" "--chains -1" "--chain-length 0" "--quick-relax 0" "--protocol fast" \
+  "--from $dir/box.json --dilate 1"; do
   set +e
   msg=$("$jam" $bad --out "$dir/bad" 2>&1)
   rc=$?
