@@ -190,20 +190,6 @@ void write_ply_of(const phipack::Packing<Poly>& packing, const std::string& path
   phipack_examples::write_ply(path, meshes, colours);
 }
 
-/// phipack-jam's defaults, the slow ramp: quick compression only into the fluid, then the
-/// pressure held under βP·v̄ = 200 for 40 000 sweeps, where the fluid still rearranges, before the
-/// climb to 10⁶. Denser than jamming in quick compression and compressing from there (NptOptions'
-/// own defaults, --protocol quick): octahedra 0.687 against 0.661 (docs/compaction.md).
-phipack::NptOptions slow_protocol() {
-  phipack::NptOptions o;
-  o.quick_density = 0.55;
-  o.start_pressure = 20;
-  o.ramp_pressure = 200;
-  o.ramp_sweeps = 40000;
-  o.sweeps = 80000;
-  return o;
-}
-
 /// --protocol quick: NptOptions' own defaults wherever the command line gave no value.
 void take_quick_protocol(const CLI::App& app, phipack::NptOptions& o) {
   const phipack::NptOptions quick;
@@ -255,7 +241,7 @@ int main(int argc, char** argv) {
   std::string solid = "octahedron", hull, from, out = "jam-out";
   long n = 1000;
   bool quiet = false;
-  phipack::NptOptions o = slow_protocol();
+  phipack::NptOptions o = phipack::NptOptions::slow_ramp();
   phipack::CellLpOptions lp;
   lp.max_steps = 0;
   std::string protocol = "slow";

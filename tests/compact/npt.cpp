@@ -58,6 +58,17 @@ TEST_CASE("npt: the options name their bad field", "[npt]") {
   CHECK(o.pressure(5) == Approx(std::sqrt(o.start_pressure * o.ramp_pressure)));
 }
 
+TEST_CASE("npt: the slow ramp holds the pressure under 200 for 40 000 sweeps from a fluid start", "[npt]") {
+  const auto o = phipack::NptOptions::slow_ramp();
+  CHECK_NOTHROW(o.validate());
+  CHECK(o.quick_density == 0.55);
+  CHECK(o.pressure(0) == Approx(20));
+  CHECK(o.pressure(39999) < 200);
+  CHECK(o.pressure(40000) == Approx(200));
+  CHECK(o.pressure(o.sweeps - 1) == Approx(o.final_pressure));
+  CHECK(o.final_pressure == phipack::NptOptions{}.final_pressure);
+}
+
 TEST_CASE("npt: the dilute start is apart, in a cubic periodic cell", "[npt]") {
   const auto p = phipack::dilute_packing<Poly>(
       {octahedron()}, 30, [](std::size_t) { return 0; }, 3);

@@ -132,6 +132,20 @@ struct NptOptions {
     if (rest <= 1) return ramp_pressure;
     return geometric(ramp_pressure, final_pressure, double(k - ramp_sweeps) / double(rest - 1));
   }
+
+  /// The slow ramp (phipack-jam's defaults): quick compression only into the fluid (0.55), then
+  /// βP·v̄ held under 200 for 40 000 sweeps, where the fluid still rearranges, before the climb to
+  /// 10⁶ over 40 000 more. Denser than the defaults, which jam in quick compression: octahedra
+  /// 0.687 against 0.661, dodecahedra 0.695, icosahedra 0.686 (N = 1000; docs/compaction.md).
+  [[nodiscard]] static NptOptions slow_ramp() {
+    NptOptions o;
+    o.quick_density = 0.55;
+    o.start_pressure = 20;
+    o.ramp_pressure = 200;
+    o.ramp_sweeps = 40000;
+    o.sweeps = 80000;
+    return o;
+  }
 };
 
 struct NptSweep {
