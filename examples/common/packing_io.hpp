@@ -91,13 +91,6 @@ inline phipack::Packing<phipack::ConvexPolyhedron<double>> polyhedra_from_json(c
   return {std::move(shapes), std::move(shape_of), std::move(at), phipack::PeriodicCell(lattice)};
 }
 
-/// A packing of convex polyhedra in a periodic cell (what phipack-jam writes).
-inline phipack::Packing<phipack::ConvexPolyhedron<double>> periodic_polyhedra_from_json(const nlohmann::json& j) {
-  if (j.at("container").at("type") != "periodic")
-    throw std::invalid_argument("the packing's container is not periodic");
-  return polyhedra_from_json(j);
-}
-
 inline nlohmann::json shape_json(const phipack::ConvexPolyhedron<double>& p) {
   nlohmann::json v = nlohmann::json::array(), f = nlohmann::json::array();
   for (const auto& x : p.vertices()) v.push_back(to_json(x));
