@@ -216,3 +216,30 @@ TEST_CASE("npt: SplitMix64 is the reference generator, so cell streams are the s
   for (int k = 0; k < 100; ++k) CHECK(phipack::unit_uniform(a) == phipack::unit_uniform(b));
   CHECK(phipack::unit_uniform(a) < 1.0);
 }
+
+TEST_CASE("npt: the strain bound holds for pairs beyond the 27 cells around, where the cells are narrow", "[npt]") {
+  // Two unit spheres 1.007 apart along a cell 4.02 long: on a grid of 4 cells 1.005 wide they
+  // lie in cells 0 and 2, which are not side by side, yet a strain of 0.7 % closes their gap.
+  // The bound may count only the pairs it reads, so the cells it reads by must be wider.
+  using Ball = phipack::Sphere<double>;
+  long kept = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    auto packing = phipack::dilute_packing<Ball>(
+        {Ball(0.5)}, 2, [](std::size_t) { return 0; }, 1);
+    Eigen::Matrix3d lattice = Eigen::Vector3d(4.02, 1.2, 1.2).asDiagonal();
+    packing.set_periodic_cell(phipack::PeriodicCell(lattice));
+    packing.set_placements({phipack::Placement<double>::translated({1.004, 0.6, 0.6}),
+                            phipack::Placement<double>::translated({2.011, 0.6, 0.6})});
+    REQUIRE(phipack::certify(packing).holds(0, 0));
+    auto run = ref::fixed_pressure(1e6, 1);
+    run.greedy = false;
+    run.shear = false;
+    run.cell_moves = 40;
+    run.seed = seed;
+    phipack::NptReport report;
+    REQUIRE_NOTHROW(report = phipack::npt_compress(packing, run));
+    kept += report.cell_kept;
+    CHECK(phipack::certify(packing).holds(0, 0));
+  }
+  CHECK(kept > 0);
+}

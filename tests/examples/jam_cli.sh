@@ -22,7 +22,11 @@ cmp "$dir/a/packing.json" "$dir/b/packing.json"
 "$jam" "${args[@]}" --protocol quick --out "$dir/q" > /dev/null
 "$jam" "${args[@]}" --quick-density 1 --start-pressure 100 --ramp-pressure 1000 --out "$dir/q2" > /dev/null
 cmp "$dir/q/packing.json" "$dir/q2/packing.json"
-if cmp -s "$dir/a/packing.json" "$dir/q/packing.json"; then echo "--protocol quick changed nothing"; exit 1; fi
+# Its pressures differ (the packings may not: 40 cubes keep the same moves at either pressure).
+if cmp -s <(cut -d, -f2 "$dir/a/curve.csv") <(cut -d, -f2 "$dir/q/curve.csv"); then
+  echo "--protocol quick changed nothing"
+  exit 1
+fi
 
 # The pressure measured along the run: the same packing, and the pressures in the summary.
 "$jam" "${args[@]}" --measure-every 20 --out "$dir/m" > /dev/null

@@ -16,8 +16,9 @@
 // are tuned per shape type and move kind to an acceptance. Near jamming the packing falls behind
 // the pressure it is given (NptOptions::measure_every measures what it holds; docs/compaction.md).
 //
-// Every kept state is certified: at the end every pair of images is apart by the margin, and the
-// packing's periodic cell is the final lattice. The result is a function of the seed, not of the
+// Every kept state is certified: at the end every pair of images is apart by the margin (tested
+// pair by pair before the packing is handed back), and the packing's periodic cell is the final
+// lattice. The result is a function of the seed, not of the
 // number of threads (cells of one colour of a checkerboard move side by side, each from its own
 // random stream, as in monte_carlo_compact).
 //
@@ -232,8 +233,9 @@ class MoveSizes {
 /// fractional cube into n_a slabs along each lattice vector, each at least 2·(largest radius) +
 /// margin wide, so every image within reach of a particle lies in its own or the 26 cells around
 /// it, counted with wrap-around (with n_a ≤ 2 one cell is visited as several, with different
-/// image shifts, which is what it is). n_a is even or 1, so a checkerboard of 8 colours has no
-/// two cells of one colour side by side, across the wrap as well.
+/// image shifts, which is what it is). Slabs alternate two colours along each axis, and the last
+/// of an odd count has a third: no two cells of one colour are side by side, across the wrap as
+/// well (colours_along).
 template <class Shape>
 class NptRun {
  public:
@@ -277,6 +279,14 @@ class NptRun {
 
   /// The placements, centres wrapped into the cell.
   [[nodiscard]] std::vector<Placement<double>> placements() const { return at_; }
+
+  /// Whether every pair of images is proven apart at the present lattice by testing each (no
+  /// strain bound, no budgets); if not, `blocking()` names a pair that is not.
+  [[nodiscard]] bool every_pair_apart() {
+    budgets_valid_ = false;
+    return all_apart(lattice_);
+  }
+  [[nodiscard]] std::pair<int, int> blocking() const { return blocking_; }
 
   /// One sweep at reduced pressure `pressure`: a move per particle, then the cell moves.
   /// Returns particle moves tried and kept.
@@ -327,12 +337,15 @@ class NptRun {
     pack_cells();
     sweep_seed_ = master();
     long tried = 0, kept = 0;
-    for (int colour = 0; colour < 8; ++colour) {
+    const std::array<int, 3> colours{colours_along(0), colours_along(1), colours_along(2)};
+    for (int colour = 0; colour < colours[0] * colours[1] * colours[2]; ++colour) {
+      const int cx = colour % colours[0], cy = colour / colours[0] % colours[1], cz = colour / colours[0] / colours[1];
       colour_cells_.clear();
-      for (long z = (colour >> 2) & 1; z < counts_[2]; z += 2)
-        for (long y = (colour >> 1) & 1; y < counts_[1]; y += 2)
-          for (long x = colour & 1; x < counts_[0]; x += 2)
+      for (long z = first_of_colour(2, cz); z < end_of_colour(2, cz); z += 2)
+        for (long y = first_of_colour(1, cy); y < end_of_colour(1, cy); y += 2)
+          for (long x = first_of_colour(0, cx); x < end_of_colour(0, cx); x += 2)
             if (!cells_[cell_index({x, y, z})].empty()) colour_cells_.push_back({x, y, z});
+      if (colour_cells_.empty()) continue;
       work_.resize(std::size_t(crew_.size()));
       for (auto& w : work_) {
         w.counts.assign(types_ * 4, 0);
@@ -353,6 +366,16 @@ class NptRun {
     }
     moves_.tune();
     return {tried, kept};
+  }
+
+  /// The colours of the slabs along axis a: slab k has colour k mod 2, except the last of an odd
+  /// count above 1, which has a colour of its own (it touches slab 0 across the wrap); so no two
+  /// slabs of one colour are side by side. Cells of one colour along every axis move together.
+  [[nodiscard]] int colours_along(std::size_t a) const { return counts_[a] == 1 ? 1 : counts_[a] % 2 == 1 ? 3 : 2; }
+  [[nodiscard]] long first_of_colour(std::size_t a, int colour) const { return colour < 2 ? colour : counts_[a] - 1; }
+  /// Past the last slab of that colour (they are 2 apart).
+  [[nodiscard]] long end_of_colour(std::size_t a, int colour) const {
+    return colour < 2 ? counts_[a] - (colours_along(a) == 3 ? 1 : 0) : counts_[a];
   }
 
   /// The sweep's event chains, one after another from the sweep's own stream, on a grid whose
@@ -556,8 +579,7 @@ class NptRun {
   void grid_for(const Mat3<double>& lattice, std::mt19937_64& rng, bool shifted = true, double side = 0) {
     const Vec3<double> w = PeriodicCell(lattice).widths();
     for (int a = 0; a < 3; ++a) {
-      long n = std::max(1L, long(std::floor(w[a] / std::max(side, side_))));
-      if (n > 1 && n % 2 == 1) --n;
+      const long n = std::max(1L, long(std::floor(w[a] / std::max(side, side_))));
       counts_[std::size_t(a)] = n;
       shift_[a] = shifted ? unit_uniform(rng) / double(n) : 0.0;
     }
@@ -933,15 +955,23 @@ class NptRun {
   /// budgets all_apart reads until the particles move).
   double strain_bound(double cap) {
     std::mt19937_64 none;
-    grid_for(lattice_, none, false);
+    // Only the 27 cells around are read. A pair of images beyond them is a cell's width W apart
+    // at least, and a strain e brings it to W(1 − e): the cells are made wide enough that no
+    // strain below the cap brings such a pair within reach, and where the periodic cell is too
+    // narrow for that, the cap comes down.
+    const double reach = 2 * sizes_.largest + 1.5 * margin_;
+    grid_for(lattice_, none, false, reach / (1 - cap));
     pack_cells();
+    const Vec3<double> widths = PeriodicCell(lattice_).widths();
+    budget_cell_width_ =
+        std::min({widths[0] / double(counts_[0]), widths[1] / double(counts_[1]), widths[2] / double(counts_[2])});
+    cap = std::min(cap, 1 - reach / budget_cell_width_);
+    budgets_valid_ = false;
+    if (!(cap > 0)) return 0;
     work_.resize(std::size_t(crew_.size()));
     budgets_.resize(n_);
     budget_cap_ = cap;
     budget_inverse_transpose_ = inverse_transpose_;
-    const Vec3<double> widths = PeriodicCell(lattice_).widths();
-    budget_cell_width_ =
-        std::min({widths[0] / double(counts_[0]), widths[1] / double(counts_[1]), widths[2] / double(counts_[2])});
     for (auto& w : work_) w.bound = cap;
     // Cell by cell, in ranges: a thread reads the particles it moved last.
     crew_.for_each_in_ranges(cells_.size(), [&](std::size_t c, int worker) {
@@ -1263,6 +1293,12 @@ NptReport npt_compress(Packing<Shape>& packing, const NptOptions& options,
   std::tie(report.cell_tried, report.cell_kept) = run.cell_counts();
   report.pair_tests = run.pair_tests();
   report.chains = run.chain_counts();
+  // Cell moves within the strain bound, and those decided by the budgets, were proven by an
+  // argument rather than by testing each pair: the packing goes back only when the test agrees.
+  if (!run.every_pair_apart())
+    throw std::logic_error("phipack: npt_compress ended with objects " + std::to_string(run.blocking().first) +
+                           " and " + std::to_string(run.blocking().second) +
+                           " not proven apart; the packing is left as it was given (a bug: please report it)");
   packing.set_placements(run.placements());
   packing.set_periodic_cell(PeriodicCell(run.lattice()));
   report.seconds = clock.seconds();

@@ -34,17 +34,23 @@ bool proven_apart_of_cores(const A& a, const Placement<S>& pa, const B& b, const
     const Vec3<S> n = axis.normalized();
     if (proven_gap(n) > needed) return true;
   }
-  const MinkowskiDifference<A, B, S> support{{a}, pa.rotation, {b}, pb.rotation, tb};
   // The yes/no search settles nearly every pair; the distance GJK only those it is unsure of.
+  // It runs in A's frame; its direction is turned back to prove it (round-off of a rotation is
+  // far below `noise`, and the proof scans in the common frame).
+  const RelativeDifference<A, B, S> relative(a, pa.rotation, b, pb.rotation, tb);
   const Vec3<S> from = axis.squaredNorm() > S(0) ? axis : tb.squaredNorm() > S(0) ? tb : Vec3<S>(Vec3<S>::UnitX());
   Vec3<S> n;
-  const SeparationSearch search =
-      separating_direction(support, from, needed, margin + inflation, noise, std::min(max_iterations, 32), n);
+  const SeparationSearch search = separating_direction(relative, Vec3<S>(pa.rotation.transpose() * from), needed,
+                                                       margin + inflation, noise, std::min(max_iterations, 32), n);
   if (search == SeparationSearch::enclosed) return false;
-  if (search == SeparationSearch::separated && proven_gap(n) > needed) {
-    axis = n;
-    return true;
+  if (search == SeparationSearch::separated) {
+    n = (pa.rotation * n).normalized();
+    if (proven_gap(n) > needed) {
+      axis = n;
+      return true;
+    }
   }
+  const MinkowskiDifference<A, B, S> support{{a}, pa.rotation, {b}, pb.rotation, tb};
   BestGap<S> gaps;
   const S tol = default_relative_tolerance<S>() * size;
   const auto g =

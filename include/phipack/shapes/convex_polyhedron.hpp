@@ -86,25 +86,20 @@ class ConvexPolyhedron {
   [[nodiscard]] std::size_t start_index(const Vec3<S>& n) const {
     using std::abs;
     const S ax = abs(n[0]), ay = abs(n[1]), az = abs(n[2]);
-    int axis = 0;
-    S major = ax;
-    if (ay > major) {
-      axis = 1;
-      major = ay;
-    }
-    if (az > major) {
-      axis = 2;
-      major = az;
-    }
+    // Selects rather than branches, and one division: GJK asks this several times a pair, of
+    // directions that turn unpredictably.
+    const S major = std::max(std::max(ax, ay), az);
     if (!(major > S(0))) return 0;
+    const int axis = az > std::max(ax, ay) ? 2 : (ay > ax ? 1 : 0);
     const int face = 2 * axis + (n[axis] < S(0) ? 1 : 0);
-    const S u = n[(axis + 1) % 3] / major, v = n[(axis + 2) % 3] / major;  // in [−1, 1]
-    const auto cell = [](const S& t) {
-      const S x = (t + S(1)) * S(cube_cells) / S(2);
+    const S to_cell = S(cube_cells) / (S(2) * major);
+    const auto cell = [&](const S& t) {  // t / major in [−1, 1], to its cell
+      const S x = (t + major) * to_cell;
       // Compared before it is converted: a NaN direction must never be converted to int.
       return x > S(0) ? (x < S(cube_cells) ? static_cast<int>(x) : cube_cells - 1) : 0;
     };
-    return start_table_[static_cast<std::size_t>((face * cube_cells + cell(u)) * cube_cells + cell(v))];
+    return start_table_[static_cast<std::size_t>((face * cube_cells + cell(n[(axis + 1) % 3])) * cube_cells +
+                                                 cell(n[(axis + 2) % 3]))];
   }
   [[nodiscard]] std::size_t scan_index(const Vec3<S>& n) const {
     const std::size_t m = padded_;

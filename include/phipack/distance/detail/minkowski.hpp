@@ -75,6 +75,28 @@ struct MinkowskiDifference {
   }
 };
 
+/// D = A − B in A's own frame (B's rotation taken relative to A's), its points alone: the yes/no
+/// search reads no witness points, and two rotations a support point instead of four are a
+/// sixth of a Monte Carlo trial move. Directions in and points out are in A's body frame.
+template <class SA, class SB, class S>
+struct RelativeDifference {
+  struct Point {
+    Vec3<S> w;  ///< a − b
+  };
+  LocalSupport<SA, S> a;
+  LocalSupport<SB, S> b;
+  Mat3<S> r;  ///< B's rotation in A's frame, R_Aᵀ R_B
+  Vec3<S> t;  ///< B's translation in A's frame, R_Aᵀ (t_B − t_A)
+
+  RelativeDifference(const SA& sa, const Mat3<S>& ra, const SB& sb, const Mat3<S>& rb, const Vec3<S>& tb)
+      : a{sa}, b{sb}, r(ra.transpose() * rb), t(ra.transpose() * tb) {}
+
+  Point operator()(const Vec3<S>& d) const {
+    const Vec3<S> pb = r * b(Vec3<S>(-(r.transpose() * d))) + t;
+    return {Vec3<S>(a(d) - pb)};
+  }
+};
+
 /// B's translation relative to A's. Throws invalid_input when the difference overflows: the
 /// pair is too far apart for the scalar type to say anything about it.
 template <class S>
