@@ -18,9 +18,9 @@
 //
 // Every kept state is certified: at the end every pair of images is apart by the margin (tested
 // pair by pair before the packing is handed back), and the packing's periodic cell is the final
-// lattice. The result is a function of the seed, not of the
-// number of threads (cells of one colour of a checkerboard move side by side, each from its own
-// random stream, as in monte_carlo_compact).
+// lattice. The result is a function of the seed, not of the number of threads (cells of one
+// colour of a checkerboard move side by side, each from its own random stream, as in
+// monte_carlo_compact).
 //
 // The stages are members of detail::NptRun: the cell grid of a lattice (grid_for), a sweep
 // colour by colour (sweep) and one cell's moves (sweep_cell), a particle's trial (trial_move,
@@ -233,9 +233,8 @@ class MoveSizes {
 /// fractional cube into n_a slabs along each lattice vector, each at least 2·(largest radius) +
 /// margin wide, so every image within reach of a particle lies in its own or the 26 cells around
 /// it, counted with wrap-around (with n_a ≤ 2 one cell is visited as several, with different
-/// image shifts, which is what it is). Slabs alternate two colours along each axis, and the last
-/// of an odd count has a third: no two cells of one colour are side by side, across the wrap as
-/// well (colours_along).
+/// image shifts, which is what it is). n_a is even or 1, so a checkerboard of 8 colours has no
+/// two cells of one colour side by side, across the wrap as well.
 template <class Shape>
 class NptRun {
  public:
@@ -337,15 +336,12 @@ class NptRun {
     pack_cells();
     sweep_seed_ = master();
     long tried = 0, kept = 0;
-    const std::array<int, 3> colours{colours_along(0), colours_along(1), colours_along(2)};
-    for (int colour = 0; colour < colours[0] * colours[1] * colours[2]; ++colour) {
-      const int cx = colour % colours[0], cy = colour / colours[0] % colours[1], cz = colour / colours[0] / colours[1];
+    for (int colour = 0; colour < 8; ++colour) {
       colour_cells_.clear();
-      for (long z = first_of_colour(2, cz); z < end_of_colour(2, cz); z += 2)
-        for (long y = first_of_colour(1, cy); y < end_of_colour(1, cy); y += 2)
-          for (long x = first_of_colour(0, cx); x < end_of_colour(0, cx); x += 2)
+      for (long z = (colour >> 2) & 1; z < counts_[2]; z += 2)
+        for (long y = (colour >> 1) & 1; y < counts_[1]; y += 2)
+          for (long x = colour & 1; x < counts_[0]; x += 2)
             if (!cells_[cell_index({x, y, z})].empty()) colour_cells_.push_back({x, y, z});
-      if (colour_cells_.empty()) continue;
       work_.resize(std::size_t(crew_.size()));
       for (auto& w : work_) {
         w.counts.assign(types_ * 4, 0);
@@ -366,16 +362,6 @@ class NptRun {
     }
     moves_.tune();
     return {tried, kept};
-  }
-
-  /// The colours of the slabs along axis a: slab k has colour k mod 2, except the last of an odd
-  /// count above 1, which has a colour of its own (it touches slab 0 across the wrap); so no two
-  /// slabs of one colour are side by side. Cells of one colour along every axis move together.
-  [[nodiscard]] int colours_along(std::size_t a) const { return counts_[a] == 1 ? 1 : counts_[a] % 2 == 1 ? 3 : 2; }
-  [[nodiscard]] long first_of_colour(std::size_t a, int colour) const { return colour < 2 ? colour : counts_[a] - 1; }
-  /// Past the last slab of that colour (they are 2 apart).
-  [[nodiscard]] long end_of_colour(std::size_t a, int colour) const {
-    return colour < 2 ? counts_[a] - (colours_along(a) == 3 ? 1 : 0) : counts_[a];
   }
 
   /// The sweep's event chains, one after another from the sweep's own stream, on a grid whose
@@ -579,7 +565,10 @@ class NptRun {
   void grid_for(const Mat3<double>& lattice, std::mt19937_64& rng, bool shifted = true, double side = 0) {
     const Vec3<double> w = PeriodicCell(lattice).widths();
     for (int a = 0; a < 3; ++a) {
-      const long n = std::max(1L, long(std::floor(w[a] / std::max(side, side_))));
+      long n = std::max(1L, long(std::floor(w[a] / std::max(side, side_))));
+      // Even (or 1): the checkerboard's two colours along the axis alternate across the wrap too.
+      // Odd counts with a third colour for the last slab were measured (docs/compaction.md).
+      if (n > 1 && n % 2 == 1) --n;
       counts_[std::size_t(a)] = n;
       shift_[a] = shifted ? unit_uniform(rng) / double(n) : 0.0;
     }
