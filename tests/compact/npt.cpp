@@ -218,7 +218,7 @@ TEST_CASE("npt: SplitMix64 is the reference generator, so cell streams are the s
 }
 
 TEST_CASE("npt: the strain bound holds for pairs beyond the 27 cells around, where the cells are narrow", "[npt]") {
-  // Two unit spheres 1.007 apart along a cell 4.02 long: on a grid of 4 cells 1.005 wide they
+  // Two spheres of diameter 1, 1.007 apart along a cell 4.02 long: on a grid of 4 cells 1.005 wide they
   // lie in cells 0 and 2, which are not side by side, yet a strain of 0.7 % closes their gap.
   // The bound may count only the pairs it reads, so the cells it reads by must be wider.
   using Ball = phipack::Sphere<double>;

@@ -76,8 +76,8 @@ struct MinkowskiDifference {
 };
 
 /// D = A − B in A's own frame (B's rotation taken relative to A's), its points alone: the yes/no
-/// search reads no witness points, and two rotations a support point instead of four are a
-/// sixth of a Monte Carlo trial move. Directions in and points out are in A's body frame.
+/// search of every Monte Carlo pair test reads no witness points, and a support point costs two
+/// rotations instead of four. Directions in and points out are in A's body frame.
 template <class SA, class SB, class S>
 struct RelativeDifference {
   struct Point {
