@@ -948,7 +948,7 @@ class NptRun {
     // at least, and a strain e brings it to W(1 − e): the cells are made wide enough that no
     // strain below the cap brings such a pair within reach, and where the periodic cell is too
     // narrow for that, the cap comes down.
-    const double reach = 2 * sizes_.largest + 1.5 * margin_;
+    const double reach = budget_reach();
     grid_for(lattice_, none, false, reach / (1 - cap));
     pack_cells();
     const Vec3<double> widths = PeriodicCell(lattice_).widths();
@@ -1063,6 +1063,10 @@ class NptRun {
     return true;
   }
 
+  /// The farthest apart two centres can be with the pair within the 1.5 margins the budgets
+  /// keep: a cell of the budgets' grid must stay wider than this under any strain they allow.
+  [[nodiscard]] double budget_reach() const { return 2 * sizes_.largest + 1.5 * margin_; }
+
   /// all_apart by the budgets strain_bound recorded, when they still hold: the particles have not
   /// moved since, and `lattice` is within their strain e (relative to the lattice they were
   /// recorded at) of it. A pair whose recorded gap exceeds e times its distance by 1.5 margins
@@ -1074,7 +1078,7 @@ class NptRun {
     if (!budgets_valid_) return std::nullopt;
     const double e = (lattice.transpose() * budget_inverse_transpose_ - Mat3<double>::Identity()).norm();
     const double kept = 1.5 * margin_;
-    if (!(e < budget_cap_) || !(budget_cell_width_ * (1 - e) > 2 * sizes_.largest + kept)) return std::nullopt;
+    if (!(e < budget_cap_) || !(budget_cell_width_ * (1 - e) > budget_reach())) return std::nullopt;
     const auto test = [&](std::size_t i) {
       for (const Budget& b : budgets_[i]) {
         if (b.gap - e * b.r > kept) continue;
