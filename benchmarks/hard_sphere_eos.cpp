@@ -38,7 +38,7 @@ void measure(double pressure, int runs, long n) {
   std::printf("| %.2f | %ld | %d | %.4f ± %.4f | %.4f | %.3f | %.1f | %s |\n", pressure, n, 20 * runs,
               sdf.density_sum / double(sdf.packings), std::sqrt(var / double(blocks.size())),
               ref::carnahan_starling_density(pressure), sdf.reduced_pressure(), sdf.at_zero(),
-              phipack::certify(packing).holds(0, 0) ? "yes" : "NO");
+              phipack::certify(packing).holds() ? "yes" : "NO");
 }
 
 }  // namespace

@@ -44,7 +44,7 @@ if(PHIPACK_WITH_NLOPT)
 endif()
 # The reference algorithms' tests link their targets, as a user's project would.
 if(TARGET phipack::pour)
-  target_sources(phipack-tests PRIVATE pour/pouring.cpp pour/covered_fraction.cpp)
+  target_sources(phipack-tests PRIVATE pour/pouring.cpp pour/settle.cpp pour/covered_fraction.cpp)
   target_link_libraries(phipack-tests PRIVATE phipack::pour)
 endif()
 if(TARGET phipack::platform AND TARGET phipack::pour)

@@ -135,9 +135,7 @@ nlohmann::json summary_json(const std::string& name, long n, std::uint64_t seed,
           {"pressures", pressures_json(report.pressures)},
           {"order", {{"bonds", order.bonds}, {"q6", order.q6}, {"face_to_face", order.face_to_face}}},
           {"certificate",
-           {{"pairs", certificate.pairs},
-            {"min_distance", certificate.min_distance},
-            {"holds", certificate.holds(0.0, 0.0)}}}};
+           {{"pairs", certificate.pairs}, {"min_distance", certificate.min_distance}, {"holds", certificate.holds()}}}};
 }
 
 /// npt_compress with a line of progress every two seconds and DIR/curve.csv.
@@ -328,6 +326,6 @@ int main(int argc, char** argv) {
       "{} {}: density {:.4f} ({:.4f} extrapolated) after {} sweeps in {:.0f} s; Q6 {:.3f}, face-to-face {:.3f}; "
       "certified {}\n",
       n, summary["solid"].get<std::string>(), density, report.extrapolated_density, summary["sweeps"].get<long>(),
-      report.seconds + lp_report.seconds, order.q6, order.face_to_face, certificate.holds(0.0, 0.0) ? "yes" : "NO");
-  return certificate.holds(0.0, 0.0) ? 0 : 1;
+      report.seconds + lp_report.seconds, order.q6, order.face_to_face, certificate.holds() ? "yes" : "NO");
+  return certificate.holds() ? 0 : 1;
 }

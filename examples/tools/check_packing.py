@@ -4,11 +4,17 @@ container and no two overlapping, by the separating-axis test (face normals and 
 In a periodic cell there is no containment to check, and each object is checked against every
 image of every other (and against its own images).
 
-    python3 check_packing.py DIR/packing.json [--tolerance 1e-6]
+    python3 check_packing.py DIR/packing.json [--tolerance T]
 
 Prints the largest penetration found (the smallest overlap over all axes, an upper bound on the
-depth) and the largest containment violation, in the file's units; exits 1 if either exceeds the
-tolerance times the mean object size. A key the format does not know is an error naming it."""
+depth) and the largest containment violation, in the file's units, and the bound it holds them
+to; exits 1 if either exceeds it. The bound is the round-off of the coordinates, not a share of
+the objects' size: 256 ε (ε = 2^-52) times the largest magnitude of a placed vertex's
+coordinate, a cell vector's or the container's side (about 5.7e-14 of the scene's extent: for a
+2000 µm box, 1.1e-10 µm). Placing the vertices, projecting them and forming the axes round each
+result by a few ε of that magnitude, so a packing whose pairs are apart, or touch, stays under
+it, and any overlap above it is an overlap of the packing as written. --tolerance T replaces the
+bound by T (file units). A key the format does not know is an error naming it."""
 import argparse
 import difflib
 import itertools
@@ -108,7 +114,9 @@ def require_known(obj, kind, where):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("packing")
-    ap.add_argument("--tolerance", type=float, default=1e-6)
+    ap.add_argument("--tolerance", type=float, default=None,
+                    help="largest penetration or containment violation accepted, in the file's units "
+                         "(default: 256 eps times the largest coordinate magnitude)")
     args = ap.parse_args()
     p = json.load(open(args.packing))
     if not isinstance(p, dict) or p.get("format") != "phipack-packing": sys.exit("not a phipack packing file")
@@ -138,7 +146,7 @@ def main():
     cell = 2 * max((b[4] for b in bodies), default=1.0)
     grid = {}
     for item in items: grid.setdefault(tuple(int(c // cell) for c in item[2][3]), []).append(item)
-    worst, pairs = 0.0, 0
+    worst, pairs, worst_pair = 0.0, 0, None
     for i, (si, a) in sorted(home.items()):
         key = tuple(int(c // cell) for c in a[3])
         for d in itertools.product((-1, 0, 1), repeat=3):
@@ -147,11 +155,17 @@ def main():
                 if j < i or (j == i and rel <= (0, 0, 0)): continue
                 if math.sqrt(dot(sub(a[3], b[3]), sub(a[3], b[3]))) > a[4] + b[4]: continue
                 pairs += 1
-                worst = max(worst, penetration(a, b))
-    mean_size = sum(2 * b[4] for b in bodies) / max(1, len(bodies))
+                depth = penetration(a, b)
+                if depth > worst: worst, worst_pair = depth, (i, j)
+    extent = max((abs(x) for b in bodies for v in b[0] for x in v), default=0.0)
+    if periodic: extent = max([extent] + [abs(x) for row in p["container"]["cell"] for x in row])
+    else: extent = max([extent] + [abs(x) for x in p["container"]["size"]])
+    bound = 256 * sys.float_info.epsilon * extent if args.tolerance is None else args.tolerance
     print(f"{len(bodies)} objects, {pairs} close pairs: largest penetration {worst:.3e}, "
-          f"largest containment violation {max(0.0, violation):.3e}")
-    ok = worst <= args.tolerance * mean_size and violation <= args.tolerance * mean_size
+          f"largest containment violation {max(0.0, violation):.3e} (round-off bound {bound:.2e})")
+    ok = worst <= bound and violation <= bound
+    if worst > bound: print(f"objects {worst_pair[0]} and {worst_pair[1]} overlap by up to {worst:.3e}", file=sys.stderr)
+    if violation > bound: print(f"an object is outside the container by up to {violation:.3e}", file=sys.stderr)
     sys.exit(0 if ok else 1)
 
 

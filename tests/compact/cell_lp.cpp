@@ -59,7 +59,7 @@ TEST_CASE("cell_lp: a loose crystal of cubes is compressed until its faces touch
   // Space-filling: the LP closes every gap, to the margin (1e-7 mean radii) and the floor's rest.
   CHECK(report.density_after > 0.999);
   const auto c = phipack::certify(p);
-  CHECK(c.holds(0, 0));
+  CHECK(c.holds());
   CHECK(c.pairs > 0);
 }
 
@@ -73,7 +73,7 @@ TEST_CASE("cell_lp: one cube closes on its own images", "[cell_lp]") {
   const auto report = phipack::cell_lp_compress(p, o, dual());
   CHECK(report.density_after > 0.999);
   const auto c = phipack::certify(p);
-  CHECK(c.holds(0, 0));
+  CHECK(c.holds());
   CHECK(c.pairs > 0);  // the cube and its images
   CHECK(c.closest == std::pair<int, int>{0, 0});
 }
@@ -92,7 +92,7 @@ TEST_CASE("cell_lp: octahedra after Monte Carlo grow denser and stay certified",
   CHECK(report.density_before == Approx(before));
   CHECK(report.density_after > before + 0.005);
   for (const auto& s : report.steps) CHECK(s.gain >= 0);
-  CHECK(phipack::certify(p).holds(0, 0));
+  CHECK(phipack::certify(p).holds());
   // The same packing again gives the same steps.
   auto q = phipack::dilute_packing<Poly>(
       {solid(phipack::PlatonicSolid::octahedron)}, 27, [](std::size_t) { return 0; }, 2);

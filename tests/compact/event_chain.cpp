@@ -91,7 +91,7 @@ TEST_CASE("event chain: hard spheres at a fixed density, the chains' pressure is
   CHECK(report.chains.lifts > report.chains.chains);
   CHECK(report.chains.shortened == 0);
   CHECK(phi * report.chains.pressure_over_density() == Approx(ref::carnahan_starling_pressure(phi)).epsilon(0.04));
-  CHECK(phipack::certify(packing).holds(0, 0));
+  CHECK(phipack::certify(packing).holds());
 }
 
 TEST_CASE("event chain: on octahedra the chains' pressure is the scale distribution's", "[chain][pressure]") {
@@ -115,7 +115,7 @@ TEST_CASE("event chain: on octahedra the chains' pressure is the scale distribut
   const double phi = phipack::density(packing);
   CHECK(phi == Approx(0.45).margin(0.02));  // quick compression stops within a step of its density
   CHECK(phi * chains.pressure_over_density() == Approx(sdf.reduced_pressure()).epsilon(0.08));
-  CHECK(phipack::certify(packing).holds(0, 0));
+  CHECK(phipack::certify(packing).holds());
 }
 
 TEST_CASE("event chains in a dense NPT run: certified, a function of the seed, not of the threads", "[chain][npt]") {
@@ -134,7 +134,7 @@ TEST_CASE("event chains in a dense NPT run: certified, a function of the seed, n
   const auto report = phipack::npt_compress(a, o);
   CHECK(report.chains.chains == 400);
   CHECK(report.chains.lifts > 0);
-  CHECK(phipack::certify(a).holds(0, 0));
+  CHECK(phipack::certify(a).holds());
   o.threads = 2;
   phipack::npt_compress(b, o);
   for (std::size_t i = 0; i < a.size(); ++i) {

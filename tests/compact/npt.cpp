@@ -74,7 +74,7 @@ TEST_CASE("npt: the dilute start is apart, in a cubic periodic cell", "[npt]") {
       {octahedron()}, 30, [](std::size_t) { return 0; }, 3);
   REQUIRE(p.periodic_cell());
   CHECK(p.size() == 30);
-  CHECK(phipack::certify(p).holds(0, 0));
+  CHECK(phipack::certify(p).holds());
   // 27 sites would be too few: a 4³ lattice, at 1.05 bounding diameters.
   CHECK(p.periodic_cell()->volume() == Approx(std::pow(4 * 2 * 1.05 * octahedron().bounding_radius(), 3)));
 }
@@ -92,7 +92,7 @@ TEST_CASE("npt: compression under a rising pressure is dense, certified and a fu
   CHECK(report.quick_kept > 0);
   CHECK(report.sweeps.size() == 100);
   const auto c = phipack::certify(a);
-  CHECK(c.holds(0, 0));
+  CHECK(c.holds());
   CHECK(c.pairs > 64);
   // Two threads, the same packing.
   o.threads = 2;
@@ -115,7 +115,7 @@ TEST_CASE("npt: a packing it returns it takes again, run after run at a high pre
     run.seed = std::uint64_t(k + 1);
     REQUIRE_NOTHROW(phipack::npt_compress(packing, run));
   }
-  CHECK(phipack::certify(packing).holds(0, 0));
+  CHECK(phipack::certify(packing).holds());
 }
 
 TEST_CASE("npt: many cell moves a sweep, decided by the pairs' strain budgets, keep every pair apart", "[npt]") {
@@ -134,7 +134,7 @@ TEST_CASE("npt: many cell moves a sweep, decided by the pairs' strain budgets, k
     phipack::NptReport report;
     REQUIRE_NOTHROW(report = phipack::npt_compress(packing, run));
     cell_kept += report.cell_kept;
-    CHECK(phipack::certify(packing).holds(0, 0));
+    CHECK(phipack::certify(packing).holds());
   }
   CHECK(cell_kept > 40);  // 73 of the 4000 tried here
   CHECK(phipack::density(packing) > start);
@@ -230,7 +230,7 @@ TEST_CASE("npt: the strain bound holds for pairs beyond the 27 cells around, whe
     packing.set_periodic_cell(phipack::PeriodicCell(lattice));
     packing.set_placements({phipack::Placement<double>::translated({1.004, 0.6, 0.6}),
                             phipack::Placement<double>::translated({2.011, 0.6, 0.6})});
-    REQUIRE(phipack::certify(packing).holds(0, 0));
+    REQUIRE(phipack::certify(packing).holds());
     auto run = ref::fixed_pressure(1e6, 1);
     run.greedy = false;
     run.shear = false;
@@ -239,7 +239,7 @@ TEST_CASE("npt: the strain bound holds for pairs beyond the 27 cells around, whe
     phipack::NptReport report;
     REQUIRE_NOTHROW(report = phipack::npt_compress(packing, run));
     kept += report.cell_kept;
-    CHECK(phipack::certify(packing).holds(0, 0));
+    CHECK(phipack::certify(packing).holds());
   }
   CHECK(kept > 0);
 }

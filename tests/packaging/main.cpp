@@ -25,8 +25,8 @@ int main() {
   npt.sweeps = 20;
   const double before = phipack::density(jam);
   phipack::npt_compress(jam, npt);
-  const bool jammed = phipack::certify(jam).holds(0, 0) && phipack::density(jam) > 2 * before;
+  const bool jammed = phipack::certify(jam).holds() && phipack::density(jam) > 2 * before;
   std::printf("installed phipack: 27 cubes in a periodic cell from density %.3f to %.3f, certified %s\n", before,
               phipack::density(jam), jammed ? "yes" : "no");
-  return d.value > 0.4999999 && d.value < 0.5000001 && c.holds(0.5, 1e-9) && c.pairs == 1 && jammed ? 0 : 1;
+  return d.value > 0.4999999 && d.value < 0.5000001 && c.holds(0.4999999) && c.pairs == 1 && jammed ? 0 : 1;
 }

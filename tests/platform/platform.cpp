@@ -26,7 +26,10 @@ BruteForce brute_force(const platform::Scene& scene, const std::vector<platform:
           b.outside,
           -std::visit([&](const auto& s) { return phipack::containment_phi(s, at.compose(member.local), box); },
                       member.shape));
-    b.standing = b.standing && std::abs(platform::support(*parts[i].o, at, {0, 0, -1})) < 1e-9;
+    // On the platform: its lowest point wall_headroom above it (the head-room that containment
+    // is proven with), to round-off.
+    const double lowest = -platform::support(*parts[i].o, at, {0, 0, -1});
+    b.standing = b.standing && std::abs(lowest - platform::wall_headroom) < 1e-12;
     for (std::size_t j = i + 1; j < parts.size(); ++j)
       b.closest =
           std::min(b.closest, platform::distance(*parts[i].o, parts[i].position, *parts[j].o, parts[j].position));
@@ -266,7 +269,7 @@ TEST_CASE("platform: every kind's lattice holds by the certificate's proven lowe
         std::vector<platform::Oriented> turned;
         const auto parts = platform::place(comb, l, turned);
         INFO(geometry.name << " kind " << k << (along_x ? ", rows along x" : ", rows along y"));
-        CHECK(platform::certify(scene, parts).holds(scene.rho, 1e-9));
+        CHECK(platform::certify(scene, parts).holds(scene.rho));
       }
     }
   }

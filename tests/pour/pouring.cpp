@@ -26,7 +26,7 @@ pour::Pouring poured(const pour::Options& o) {
 
 double filling(const pour::Pouring& p) {
   double v = 0;
-  for (int i : p.inside(1e-9)) v += p.shapes()[std::size_t(p.particles()[std::size_t(i)].shape)].volume();
+  for (int i : p.inside()) v += p.shapes()[std::size_t(p.particles()[std::size_t(i)].shape)].volume();
   return v * std::pow(p.unit(), 3) / p.options().container.prod();
 }
 
@@ -48,29 +48,26 @@ TEST_CASE("pouring: every pair and every wall is certified by brute force", "[po
   REQUIRE(all.size() > 20);
   const double L = p.options().container[0] / p.unit(), W = p.options().container[1] / p.unit(),
                H = p.options().container[2] / p.unit();
-  double worst = 0;
+  double worst = std::numeric_limits<double>::infinity(), worst_wall = worst;
   for (std::size_t i = 0; i < all.size(); ++i) {
     const auto& a = all[i];
     const auto& sa = p.shapes()[std::size_t(a.shape)];
     const auto pa = phipack::to_placement(a.pose);
-    // Poured particles stay in Duriagina 2023's Ω* = L × W × (H + 2R).
-    CHECK(phipack::containment_phi(sa, pa, phipack::Vec3<double>(L, W, H + 2 * a.radius)) > -1e-9);
+    // Under the lid every particle is proven inside l × w × h, with no tolerance.
+    const auto slack = phipack::proven_face_slacks(sa, pa, phipack::Vec3<double>(L, W, H));
+    worst_wall = std::min(worst_wall, *std::min_element(slack.begin(), slack.end()));
     for (std::size_t j = i + 1; j < all.size(); ++j) {  // all pairs, not the grid's
       const auto& b = all[j];
       const auto d = phipack::signed_distance(sa, pa, p.shapes()[std::size_t(b.shape)], phipack::to_placement(b.pose));
       worst = std::min(worst, d.lower);
     }
   }
-  CHECK(worst > -1e-6);  // 1e-6 of the mean particle size (the normalised unit)
+  // Every pair is proven apart: the least proven lower bound is at least half D's margin.
+  CHECK(worst >= 0.5 * o.margin);
+  CHECK(worst_wall >= 0);
   // Levelling (the default) ran, and after it every particle is wholly inside l × w × h.
   REQUIRE(p.levelling());
-  CHECK(p.inside(1e-9).size() == all.size());
-  // Step 10 keeps exactly the particles wholly inside l × w × h.
-  for (int i : p.inside(1e-9)) {
-    const auto& a = all[std::size_t(i)];
-    CHECK(phipack::containment_phi(p.shapes()[std::size_t(a.shape)], phipack::to_placement(a.pose),
-                                   phipack::Vec3<double>(L, W, H)) > -1e-9 / p.unit());
-  }
+  CHECK(p.inside().size() == all.size());
 }
 
 TEST_CASE("pouring: algorithm D packs denser than the drop alone", "[pour]") {
@@ -94,7 +91,7 @@ TEST_CASE("pouring: levelling adds particles under the lid to what step 10 keeps
   cut.run();
   // The pour before the lid is the same random stream, so levelling can only add.
   INFO("level " << filling(level) << ", cut " << filling(cut));
-  CHECK(level.stats().cut == long(cut.particles().size() - cut.inside(0.0).size()));
+  CHECK(level.stats().cut == long(cut.particles().size() - cut.inside().size()));
   CHECK(level.stats().levelled > 0);
   CHECK(filling(level) > filling(cut));
   CHECK_FALSE(cut.levelling());
@@ -123,14 +120,22 @@ int touching_side_walls(const pour::Pouring& p, double gap) {
 TEST_CASE("pouring: the wall pull settles particles against the side walls", "[pour]") {
   auto o = small_scene();
   o.container = {900, 900, 300};  // wide and low: many particles at the side walls
-  o.wall_pull = 0;
-  const auto free = poured(o);
-  o.wall_pull = 0.3;
-  const auto pulled = poured(o);
-  const int a = touching_side_walls(free, 1e-6), b = touching_side_walls(pulled, 1e-6);
-  INFO("touching a side wall: " << a << " of " << free.particles().size() << " without the pull, " << b << " of "
-                                << pulled.particles().size() << " with it");
-  CHECK(double(b) / double(pulled.particles().size()) > 1.2 * double(a) / double(free.particles().size()));
+  // Two seeds pooled: one pour this small holds only about 50 particles at the side walls.
+  long a = 0, b = 0, free_count = 0, pulled_count = 0;
+  for (const std::uint64_t seed : {7, 8}) {
+    o.seed = seed;
+    o.wall_pull = 0;
+    const auto free = poured(o);
+    o.wall_pull = 0.3;
+    const auto pulled = poured(o);
+    a += touching_side_walls(free, 1e-6);
+    b += touching_side_walls(pulled, 1e-6);
+    free_count += long(free.particles().size());
+    pulled_count += long(pulled.particles().size());
+  }
+  INFO("touching a side wall: " << a << " of " << free_count << " without the pull, " << b << " of " << pulled_count
+                                << " with it");
+  CHECK(double(b) / double(pulled_count) > 1.2 * double(a) / double(free_count));
 }
 
 TEST_CASE("pouring: the result does not depend on the number of threads", "[pour]") {
@@ -245,7 +250,7 @@ TEST_CASE("pouring: pour() is the whole algorithm in one call, certified", "[pou
   CHECK(r.filling_factor > 0.3);
   CHECK(r.filling_factor < 0.75);
   CHECK(r.packing.size() == r.kept.size());
-  CHECK(phipack::certify(r.packing).worst_outside <= r.tolerance);  // the packing is the certified one
+  CHECK(phipack::certify(r.packing).holds());  // the packing is the certified one
   CHECK(r.mean_contacts() > 1);
 }
 

@@ -29,8 +29,8 @@ TEST_CASE("certify: a row of cubes, with gaps, contacts, an overlap and a wall",
   CHECK(c.min_distance == Approx(0.25).margin(1e-12));
   CHECK(c.worst_outside == 0);
   CHECK(c.contacts == 0);
-  CHECK(c.holds(0.25, 1e-12));
-  CHECK_FALSE(c.holds(0.3, 1e-12));
+  CHECK(c.holds(0.2499));
+  CHECK_FALSE(c.holds(0.2501));
 
   at[2].translation[0] -= 0.25;  // touching its left neighbour
   at[3].translation[0] = 6.0;
@@ -41,7 +41,7 @@ TEST_CASE("certify: a row of cubes, with gaps, contacts, an overlap and a wall",
   CHECK(c.closest == std::pair<int, int>{3, 4});
   CHECK(c.worst_outside == Approx(0.3).margin(1e-12));
   CHECK(c.contacts >= 1);
-  CHECK_FALSE(c.holds(0, 1e-9));
+  CHECK_FALSE(c.holds());
 
   // Without a lid the top is open: a cube through z = 2 is inside.
   at = {Placement<double>::translated({1, 1, 1.8})};
@@ -49,6 +49,29 @@ TEST_CASE("certify: a row of cubes, with gaps, contacts, an overlap and a wall",
   CHECK(phipack::certify(open).worst_outside == 0);
   const Packing lidded(shapes, {0}, at, Container{{7, 2, 2}, true});
   CHECK(phipack::certify(lidded).worst_outside == Approx(0.3).margin(1e-12));
+}
+
+TEST_CASE("certify: an overlap of 1e-12 fails, a gap of 1e-12 holds, a wall crossed by 1e-13 is found",
+          "[scene][certify]") {
+  // There is no tolerance: the bounds are proven, and tight to about 1e-14 for unit cubes.
+  const std::vector<phipack::ConvexPolyhedron<double>> shapes{
+      phipack::platonic_solid<double>(phipack::PlatonicSolid::cube, 1.0)};
+  for (const double gap : {-1e-12, 1e-12}) {
+    const std::vector<Placement<double>> at{Placement<double>::translated({1, 1, 1}),
+                                            Placement<double>::translated({2 + gap, 1, 1})};
+    const auto c = phipack::certify(Packing(shapes, {0, 0}, at, Container{{7, 2, 2}}));
+    INFO("gap " << gap << ", proven lower bound " << c.min_distance);
+    CHECK(c.min_distance <= gap);  // a lower bound
+    CHECK(c.holds() == (gap > 0));
+    CHECK(c.worst_outside == 0);
+  }
+  for (const double out : {1e-13, -1e-12}) {  // the right face past the wall at x = 7, or inside it
+    const auto c = phipack::certify(
+        Packing(shapes, {0}, {Placement<double>::translated({6.5 + out, 1, 1})}, Container{{7, 2, 2}}));
+    INFO("past the wall by " << out << ", proven violation " << c.worst_outside);
+    if (out > 0) CHECK(c.worst_outside >= out);  // an upper bound on the violation
+    CHECK(c.holds() == (out < 0));
+  }
 }
 
 TEST_CASE("certify: shape sets, and a packing refuses bad input when it is built", "[scene][certify]") {

@@ -109,12 +109,12 @@ TEST_CASE("periodic cell: a packing certified across the cell's faces", "[period
   auto c = phipack::certify(packing);
   CHECK(c.min_distance == Approx(-0.3).margin(1e-9));
   CHECK(c.closest_shift == ImageShift{-1, 0, 0});
-  CHECK_FALSE(c.holds(0, 1e-9));
+  CHECK_FALSE(c.holds());
   at[1].translation = {3.9, 2.5, 2.5};  // 0.4 apart across the face, 2.6 inside the cell
   packing.set_placements(at);
   c = phipack::certify(packing);
   CHECK(c.min_distance == Approx(0.4).margin(1e-9));
-  CHECK(c.holds(0, 1e-9));
+  CHECK(c.holds());
   // One object in a cell too small for it meets its own image.
   const phipack::Packing<Poly> alone({cube}, {0}, {at[0]}, PeriodicCell::box({0.9, 3, 3}));
   CHECK(phipack::certify(alone).min_distance == Approx(-0.1).margin(1e-9));

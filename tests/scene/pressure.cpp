@@ -73,7 +73,7 @@ TEST_CASE("pressure: hard spheres at a fixed pressure follow Carnahan-Starling, 
   const auto packing = ref::sample_hard_spheres(pressure, 216, 0.40, 30, 80, [&](const auto& snapshot) {
     sdf.add(phipack::scale_histogram(snapshot, 0.05, 50));
   });
-  REQUIRE(phipack::certify(packing).holds(0, 0));
+  REQUIRE(phipack::certify(packing).holds());
   const double mean_density = sdf.density_sum / double(sdf.packings);
   CHECK(mean_density == Approx(ref::carnahan_starling_density(pressure)).margin(0.01));
   CHECK(sdf.unresolved == 0);

@@ -11,10 +11,14 @@
 // check_placement() checks one).
 #pragma once
 
+#include "phipack/distance/detail/proven_bounds.hpp"
 #include "phipack/shapes/cuboid.hpp"
 #include "phipack/shapes/pieces.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
 
 namespace phipack {
 
@@ -43,6 +47,34 @@ scalar_of<Shape> containment_phi(const Shape& shape, const Placement<scalar_of<S
                                  const Cuboid<scalar_of<Shape>>& box,
                                  const scalar_of<Shape>& rho = scalar_of<Shape>(0)) {
   return containment_phi(shape, at, box.size(), rho);
+}
+
+/// Proven lower bounds on the slacks of a placed convex shape to the six faces of the cuboid
+/// [0, size], in the order (x at 0, x at size[0], y at 0, …); negative: it may cross that face.
+/// Each face's support value is taken over every vertex of a polytope (a climb is a local
+/// search, and a proof may not rest on it) and lowered by its round-off: the dot products with a
+/// row of the rotation, below 4 ε r for a shape of bounding radius r, and the two additions,
+/// below 2 ε (|t| + size) each; 16 ε (r + |t| + size) covers them and the closed forms of round
+/// shapes. So a slack ≥ 0 proves the shape on the inner side of that face, for the placement as
+/// stored; the least of the six ≥ 0 proves it inside (what a certificate needs; containment_phi is
+/// the value an optimiser needs).
+template <ConvexShape Shape>
+std::array<scalar_of<Shape>, 6> proven_face_slacks(const Shape& shape, const Placement<scalar_of<Shape>>& at,
+                                                   const Vec3<scalar_of<Shape>>& size) {
+  using S = scalar_of<Shape>;
+  using std::abs;
+  const S eps = S(epsilon<S>());
+  const S r = S(shape.bounding_radius());
+  std::array<S, 6> slack{};
+  for (int axis = 0; axis < 3; ++axis) {
+    // h(±e_axis) of the placed shape is ±t[axis] + h_K(± row `axis` of the rotation).
+    const Vec3<S> row = at.rotation.row(axis).transpose();
+    const S t = at.translation[axis];
+    const S error = S(16) * eps * (r + abs(t) + abs(size[axis]));
+    slack[std::size_t(2 * axis)] = t - detail::local_support_value(shape, Vec3<S>(-row)) - error;
+    slack[std::size_t(2 * axis + 1)] = size[axis] - t - detail::local_support_value(shape, row) - error;
+  }
+  return slack;
 }
 
 template <class S>

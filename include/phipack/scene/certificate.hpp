@@ -7,8 +7,8 @@
 // the reach is skipped. A union is certified by its convex parts, each against every part of the
 // other object; objects with one owner (members of one composed object) are not checked against
 // each other. `min_distance` is the least *proven lower bound* of the signed distance over those
-// pairs, never an estimate: a packing holds for ρ when min_distance ≥ ρ (up to the tolerance the
-// caller accepts) and worst_outside is 0.
+// pairs, never an estimate, and `worst_outside` a proven upper bound on how far any object is
+// outside: a packing holds for ρ when min_distance ≥ ρ and worst_outside is 0, with no tolerance.
 //
 // In a periodic cell the pairs are pairs of images (periodic_close_pairs): each object against
 // every image of every other, and against its own images; members of one composed object are
@@ -37,23 +37,20 @@ struct PackingCertificate {
   S min_distance = std::numeric_limits<S>::infinity();  ///< least proven lower bound over the pairs
   std::pair<int, int> closest{-1, -1};                  ///< the pair of objects that attains it
   ImageShift closest_shift{0, 0, 0};                    ///< in a periodic cell: the image of the second
-  S worst_outside = S(0);  ///< largest containment violation (0: all inside, or no container)
+  S worst_outside = S(0);  ///< proven bound on the largest containment violation (0: all inside, or no container)
   long pairs = 0;          ///< pairs of objects certified
   long contacts = 0;       ///< pairs closer than CertifyOptions::contact (each touches two objects)
   long near_contacts = 0;  ///< pairs closer than CertifyOptions::near
 
-  /// True when every pair keeps ρ and every object is inside, both up to `tolerance`.
-  [[nodiscard]] bool holds(S rho, S tolerance) const {
-    return min_distance >= rho - tolerance && worst_outside <= tolerance;
-  }
+  /// True when every pair is proven to keep ρ (ρ = 0: no two interiors overlap) and every object
+  /// is proven inside. There is no tolerance: an overlap however small fails.
+  [[nodiscard]] bool holds(S rho = S(0)) const { return min_distance >= rho && worst_outside <= S(0); }
 };
 
 namespace detail {
-/// How far the object is outside the container (0 or less: inside).
+/// A proven upper bound on how far the object is outside the container (0 or less: inside).
 template <class Shape>
 double outside(const Shape& shape, const Placement<double>& at, const Container& box) {
-  if constexpr (requires { containment_phi(shape, at, box.size); })
-    if (box.lid) return -double(containment_phi(shape, at, box.size));
   return -wall_slack(shape, at, box.size, box.lid);
 }
 

@@ -3,6 +3,7 @@
 // only through these, so a new kind of object needs no change in them.
 #pragma once
 
+#include "phipack/phi/containment.hpp"
 #include "phipack/scene/shape_set.hpp"
 
 #include <limits>
@@ -40,18 +41,15 @@ double radius_of(const Shape& shape) {
     return double(shape.bounding_radius());
 }
 
-/// The least slack of an object inside the cuboid [0, box] (negative: outside); `lid` false
-/// leaves z = box[2] open.
+/// A proven lower bound on the least slack of an object inside the cuboid [0, box] (negative: it
+/// may be outside), over its convex parts (proven_face_slacks); `lid` false leaves z = box[2] open.
 template <class Shape>
 double wall_slack(const Shape& shape, const Placement<double>& at, const Vec3<double>& box, bool lid) {
   double slack = std::numeric_limits<double>::infinity();
   for_each_convex(shape, at, [&](const auto& c, const Placement<double>& w) {
-    for (int axis = 0; axis < 3; ++axis) {
-      Vec3<double> e = Vec3<double>::Zero();
-      e[axis] = 1;
-      slack = std::min(slack, -support_value(c, w, Vec3<double>(-e)));  // the low wall at 0
-      if (axis < 2 || lid) slack = std::min(slack, box[axis] - support_value(c, w, e));
-    }
+    const auto faces = proven_face_slacks(c, w, box);
+    for (std::size_t f = 0; f < 6; ++f)
+      if (f != 5 || lid) slack = std::min(slack, faces[f]);
   });
   return slack;
 }

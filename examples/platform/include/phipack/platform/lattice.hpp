@@ -40,7 +40,7 @@ struct Oriented {
   int orientation = 0;  ///< which of the geometry's allowed orientations (prisms, polyhedra, unions)
   std::vector<Member> members{Member{}};
   Pose<double> rotation;   ///< translation zero
-  Vec3<double> low, high;  ///< support in −e_i and +e_i: the part spans centre − low .. centre + high
+  Vec3<double> low, high;  ///< support in ∓e_i plus wall_headroom: the part lies in centre − low .. centre + high
 };
 
 /// The placement of a part of `o` whose centre is at `position`.
@@ -97,6 +97,11 @@ inline std::vector<Member> make_members(const Geometry& g) {
   return out;
 }
 
+/// How far every part keeps from the faces of the building space, mm (it stands this far above
+/// the platform): the certificate proves containment with no tolerance, and a face lying exactly
+/// on a wall cannot be proven inside through the round-off of its placement (about 4e-13 mm here).
+inline constexpr double wall_headroom = 1e-9;
+
 /// Rows run along the lattice's first axis (local x of the section). `across`: the inclination
 /// points across the rows. For a tilted right cylinder the tilt is a rotation about y by the angle.
 /// A prism or polyhedron is first turned by its allowed orientation `orientation` (z-x-z Euler
@@ -124,8 +129,9 @@ inline Oriented orient(const Scene& scene, int geometry, bool across, int orient
   for (int i = 0; i < 3; ++i) {
     Vec3<double> e = Vec3<double>::Zero();
     e[i] = 1;
-    o.high[i] = support(o, at, e);
-    o.low[i] = support(o, at, Vec3<double>(-e));
+    // The extents carry the head-room, so every layout built on them keeps it at every wall.
+    o.high[i] = support(o, at, e) + wall_headroom;
+    o.low[i] = support(o, at, Vec3<double>(-e)) + wall_headroom;
   }
   return o;
 }

@@ -60,11 +60,11 @@ inline std::vector<Placed> place(const Combiner& c, const Layout& l, std::vector
   }
   if (!l.rows_along_x) {
     // The quarter turn put the section at x ≤ 0: every part moves by the same amount, just enough
-    // to bring the lowest extent to x = 0 (the certificate checks the rest).
+    // to bring the lowest extent to x = wall_headroom (the certificate checks the rest).
     double shift = 0;
     for (const auto& p : out) {
       const double low = support(*p.o, placement_of(*p.o, Vec3<double>::Zero()), Vec3<double>(-1, 0, 0));
-      shift = std::max(shift, low - p.position[0]);
+      shift = std::max(shift, low + wall_headroom - p.position[0]);
     }
     for (auto& p : out) p.position[0] += shift;
   }

@@ -84,8 +84,8 @@ struct PlanResult {
   double min_distance = 1e300, worst_outside = 0;  ///< over every board
   BoxBaseline baseline;
 
-  /// Every board keeps ρ and lies in the building space (up to 1e-9 mm).
-  [[nodiscard]] bool certified(double rho) const { return min_distance >= rho - 1e-9 && worst_outside <= 1e-9; }
+  /// Every board is proven to keep ρ and to lie in the building space, with no tolerance.
+  [[nodiscard]] bool certified(double rho) const { return min_distance >= rho && worst_outside <= 0; }
 };
 
 /// The stages plan() reports as it finishes each.

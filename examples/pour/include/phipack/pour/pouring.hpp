@@ -34,6 +34,7 @@
 #include <phipack/compact/monte_carlo.hpp>
 #include <phipack/core/thread_crew.hpp>
 #include <phipack/phi/containment.hpp>
+#include <phipack/scene/certificate.hpp>
 #include <phipack/shapes/generators.hpp>
 #if PHIPACK_WITH_CLP
 #include <phipack/lp/clp_backend.hpp>
@@ -100,7 +101,7 @@ class Pouring {
   /// The volume of the particles wholly inside l × w × h over l·w·h.
   [[nodiscard]] double filling_factor() const {
     double v = 0;
-    for (int i : inside(0.0)) v += pile_.shape(pile_[i].shape).volume();
+    for (int i : inside()) v += pile_.shape(pile_[i].shape).volume();
     return v / (room_.L * room_.W * room_.H);
   }
   /// Called after every LP step of a compaction round (progress of a long round).
@@ -152,7 +153,15 @@ class Pouring {
       settle(p, landings);
       shake(p);
     }
+    // Kept only if proven apart from every particle it can touch and inside Ω*: a landing that D
+    // did not improve, or any placement that falls short, is repaired here or refused.
+    const bool proven = settler().secure(p);
     stats_.d_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    if (!proven) {
+      ++stats_.d_rejected;
+      miss();
+      return;
+    }
     if (room_.lid && !(p.top <= room_.H)) {  // under the lid only what ends wholly inside counts
       miss();
       return;
@@ -172,15 +181,16 @@ class Pouring {
     }
   }
 
-  /// Step 10: the particles wholly inside l × w × h (within `tolerance`, container units).
-  [[nodiscard]] std::vector<int> inside(double tolerance) const {
+  /// Step 10: the particles proven wholly inside l × w × h (by the walls' proven slacks, with no
+  /// tolerance).
+  [[nodiscard]] std::vector<int> inside() const {
     std::vector<int> keep;
     const auto& all = particles();
     for (std::size_t i = 0; i < all.size(); ++i) {
       const auto& p = all[i];
-      const double slack =
-          containment_phi(pile_.shape(p.shape), to_placement(p.pose), Vec3<double>(room_.L, room_.W, room_.H));
-      if (slack * r_ >= -tolerance) keep.push_back(int(i));
+      const auto slack =
+          proven_face_slacks(pile_.shape(p.shape), to_placement(p.pose), Vec3<double>(room_.L, room_.W, room_.H));
+      if (*std::min_element(slack.begin(), slack.end()) >= 0) keep.push_back(int(i));
     }
     return keep;
   }
@@ -350,7 +360,7 @@ class Pouring {
     in_parallel(landings.size(), [&](std::size_t k) {
       if (k > 0 && room_.lid && out[k].top > room_.H + 0.5 * out[k].radius) return;
       d(out[k], stats[k]);
-      ok[k] = 1;
+      ok[k] = char(d.secure(out[k]));
     });
     for (std::size_t k = 0; k < landings.size(); ++k) {
       stats_.add_d(stats[k]);
@@ -386,8 +396,8 @@ class Pouring {
           q.shape,
           {{q.pose.translation[0], q.pose.translation[1], drop().fall(pile_.shape(q.shape), q.pose)}, q.pose.euler});
       d(q, stats[k]);
+      ok[k] = char(d.secure(q));
       out[k] = q;
-      ok[k] = 1;
     });
     for (std::size_t k = 0; k < turns.size(); ++k) {
       stats_.add_d(stats[k]);
@@ -407,8 +417,8 @@ class Pouring {
 
   // ---- Compaction
   void log_stage(const std::string& what) {
-    stages_.push_back({what, long(inside(0.0).size()), filling_factor(),
-                       stats_.s_seconds + stats_.d_seconds + stats_.compact_seconds});
+    stages_.push_back(
+        {what, long(inside().size()), filling_factor(), stats_.s_seconds + stats_.d_seconds + stats_.compact_seconds});
   }
   /// One round: every particle moves at once, down, inside the lidded box, certified pair by
   /// pair (phipack::compact); the pile is then rebuilt from the new poses and the levelling goes on.
@@ -471,10 +481,32 @@ class Pouring {
                           : particle_inside(shape_of[i], at[i]));
     }
     rebuild(moved);
+    check_proven(round);
     ++stats_.compact_rounds;
     stats_.compact_drop += before - after;
     stats_.compact_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     misses_in_row_ = 0;
+  }
+
+  /// After a round the pile holds the compaction's placements as Euler angles, which hold the
+  /// rotation only to round-off: every pair and wall is proven again (certify), and a pile that
+  /// is not proven apart and inside is an error, never a packing to go on with.
+  void check_proven(int round) const {
+    std::vector<Placement<double>> at;
+    std::vector<int> shape_of;
+    for (const auto& q : particles()) {
+      at.push_back(to_placement(q.pose));
+      shape_of.push_back(q.shape);
+    }
+    const Packing<Poly> pile(pile_.shapes(), shape_of, at, Container{Vec3<double>(room_.L, room_.W, room_.H), true});
+    const auto c = certify(pile);
+    if (c.holds()) return;
+    char text[300];
+    std::snprintf(text, sizeof text,
+                  "phipack::pour: compaction round %d left particles %d and %d at a proven distance of %.3g and a "
+                  "particle up to %.3g outside (normalised units)",
+                  round, c.closest.first, c.closest.second, c.min_distance, c.worst_outside);
+    throw std::logic_error(text);
   }
 
   /// The volume-weighted mean height of the centres: what a compaction lowers (the potential of
@@ -538,7 +570,7 @@ class Pouring {
   // ---- Levelling
   /// Levelling begins: step 10 now, then the lid. The pile is rebuilt from the kept particles.
   void put_on_lid() {
-    const std::vector<int> keep = inside(0.0);
+    const std::vector<int> keep = inside();
     std::vector<Particle> kept;
     for (int i : keep) kept.push_back(pile_[i]);
     stats_.cut += long(particles().size() - kept.size());

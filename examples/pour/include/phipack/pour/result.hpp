@@ -8,6 +8,7 @@
 
 #include <phipack/scene/certificate.hpp>
 
+#include <algorithm>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -26,8 +27,9 @@ struct PourResult {
   int interior_lattice = 100;  ///< lattice points per side measuring it (error about 5e-4)
   std::vector<long> per_class, per_type;
   PackingCertificate<double> certificate;  ///< container units; contacts within 1e-5 mean sizes
-  double tolerance = 0;                    ///< the certificate's tolerance: 1e-6 of the mean size
-  [[nodiscard]] bool certified() const { return certificate.holds(0.0, tolerance); }
+  /// Every pair proven apart (the least proven lower bound of their distances ≥ 0) and every
+  /// particle proven inside: no overlap, however small, and no tolerance.
+  [[nodiscard]] bool certified() const { return certificate.holds(); }
   /// Mean number of touching neighbours per particle (coordination number).
   [[nodiscard]] double mean_contacts() const {
     return 2.0 * double(certificate.contacts) / double(std::max<std::size_t>(1, kept.size()));
@@ -43,24 +45,27 @@ inline PourResult summarise(const Pouring& p, bool measure_interior = true) {
   PourResult r;
   const auto& o = p.options();
   const double unit = p.unit();
-  r.tolerance = 1e-6 * unit;
-  r.kept = p.inside(r.tolerance);
   std::vector<Poly> shapes;
   std::vector<int> shape_of;
   std::vector<Placement<double>> placements;
   for (std::size_t k = 0; k < p.shapes().size(); ++k) shapes.push_back(p.shape_in_container_units(int(k)));
   r.per_class.assign(o.classes.size(), 0);
   r.per_type.assign(o.types.size(), 0);
+  const Vec3<double> box = o.container;
   double volume = 0;
-  for (int i : r.kept) {
+  for (int i : p.inside()) {
+    // Step 10 once more on the geometry as it is written, in container units: the scaling rounds.
     const int s = p.particles()[std::size_t(i)].shape;
+    const auto at = to_placement(p.pose_in_container_units(i));
+    const auto slack = proven_face_slacks(shapes[std::size_t(s)], at, box);
+    if (!(*std::min_element(slack.begin(), slack.end()) >= 0)) continue;
+    r.kept.push_back(i);
     volume += p.shapes()[std::size_t(s)].volume() * std::pow(unit, 3);
     ++r.per_class[std::size_t(p.shape_class(s))];
     ++r.per_type[std::size_t(p.shape_type(s))];
     shape_of.push_back(s);
-    placements.push_back(to_placement(p.pose_in_container_units(i)));
+    placements.push_back(at);
   }
-  const Vec3<double> box = o.container;
   r.packing = Packing(std::move(shapes), std::move(shape_of), std::move(placements), Container{box, true});
   r.filling_factor = volume / box.prod();
   CertifyOptions<double> c;

@@ -1,8 +1,9 @@
 // Algorithm D of Duriagina 2023, settling: a local NLP in a particle's six placement variables
 // (and, with Model::planes, the separating planes of its neighbours) that lowers its z against
 // the neighbours within reach, the walls and the active layer's floor, repeated while z falls
-// (D2–D5). Every accepted move is certified by the signed distance against everything in reach,
-// so D never creates an overlap, whatever the backend returned.
+// (D2–D5). Every accepted move is proven by the signed distance's lower bound against everything
+// in reach (and by the walls' proven slacks), so D never creates an overlap, whatever the backend
+// returned: an end point short of that is repaired or refused, never accepted within a tolerance.
 #pragma once
 
 #include "phipack/pour/active_layer.hpp"
@@ -12,12 +13,14 @@
 
 #include <phipack/nlp/nlopt_backend.hpp>
 #include <phipack/nlp/packing_problem.hpp>
+#include <phipack/phi/containment.hpp>
 #if PHIPACK_WITH_IPOPT
 #include <phipack/nlp/ipopt_backend.hpp>
 #endif
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <span>
@@ -128,52 +131,75 @@ struct Settle {
         continue;
       }
       turning = true;
-      // Accept only what the signed distance certifies (against every particle in reach, not only
-      // Ξ_k): D must never create an overlap. The backend stops within its tolerances, so a slightly
-      // infeasible end point is first pushed out of what it touches.
+      // Accept only what the signed distance proves (against every particle in reach, not only
+      // Ξ_k): D must never create an overlap. The backend stops within its tolerances, so an end
+      // point that violates a constraint by any amount is first pushed out of what it touches.
       Particle candidate = pile.make_particle(p.shape, next);
       if (!repair(candidate, near) || !(energy(candidate.pose.translation, R) < before)) {
         ++stats.d_rejected;
         break;
       }
-      // D moved the particle off its support: let it fall to the next contact before the next round.
+      // D moved the particle off its support: let it fall to the next contact before the next
+      // round, where the fall too is proven.
       const double landed = Drop{pile, layer, o.margin}.fall(s, candidate.pose);
-      if (landed < candidate.pose.translation[2])
-        candidate = pile.make_particle(
+      if (landed < candidate.pose.translation[2]) {
+        Particle fallen = pile.make_particle(
             p.shape, {{candidate.pose.translation[0], candidate.pose.translation[1], landed}, candidate.pose.euler});
+        if (secure(fallen)) candidate = fallen;
+      }
       p = candidate;
       ++stats.d_improved;
     }
   }
 
-  /// Certifies p against the walls, the floor of the layer and `near`: at most a few times, the
-  /// worst violation is undone by a translation (away from the wall, or along the signed
-  /// distance's normal), then everything is checked again. False if p stays infeasible.
+  /// The least gap a kept placement is proven to keep to every neighbour, wall and the layer's
+  /// floor: half D's margin, and never less than the head-room that the placements' scaling to
+  /// container units needs (64 ε of the room's size, far above its round-off).
+  [[nodiscard]] double kept_gap() const {
+    return std::max(0.5 * o.margin, 64 * std::numeric_limits<double>::epsilon() * (room.L + room.W + room.H));
+  }
+
+  /// Proves p apart from every particle of the pile that can touch it, inside Ω* and above the
+  /// layer's floor (repair against the pile's particles around p), repairing it if it must.
+  bool secure(Particle& p) const {
+    std::vector<int> around;
+    pile.query(p.pose.translation, p.radius + pile.max_radius() + 4 * repair_target(), layer.lower_limit(), around);
+    return repair(p, around);
+  }
+
+  /// Proves p apart from `near` by the signed distance's proven lower bound, inside Ω* by the
+  /// walls' proven slacks and above the floor of the layer, each by at least kept_gap(). Where
+  /// it falls short, at most a few times, the worst shortfall is undone by a translation to D's
+  /// margin (away from the wall, or along the signed distance's normal), and everything is proven
+  /// again. False if p is not proven so: the placement must then not be kept. A solver's end
+  /// point that violates its constraints by any amount is repaired here or refused, never kept
+  /// within a tolerance.
   bool repair(Particle& p, const std::vector<int>& near) const {
     const auto& s = pile.shape(p.shape);
-    const double tol = 1e-9, push = 1e-7;
+    const double need = kept_gap(), target = repair_target();
     for (int attempt = 0; attempt < 4; ++attempt) {
       const auto at = to_placement(p.pose);
       const Vec3<double> size(room.L, room.W, room.top(p.radius));
-      double worst = -tol;
+      const auto slack = proven_face_slacks(s, at, size);
+      double worst = std::numeric_limits<double>::infinity();
       Vec3<double> shift = Vec3<double>::Zero();
-      for (int axis = 0; axis < 3; ++axis) {
-        Vec3<double> e = Vec3<double>::Zero();
-        e[axis] = 1;
-        const double low = -support_value(s, at, Vec3<double>(-e));
-        const double high = size[axis] - support_value(s, at, e);
-        if (low < worst) worst = low, shift = (push - low) * e;
-        if (high < worst) worst = high, shift = -(push - high) * e;
+      for (int face = 0; face < 6; ++face) {
+        if (slack[std::size_t(face)] >= worst) continue;
+        worst = slack[std::size_t(face)];
+        shift = Vec3<double>::Zero();
+        shift[face / 2] = (face % 2 == 0 ? 1 : -1) * (target - worst);
       }
       const double z_gap = p.pose.translation[2] - layer.z_floor(p.radius);
-      if (z_gap < worst) worst = z_gap, shift = Vec3<double>(0, 0, push - z_gap);
+      if (z_gap < worst) worst = z_gap, shift = Vec3<double>(0, 0, target - z_gap);
       for (int j : near) {
         const auto& q = pile[j];
+        // Bounding spheres this far apart keep far more than `need`, round-off and all.
+        if ((q.pose.translation - p.pose.translation).norm() - q.radius - p.radius > 4 * target) continue;
         const auto d = signed_distance(s, at, pile.shape(q.shape), to_placement(q.pose));
-        if (d.value < worst) worst = d.value, shift = -(push - d.value) * d.normal;
+        if (d.lower < worst) worst = d.lower, shift = -(target - d.lower) * d.normal;
       }
-      if (worst >= -tol) return true;
-      if (worst < -1e-3) return false;  // not a round-off matter: refuse the step
+      if (worst >= need) return true;
+      if (!(worst >= -1e-3)) return false;  // not a round-off matter (or nothing proven): refuse the step
       p = pile.make_particle(p.shape, {p.pose.translation + shift, p.pose.euler});
     }
     return false;
@@ -196,6 +222,9 @@ struct Settle {
   }
 
  private:
+  /// Where repair moves a shortfall to: D's margin, or twice the kept gap where that is larger.
+  [[nodiscard]] double repair_target() const { return std::max(o.margin, 2 * kept_gap()); }
+
   /// One constraint per neighbour: the signed distance (a phi-function, normalised) minus ρ. Its
   /// gradient in the pose comes from the witness point: ∂/∂v = −n, ∂/∂θk = −n · (∂M/∂θk) p*, where
   /// p* is the witness in the particle's frame (exact wherever the witness is unique).
