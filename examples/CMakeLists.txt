@@ -32,6 +32,14 @@ if(CLI11_FOUND AND TARGET nlohmann_json::nlohmann_json)
                                                 nlohmann_json::nlohmann_json)
 endif()
 
+# Any packing file certified, pair by pair and wall by wall (phipack/io/packing_file.hpp).
+if(CLI11_FOUND AND TARGET nlohmann_json::nlohmann_json)
+  add_executable(phipack-certify tools/certify.cpp)
+  target_link_libraries(phipack-certify PRIVATE phipack::phipack phipack_warnings fmt::fmt CLI11::CLI11
+                                                nlohmann_json::nlohmann_json)
+  install(TARGETS phipack-certify)
+endif()
+
 # The example programs end to end, beside the unit tests.
 find_package(Python3 COMPONENTS Interpreter)
 if(PHIPACK_BUILD_TESTS AND TARGET phipack-pour AND Python3_FOUND)
@@ -47,4 +55,10 @@ endif()
 if(PHIPACK_BUILD_TESTS AND TARGET phipack-platform AND Python3_FOUND)
   add_test(NAME examples.platform_cli
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/examples/platform_cli.sh $<TARGET_FILE:phipack-platform>)
+endif()
+if(PHIPACK_BUILD_TESTS AND TARGET phipack-certify AND TARGET phipack-pour AND TARGET phipack-jam
+   AND TARGET phipack-platform AND Python3_FOUND)
+  add_test(NAME examples.certify_cli
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/examples/certify_cli.sh $<TARGET_FILE:phipack-certify>
+                   $<TARGET_FILE:phipack-pour> $<TARGET_FILE:phipack-jam> $<TARGET_FILE:phipack-platform>)
 endif()

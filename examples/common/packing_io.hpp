@@ -1,23 +1,7 @@
-// The packing file format shared by the example programs, and the meshes and pictures made from
-// a packing. A packing is a list of shapes (full geometry) and a list of objects, each a shape
-// index, a position and a 3×3 rotation matrix; a world point is  position + rotation · local.
-//
-//   {
-//     "format": "phipack-packing", "version": 1, "units": "um",
-//     "container": {"type": "cuboid", "size": [l, w, h]},          // Ω = [0,l] × [0,w] × [0,h]
-//     (or "container": {"type": "periodic", "cell": [[ax,ay,az], [bx,by,bz], [cx,cy,cz]]}: rows are
-//      the lattice vectors, and an object at p is also at p + i·a + j·b + k·c)
-//     "shapes": [
-//       {"type": "convex_polyhedron", "vertices": [[x,y,z], ...], "faces": [[i,j,k,...], ...]},
-//       {"type": "cylinder", "radius": r, "length": L},                 // axis local z, centred
-//       {"type": "oblique_cylinder", "radius": r, "height": H, "shear": [sx, sy]},
-//       {"type": "sphere", "radius": r}
-//     ],
-//     "objects": [{"shape": 0, "position": [x,y,z], "rotation": [[r00,r01,r02],[r10,...],[...]]}, ...]
-//   }
-//
-// Faces list vertex indices counter-clockwise seen from outside. Nothing here is part of the
-// library: the examples need nlohmann-json, the library does not.
+// The meshes and pictures made from a packing for the example programs (PLY for ParaView and
+// MeshLab, SVG views), and the small JSON helpers they share. The packing file itself is read and
+// written by the library, phipack/io/packing_file.hpp (docs/packing_format.md). Nothing here is
+// part of the library: the examples need nlohmann-json, the library's geometry does not.
 #pragma once
 
 #include <phipack/phipack.hpp>
@@ -49,65 +33,6 @@ struct Mesh {
 inline nlohmann::json to_json(const Vec3<double>& v) { return {v[0], v[1], v[2]}; }
 inline nlohmann::json to_json(const Mat3<double>& m) {
   return {{m(0, 0), m(0, 1), m(0, 2)}, {m(1, 0), m(1, 1), m(1, 2)}, {m(2, 0), m(2, 1), m(2, 2)}};
-}
-
-inline nlohmann::json container_json(const phipack::Container& box) {
-  return {{"type", "cuboid"}, {"size", to_json(box.size)}};
-}
-inline nlohmann::json container_json(const phipack::PeriodicCell& cell) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int k = 0; k < 3; ++k) rows.push_back(to_json(cell.vector(k)));
-  return {{"type", "periodic"}, {"cell", rows}};
-}
-
-/// A packing of convex polyhedra read back from its JSON (docs/packing_format.md), in a cuboid or
-/// a periodic cell. Throws std::invalid_argument for another container or shape type.
-inline phipack::Packing<phipack::ConvexPolyhedron<double>> polyhedra_from_json(const nlohmann::json& j) {
-  const auto vec = [](const nlohmann::json& v) { return Vec3<double>(v.at(0), v.at(1), v.at(2)); };
-  const auto& container = j.at("container");
-  if (container.at("type") != "periodic" && container.at("type") != "cuboid")
-    throw std::invalid_argument("the packing's container is neither a cuboid nor periodic");
-  std::vector<phipack::ConvexPolyhedron<double>> shapes;
-  for (const auto& s : j.at("shapes")) {
-    if (s.at("type") != "convex_polyhedron") throw std::invalid_argument("a shape is not a convex polyhedron");
-    std::vector<Vec3<double>> points;
-    for (const auto& v : s.at("vertices")) points.push_back(vec(v));
-    shapes.push_back(phipack::ConvexPolyhedron<double>::from_points(points));
-  }
-  std::vector<int> shape_of;
-  std::vector<Placement<double>> at;
-  for (const auto& o : j.at("objects")) {
-    shape_of.push_back(o.at("shape").get<int>());
-    Placement<double> p;
-    p.translation = vec(o.at("position"));
-    for (int r = 0; r < 3; ++r) p.rotation.row(r) = vec(o.at("rotation").at(std::size_t(r))).transpose();
-    at.push_back(p);
-  }
-  if (container.at("type") == "cuboid")
-    return {std::move(shapes), std::move(shape_of), std::move(at),
-            phipack::Container{vec(container.at("size")), container.value("lid", true)}};
-  Mat3<double> lattice;
-  for (int k = 0; k < 3; ++k) lattice.row(k) = vec(container.at("cell").at(std::size_t(k))).transpose();
-  return {std::move(shapes), std::move(shape_of), std::move(at), phipack::PeriodicCell(lattice)};
-}
-
-inline nlohmann::json shape_json(const phipack::ConvexPolyhedron<double>& p) {
-  nlohmann::json v = nlohmann::json::array(), f = nlohmann::json::array();
-  for (const auto& x : p.vertices()) v.push_back(to_json(x));
-  for (const auto& face : p.faces()) f.push_back(face);
-  return {{"type", "convex_polyhedron"}, {"vertices", v}, {"faces", f}};
-}
-inline nlohmann::json shape_json(const phipack::Cylinder<double>& c) {
-  return {{"type", "cylinder"}, {"radius", c.radius()}, {"length", c.length()}};
-}
-inline nlohmann::json shape_json(const phipack::ObliqueCylinder<double>& c) {
-  return {{"type", "oblique_cylinder"},
-          {"radius", c.radius()},
-          {"height", c.height()},
-          {"shear", {c.shear()[0], c.shear()[1]}}};
-}
-inline nlohmann::json shape_json(const phipack::Sphere<double>& s) {
-  return {{"type", "sphere"}, {"radius", s.radius()}};
 }
 
 /// Local-frame mesh of a shape; round shapes get `segments` around.

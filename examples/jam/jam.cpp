@@ -9,6 +9,8 @@
 // DIR/summary.json, DIR/curve.csv (density against sweeps and pressure) and DIR/packing.ply.
 #include "../common/packing_io.hpp"
 
+#include <phipack/io/packing_file.hpp>
+
 #include <phipack/compact/cell_lp.hpp>
 #include <phipack/compact/npt.hpp>
 #include <phipack/io/point_file.hpp>
@@ -66,28 +68,11 @@ phipack::Packing<Poly> starting_packing(const std::string& solid, const std::str
   if (from.empty())
     return phipack::dilute_packing<Poly>(
         {solid_named(solid, hull)}, n, [](std::size_t) { return 0; }, seed);
-  std::ifstream in(from);
-  if (!in) throw std::invalid_argument("cannot read packing file " + from);
-  auto packing = phipack_examples::polyhedra_from_json(nlohmann::json::parse(in));
+  auto packing =
+      phipack::packing_as<Poly>(phipack::read_packing(from).packing, "phipack-jam --from (convex polyhedra)");
   if (packing.empty()) throw std::invalid_argument("the packing file " + from + " holds no objects");
   if (packing.container()) into_periodic_cell(packing, dilate);
   return packing;
-}
-
-nlohmann::json packing_json(const phipack::Packing<Poly>& packing) {
-  nlohmann::json objects = nlohmann::json::array();
-  for (std::size_t i = 0; i < packing.size(); ++i)
-    objects.push_back({{"shape", packing.shape_index(i)},
-                       {"position", phipack_examples::to_json(packing.placement(i).translation)},
-                       {"rotation", phipack_examples::to_json(packing.placement(i).rotation)}});
-  nlohmann::json shapes = nlohmann::json::array();
-  for (const auto& s : packing.shapes()) shapes.push_back(phipack_examples::shape_json(s));
-  return {{"format", "phipack-packing"},
-          {"version", 1},
-          {"units", "mean width"},
-          {"container", phipack_examples::container_json(*packing.periodic_cell())},
-          {"shapes", shapes},
-          {"objects", objects}};
 }
 
 /// The pressures measured along the run: imposed beside held.
@@ -309,8 +294,7 @@ int main(int argc, char** argv) {
   const auto certificate = phipack::certify(packing, {0.0, 1e-9, 0.0});
   const auto order = phipack::order_measures(packing, 0.02 * radius, 0.02 * radius);
   const double density = phipack::density(packing);
-  phipack_examples::write_atomically((std::filesystem::path(out) / "packing.json").string(),
-                                     packing_json(packing).dump());
+  phipack::write_packing((std::filesystem::path(out) / "packing.json").string(), packing, {"mean width", {}});
   write_ply_of(packing, (std::filesystem::path(out) / "packing.ply").string());
   nlohmann::json summary =
       summary_json(hull.empty() ? solid : "hull=" + hull, n, o.seed, density, report, order, certificate);

@@ -5,6 +5,8 @@
 
 #include "../common/packing_io.hpp"
 
+#include <phipack/io/packing_file.hpp>
+
 #include <phipack/platform.hpp>
 
 #include <fmt/core.h>
@@ -26,9 +28,7 @@ inline std::string counts_text(const std::vector<int>& c) {
 /// A part in the packing file: its shape, or for a union {"type": "union", "members": [{"shape",
 /// "position", "rotation"}, …]} in the part's frame.
 inline nlohmann::json part_json(const platform::Oriented& o) {
-  const auto convex = [](const platform::Member& p) {
-    return std::visit([](const auto& s) { return phipack_examples::shape_json(s); }, p.shape);
-  };
+  const auto convex = [](const platform::Member& p) { return phipack::shape_json(p.shape); };
   if (o.members.size() == 1) return convex(o.members.front());
   nlohmann::json members = nlohmann::json::array();
   for (const auto& p : o.members)

@@ -5,6 +5,7 @@
 
 #include "../common/packing_io.hpp"
 
+#include <phipack/io/packing_file.hpp>
 #include <phipack/pour.hpp>
 
 #include <fmt/core.h>
@@ -35,27 +36,14 @@ inline nlohmann::json finish(const Run& run, const pour::Pouring& p, double seco
   const Vec3<double> box = o.container;
   std::vector<phipack_examples::Mesh> meshes;
   std::vector<std::array<int, 3>> colours;
-  nlohmann::json shapes = nlohmann::json::array(), objects = nlohmann::json::array();
-  std::map<int, int> shape_index;
+  phipack::PackingFileExtras extras{"um", {}};
   for (std::size_t k = 0; k < r.kept.size(); ++k) {
     const int s = r.packing.shape_index(k);
-    const auto& at = r.packing.placement(k);
-    auto [it, fresh] = shape_index.try_emplace(s, int(shapes.size()));
-    if (fresh) shapes.push_back(phipack_examples::shape_json(r.packing.shapes()[std::size_t(s)]));
-    objects.push_back({{"shape", it->second},
-                       {"position", to_json(at.translation)},
-                       {"rotation", to_json(at.rotation)},
-                       {"size_class", p.shape_class(s)}});
-    meshes.push_back(phipack_examples::world_mesh(r.packing.shapes()[std::size_t(s)], at));
+    extras.size_class.push_back(p.shape_class(s));
+    meshes.push_back(phipack_examples::world_mesh(r.packing.shapes()[std::size_t(s)], r.packing.placement(k)));
     colours.push_back(phipack_examples::palette(std::size_t(p.shape_class(s))));
   }
-  nlohmann::json packing{{"format", "phipack-packing"},
-                         {"version", 1},
-                         {"units", "um"},
-                         {"container", {{"type", "cuboid"}, {"size", to_json(box)}}},
-                         {"shapes", shapes},
-                         {"objects", objects}};
-  phipack_examples::write_atomically((run.dir / "packing.json").string(), packing.dump());
+  phipack::write_packing((run.dir / "packing.json").string(), r.packing, extras);
   phipack_examples::write_ply((run.dir / "packing.ply").string(), meshes, colours);
   const std::string caption =
       fmt::format("{}: {} particles, filling factor {:.2f} %", run.name, r.kept.size(), 100 * r.filling_factor);

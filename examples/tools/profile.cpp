@@ -5,7 +5,7 @@
 // fractions, and with --json writes the same as JSON.
 //
 //   phipack-profile packing.json [--bin 0.25] [--slabs 12] [--skin 2] [--json profile.json]
-#include "../common/packing_io.hpp"
+#include <phipack/io/packing_file.hpp>
 
 #include <phipack/scene/profile.hpp>
 
@@ -29,9 +29,8 @@ int main(int argc, char** argv) {
   app.add_option("--json", json_out, "also write the profile as JSON");
   CLI11_PARSE(app, argc, argv);
   try {
-    std::ifstream in(input);
-    if (!in) throw std::invalid_argument("cannot read " + input);
-    const auto packing = phipack_examples::polyhedra_from_json(nlohmann::json::parse(in));
+    const auto packing = phipack::packing_as<phipack::ConvexPolyhedron<double>>(phipack::read_packing(input).packing,
+                                                                                "phipack-profile (convex polyhedra)");
     if (!packing.container()) throw std::invalid_argument(input + " is not a walled packing");
     double d = 0;  // the mean Feret diameter of the objects: the mean of their mean widths
     for (std::size_t i = 0; i < packing.size(); ++i) d += packing.shape(i).mean_width() / double(packing.size());

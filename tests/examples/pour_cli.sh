@@ -23,6 +23,26 @@ p["objects"][1]["position"] = p["objects"][0]["position"]
 json.dump(p, open(sys.argv[2], "w"))
 PY
 if python3 "$checker" "$dir/bad.json" > /dev/null; then echo "checker missed a planted overlap"; exit 1; fi
+# Two unit cubes 1e-9 into each other (or into a wall) are an overlap, not round-off: exit 1 naming
+# the pair; 1e-9 apart they hold.
+python3 - "$dir" <<'PY'
+import json, sys
+cube = {"type": "convex_polyhedron",
+        "vertices": [[x, y, z] for x in (-0.5, 0.5) for y in (-0.5, 0.5) for z in (-0.5, 0.5)],
+        "faces": [[0, 1, 3, 2], [4, 6, 7, 5], [0, 4, 5, 1], [2, 3, 7, 6], [0, 2, 6, 4], [1, 5, 7, 3]]}
+def packing(second_x, wall=4.0):
+    eye = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
+    return {"format": "phipack-packing", "version": 1, "units": "mm",
+            "container": {"type": "cuboid", "size": [wall, 2, 2]}, "shapes": [cube],
+            "objects": [{"shape": 0, "position": [1, 1, 1], "rotation": eye},
+                        {"shape": 0, "position": [second_x, 1, 1], "rotation": eye}]}
+for name, p in {"deep": packing(2 - 1e-9), "apart": packing(2 + 1e-9), "out": packing(2 + 1e-9, 2.5 - 1e-9)}.items():
+    json.dump(p, open(f"{sys.argv[1]}/cubes-{name}.json", "w"))
+PY
+python3 "$checker" "$dir/cubes-apart.json" > /dev/null
+if python3 "$checker" "$dir/cubes-deep.json" > /dev/null 2> "$dir/deep.err"; then echo "checker missed a 1e-9 overlap"; exit 1; fi
+grep -q "objects 0 and 1 overlap" "$dir/deep.err"
+if python3 "$checker" "$dir/cubes-out.json" > /dev/null 2>&1; then echo "checker missed a 1e-9 wall violation"; exit 1; fi
 # A key the packing format does not know is refused, by name.
 python3 - "$dir/whole/packing.json" "$dir/unknown.json" <<'PY'
 import json, sys

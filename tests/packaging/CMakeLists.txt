@@ -3,7 +3,7 @@
 # function call, the pour of phipack::pour.
 cmake_minimum_required(VERSION 3.25)
 project(phipack_consumer LANGUAGES CXX)
-find_package(phipack 0.11 CONFIG REQUIRED)
+find_package(phipack 0.12 CONFIG REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE phipack::phipack)
 add_executable(consumer-pour pour.cpp)
