@@ -62,3 +62,14 @@ if(PHIPACK_BUILD_TESTS AND TARGET phipack-certify AND TARGET phipack-pour AND TA
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/examples/certify_cli.sh $<TARGET_FILE:phipack-certify>
                    $<TARGET_FILE:phipack-pour> $<TARGET_FILE:phipack-jam> $<TARGET_FILE:phipack-platform>)
 endif()
+# HOOMD-blue's GSD both ways, with Debian's python3-gsd (under Debian's /usr/bin/python3).
+if(PHIPACK_BUILD_TESTS AND TARGET phipack-certify AND TARGET phipack-jam)
+  execute_process(COMMAND /usr/bin/python3 -c "import gsd.hoomd" RESULT_VARIABLE gsd_missing OUTPUT_QUIET ERROR_QUIET)
+  if(gsd_missing EQUAL 0)
+    add_test(NAME examples.gsd_cli
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/examples/gsd_cli.sh $<TARGET_FILE:phipack-certify>
+                     $<TARGET_FILE:phipack-jam> ${CMAKE_CURRENT_SOURCE_DIR}/tools/gsd_packing.py)
+  else()
+    message(STATUS "phipack: /usr/bin/python3 cannot import gsd (Debian's python3-gsd): the GSD test is skipped")
+  endif()
+endif()
