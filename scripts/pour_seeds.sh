@@ -38,7 +38,7 @@ export build out
 export OPTIONS="${options[*]}"
 echo "phipack-pour ${options[*]}, seeds $first to $last"
 echo
-echo "| seed | particles | filling factor | least proven distance | max overlap | certified | checker: largest penetration | checker |"
+echo "| seed | particles | filling factor | least proven distance (µm) | max overlap (µm) | certified | checker: largest penetration (µm) | checker |"
 echo "|---:|---:|---:|---:|---:|---|---:|---|"
 seq "$first" "$last" | xargs -P "$(nproc)" -I{} bash -c 'options=($OPTIONS); one {}' | sort -t'|' -k2 -n | tee "$out/table.md"
 held=$(grep -c "| yes |.*| holds |" "$out/table.md" || true)
