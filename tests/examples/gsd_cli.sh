@@ -3,7 +3,8 @@
 # and back is the same packing, bit for bit, with the same certificate; a frame written by
 # gsd.hoomd itself (a sheared box, octahedra, quaternions) is read with HOOMD's conventions,
 # certified by phipack-certify, and refused with the pair named once one particle is moved into
-# its neighbour; shapes GSD cannot hold are refused with a sentence.
+# its neighbour, and continued by phipack-jam --from; shapes GSD cannot hold are refused with a
+# sentence.
 set -euo pipefail
 certify="$1"
 jam="$2"
@@ -64,6 +65,9 @@ assert abs(r[0][0] - c) < 1e-7 and abs(r[1][0] - c) < 1e-7 and abs(r[0][1] + c) 
 assert len(p["shapes"][0]["faces"]) == 8
 PY
 "$certify" "$dir/hoomd.json" | grep -q "^holds:"
+# ... and continued by phipack-jam.
+"$jam" --from "$dir/hoomd.json" --quick-sweeps 50 --sweeps 20 --ramp-sweeps 0 --quiet --out "$dir/continued" > /dev/null
+grep -q '"holds": true' "$dir/continued/summary.json"
 "$py" "$tool" to-packing "$dir/moved.gsd" "$dir/moved.json" > /dev/null
 set +e
 out=$("$certify" "$dir/moved.json")
