@@ -12,6 +12,7 @@ add_executable(phipack-tests
   shapes/shape_union.cpp
   shapes/user_shape.cpp
   io/point_file.cpp
+  io/ply.cpp
   scene/cell_grid.cpp
   scene/certificate.cpp
   scene/close_pairs.cpp

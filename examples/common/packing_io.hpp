@@ -4,6 +4,7 @@
 // part of the library: the examples need nlohmann-json, the library's geometry does not.
 #pragma once
 
+#include <phipack/io/ply.hpp>
 #include <phipack/phipack.hpp>
 
 #include <nlohmann/json.hpp>
@@ -24,95 +25,15 @@ using phipack::Mat3;
 using phipack::Placement;
 using phipack::Vec3;
 
-/// A triangle mesh in world coordinates (for PLY, and for pictures).
-struct Mesh {
-  std::vector<Vec3<double>> vertices;
-  std::vector<std::array<int, 3>> triangles;
-};
+// The meshes and PLY writer are the library's (phipack/io/ply.hpp); the pictures draw them.
+using phipack::append;
+using phipack::Mesh;
+using phipack::world_mesh;
+using phipack::write_ply;
 
 inline nlohmann::json to_json(const Vec3<double>& v) { return {v[0], v[1], v[2]}; }
 inline nlohmann::json to_json(const Mat3<double>& m) {
   return {{m(0, 0), m(0, 1), m(0, 2)}, {m(1, 0), m(1, 1), m(1, 2)}, {m(2, 0), m(2, 1), m(2, 2)}};
-}
-
-/// Local-frame mesh of a shape; round shapes get `segments` around.
-inline Mesh local_mesh(const phipack::ConvexPolyhedron<double>& p, int /*segments*/ = 0) {
-  Mesh m{p.vertices(), {}};
-  for (const auto& face : p.faces()) {
-    for (std::size_t k = 1; k + 1 < face.size(); ++k) m.triangles.push_back({face[0], face[k], face[k + 1]});
-  }
-  return m;
-}
-/// Two discs (bottom centre b, top centre t, radius r, in planes z = const) joined by a side.
-inline Mesh disc_pair_mesh(const Vec3<double>& b, const Vec3<double>& t, double r, int segments) {
-  Mesh m;
-  for (int ring = 0; ring < 2; ++ring) {
-    const Vec3<double>& c = ring == 0 ? b : t;
-    for (int k = 0; k < segments; ++k) {
-      const double a = 2 * std::numbers::pi * k / segments;
-      m.vertices.push_back(c + Vec3<double>(r * std::cos(a), r * std::sin(a), 0));
-    }
-  }
-  const int n = segments;
-  for (int k = 0; k < n; ++k) {
-    const int k1 = (k + 1) % n;
-    m.triangles.push_back({k, k1, n + k1});
-    m.triangles.push_back({k, n + k1, n + k});
-  }
-  for (int k = 1; k + 1 < n; ++k) {
-    m.triangles.push_back({0, k + 1, k});          // bottom, facing −z
-    m.triangles.push_back({n, n + k, n + k + 1});  // top, facing +z
-  }
-  return m;
-}
-inline Mesh local_mesh(const phipack::Cylinder<double>& c, int segments = 48) {
-  return disc_pair_mesh({0, 0, -c.length() / 2}, {0, 0, c.length() / 2}, c.radius(), segments);
-}
-inline Mesh local_mesh(const phipack::ObliqueCylinder<double>& c, int segments = 48) {
-  const Vec3<double> t = c.top_center();
-  return disc_pair_mesh(-t, t, c.radius(), segments);
-}
-
-/// The mesh of a placed shape in world coordinates.
-template <class Shape>
-Mesh world_mesh(const Shape& shape, const Placement<double>& at, int segments = 48) {
-  Mesh m = local_mesh(shape, segments);
-  for (auto& v : m.vertices) v = at.to_world(v);
-  return m;
-}
-
-/// Appends b to a.
-inline void append(Mesh& a, const Mesh& b) {
-  const int base = static_cast<int>(a.vertices.size());
-  a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
-  for (const auto& t : b.triangles) a.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
-}
-
-/// ASCII PLY with one colour per object (`colours[k]` for the triangles of mesh k).
-inline void write_ply(const std::string& path, const std::vector<Mesh>& meshes,
-                      const std::vector<std::array<int, 3>>& colours) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
-  std::size_t nv = 0, nf = 0;
-  for (const auto& m : meshes) {
-    nv += m.vertices.size();
-    nf += m.triangles.size();
-  }
-  out << "ply\nformat ascii 1.0\ncomment phipack packing\nelement vertex " << nv
-      << "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\n"
-         "property uchar blue\nelement face "
-      << nf << "\nproperty list uchar int vertex_indices\nend_header\n";
-  for (std::size_t k = 0; k < meshes.size(); ++k) {
-    for (const auto& v : meshes[k].vertices) {
-      out << v[0] << ' ' << v[1] << ' ' << v[2] << ' ' << colours[k][0] << ' ' << colours[k][1] << ' ' << colours[k][2]
-          << '\n';
-    }
-  }
-  std::size_t base = 0;
-  for (const auto& m : meshes) {
-    for (const auto& t : m.triangles) out << "3 " << t[0] + base << ' ' << t[1] + base << ' ' << t[2] + base << '\n';
-    base += m.vertices.size();
-  }
 }
 
 /// Convex hull of 2-D points (monotone chain), counter-clockwise.

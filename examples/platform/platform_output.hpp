@@ -30,12 +30,13 @@ inline std::string counts_text(const std::vector<int>& c) {
 inline nlohmann::json part_json(const platform::Oriented& o) {
   const auto convex = [](const platform::Member& p) { return phipack::shape_json(p.shape); };
   if (o.members.size() == 1) return convex(o.members.front());
-  nlohmann::json members = nlohmann::json::array();
-  for (const auto& p : o.members)
-    members.push_back({{"shape", convex(p)},
-                       {"position", phipack_examples::to_json(p.local.translation)},
-                       {"rotation", phipack_examples::to_json(p.local.rotation)}});
-  return {{"type", "union"}, {"members", members}};
+  std::vector<nlohmann::json> shapes;
+  std::vector<phipack::Placement<double>> locals;
+  for (const auto& p : o.members) {
+    shapes.push_back(convex(p));
+    locals.push_back(p.local);
+  }
+  return phipack::union_json(shapes, locals);
 }
 
 /// The mesh of a part placed at `at` (the identity: in its own frame), its members' meshes together.
@@ -52,7 +53,8 @@ inline phipack_examples::Mesh part_mesh(const platform::Oriented& o, const phipa
 /// Writes board b (1-based file number b + 1) and returns its entry in summary.json's "boards".
 inline nlohmann::json write_board(const platform::Scene& scene, const platform::CertifiedBoard& cb, std::size_t b,
                                   const std::string& out, bool stl) {
-  nlohmann::json shapes = nlohmann::json::array(), objects = nlohmann::json::array();
+  nlohmann::json shapes = nlohmann::json::array();
+  std::vector<phipack::FileObject> objects;
   std::vector<phipack_examples::Mesh> meshes;
   std::vector<std::array<int, 3>> colours;
   std::map<const platform::Oriented*, int> index;
@@ -68,22 +70,14 @@ inline nlohmann::json write_board(const platform::Scene& scene, const platform::
     auto at = phipack::to_placement(p.o->rotation);
     at.translation = p.position;
     items.push_back({it->second, at});
-    objects.push_back({{"shape", it->second},
-                       {"position", phipack_examples::to_json(at.translation)},
-                       {"rotation", phipack_examples::to_json(at.rotation)},
-                       {"geometry", scene.geometries[std::size_t(p.geometry)].name}});
+    objects.push_back({it->second, at, {{"geometry", scene.geometries[std::size_t(p.geometry)].name}}});
     meshes.push_back(part_mesh(*p.o, at, 24));
     colours.push_back(phipack_examples::palette(std::size_t(p.geometry)));
   }
   const Vec3<double> box(scene.x, scene.y, scene.height);
-  const nlohmann::json packing{{"format", "phipack-packing"},
-                               {"version", 1},
-                               {"units", "mm"},
-                               {"container", {{"type", "cuboid"}, {"size", phipack_examples::to_json(box)}}},
-                               {"shapes", shapes},
-                               {"objects", objects}};
   const std::string stem = fmt::format("{}/platform-{}", out, b + 1);
-  phipack_examples::write_atomically(stem + ".json", packing.dump());
+  phipack::write_file_json(stem + ".json", phipack::file_json(phipack::container_json(phipack::Container{box, true}),
+                                                              shapes, objects, "mm"));
   if (stl) platform::write_stl(stem + ".stl", part_meshes, items);
 #if PHIPACK_WITH_3MF
   platform::write_3mf(stem + ".3mf", part_meshes, items);

@@ -11,8 +11,9 @@ int main() {
                                           phipack::Placement<double>::translated({1.5, 0, 0}));
   const phipack::Packing<phipack::ConvexPolyhedron<double>> packing(
       {cube}, {0, 0},
-      {phipack::Placement<double>::translated({0.5, 0.5, 0.5}), phipack::Placement<double>::translated({2, 0.5, 0.5})},
-      phipack::Container{{3, 1, 1}});
+      {phipack::Placement<double>::translated({0.55, 0.55, 0.55}),
+       phipack::Placement<double>::translated({2.05, 0.55, 0.55})},
+      phipack::Container{{3.1, 1.1, 1.1}});  // 0.05 inside every wall: a face on a wall is not proven inside
   phipack::CertifyOptions<double> o;
   o.reach = 1;
   const auto c = phipack::certify(packing, o);

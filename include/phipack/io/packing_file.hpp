@@ -316,50 +316,100 @@ struct PackingFileExtras {
   std::vector<int> size_class;  ///< per object, or empty
 };
 
+/// One object as a file holds it: its shape's index in the file's shapes, its placement, and
+/// informative fields ("geometry", "size_class", "owner") merged in as given.
+struct FileObject {
+  int shape = 0;
+  Placement<double> placement;
+  nlohmann::json fields = nlohmann::json::object();
+};
+
+/// The container as a file holds it.
+inline nlohmann::json container_json(const Container& box) {
+  nlohmann::json c{{"type", "cuboid"}, {"size", detail::json_vec(box.size)}};
+  if (!box.lid) c["lid"] = false;
+  return c;
+}
+inline nlohmann::json container_json(const PeriodicCell& cell) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int k = 0; k < 3; ++k) rows.push_back(detail::json_vec(cell.vector(k)));
+  return {{"type", "periodic"}, {"cell", rows}};
+}
+
+/// A union of convex members (their shape_json), each at its placement in the union's frame.
+inline nlohmann::json union_json(const std::vector<nlohmann::json>& member_shapes,
+                                 const std::vector<Placement<double>>& member_placements) {
+  if (member_shapes.size() != member_placements.size() || member_shapes.empty())
+    throw invalid_input("phipack: union_json needs one placement per member, and a member");
+  nlohmann::json members = nlohmann::json::array();
+  for (std::size_t m = 0; m < member_shapes.size(); ++m)
+    members.push_back({{"shape", member_shapes[m]},
+                       {"position", detail::json_vec(member_placements[m].translation)},
+                       {"rotation", detail::json_matrix(member_placements[m].rotation)}});
+  return {{"type", "union"}, {"members", members}};
+}
+
+/// A whole file from its parts: a container (container_json), shapes (shape_json, union_json)
+/// and objects. For files whose objects are composed otherwise than a Packing's are (a build
+/// platform's parts, each a union in its own frame); packing_json is this for a Packing.
+inline nlohmann::json file_json(const nlohmann::json& container, const nlohmann::json& shapes,
+                                const std::vector<FileObject>& objects, const std::string& units) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& o : objects) {
+    if (o.shape < 0 || std::size_t(o.shape) >= shapes.size())
+      throw invalid_input("phipack: file_json: an object's shape index is out of range");
+    nlohmann::json j{{"shape", o.shape},
+                     {"position", detail::json_vec(o.placement.translation)},
+                     {"rotation", detail::json_matrix(o.placement.rotation)}};
+    for (const auto& item : o.fields.items()) j[item.key()] = item.value();
+    list.push_back(std::move(j));
+  }
+  return {{"format", "phipack-packing"}, {"version", 1},     {"units", units},
+          {"container", container},      {"shapes", shapes}, {"objects", list}};
+}
+
 /// The packing as the file's JSON: one object per object of the packing, each with its own
 /// shape's index; objects that share an owner with another are written with an "owner" label.
 template <class Shape>
 nlohmann::json packing_json(const Packing<Shape>& packing, const PackingFileExtras& extras = {}) {
-  nlohmann::json shapes = nlohmann::json::array(), objects = nlohmann::json::array();
+  nlohmann::json shapes = nlohmann::json::array();
   for (const auto& s : packing.shapes()) shapes.push_back(shape_json(s));
   std::map<int, int> members;  // owner → objects with it
   for (int o : packing.owner()) ++members[o];
+  std::vector<FileObject> objects;
   for (std::size_t i = 0; i < packing.size(); ++i) {
-    const auto& p = packing.placement(i);
-    nlohmann::json o{{"shape", packing.shape_index(i)},
-                     {"position", detail::json_vec(p.translation)},
-                     {"rotation", detail::json_matrix(p.rotation)}};
-    if (!packing.owner().empty() && members[packing.owner()[i]] > 1) o["owner"] = packing.owner()[i];
-    if (i < extras.size_class.size()) o["size_class"] = extras.size_class[i];
+    FileObject o{packing.shape_index(i), packing.placement(i)};
+    if (!packing.owner().empty() && members[packing.owner()[i]] > 1) o.fields["owner"] = packing.owner()[i];
+    if (i < extras.size_class.size()) o.fields["size_class"] = extras.size_class[i];
     objects.push_back(std::move(o));
   }
   nlohmann::json container;
-  if (const auto& cell = packing.periodic_cell()) {
-    nlohmann::json rows = nlohmann::json::array();
-    for (int k = 0; k < 3; ++k) rows.push_back(detail::json_vec(cell->vector(k)));
-    container = {{"type", "periodic"}, {"cell", rows}};
-  } else if (const auto& box = packing.container()) {
-    container = {{"type", "cuboid"}, {"size", detail::json_vec(box->size)}};
-    if (!box->lid) container["lid"] = false;
-  } else {
+  if (const auto& cell = packing.periodic_cell())
+    container = container_json(*cell);
+  else if (const auto& box = packing.container())
+    container = container_json(*box);
+  else
     throw invalid_input("phipack: write_packing needs a packing with a container or a periodic cell");
-  }
-  return {{"format", "phipack-packing"}, {"version", 1},     {"units", extras.units},
-          {"container", container},      {"shapes", shapes}, {"objects", objects}};
+  return file_json(container, shapes, objects, extras.units);
 }
 
-/// Writes the packing file atomically (to PATH.tmp, then renamed): a killed run never leaves half
-/// a file. Numbers are written to round trip exactly.
-template <class Shape>
-void write_packing(const std::string& path, const Packing<Shape>& packing, const PackingFileExtras& extras = {}) {
+/// Writes a file's JSON atomically (to PATH.tmp, then renamed): a killed run never leaves half a
+/// file. Numbers are written to round trip exactly.
+inline void write_file_json(const std::string& path, const nlohmann::json& file) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp);
     if (!out) throw invalid_input(path + ": cannot be written");
-    out << packing_json(packing, extras).dump() << '\n';
+    out << file.dump() << '\n';
     if (!out.flush()) throw invalid_input(path + ": cannot be written");
   }
   std::filesystem::rename(tmp, path);
+}
+
+/// Writes the packing file (packing_json), atomically.
+template <class Shape>
+void write_packing(const std::string& path, const Packing<Shape>& packing, const PackingFileExtras& extras = {}) {
+  write_file_json(path, packing_json(packing, extras));
 }
 
 }  // namespace phipack
