@@ -4,6 +4,7 @@
 // part of the library: the examples need nlohmann-json, the library's geometry does not.
 #pragma once
 
+#include <phipack/io/packing_file.hpp>
 #include <phipack/io/ply.hpp>
 #include <phipack/phipack.hpp>
 
@@ -25,10 +26,13 @@ using phipack::Mat3;
 using phipack::Placement;
 using phipack::Vec3;
 
-// The meshes and PLY writer are the library's (phipack/io/ply.hpp); the pictures draw them.
+// The meshes, the palette and the PLY writer are the library's (phipack/io/ply.hpp), and so is the
+// atomic write (phipack/io/packing_file.hpp); the pictures draw the meshes.
 using phipack::append;
 using phipack::Mesh;
+using phipack::palette;
 using phipack::world_mesh;
+using phipack::write_atomically;
 using phipack::write_ply;
 
 inline nlohmann::json to_json(const Vec3<double>& v) { return {v[0], v[1], v[2]}; }
@@ -98,32 +102,6 @@ inline void write_svg(const std::string& path, const std::vector<Mesh>& meshes,
     out << "\"/>\n";
   }
   out << "</svg>\n";
-}
-
-/// A colour per index from a fixed palette.
-inline std::array<int, 3> palette(std::size_t k) {
-  static constexpr std::array<std::array<int, 3>, 9> colours{{{31, 119, 180},
-                                                              {255, 127, 14},
-                                                              {44, 160, 44},
-                                                              {214, 39, 40},
-                                                              {148, 103, 189},
-                                                              {140, 86, 75},
-                                                              {227, 119, 194},
-                                                              {127, 127, 127},
-                                                              {188, 189, 34}}};
-  return colours[k % colours.size()];
-}
-
-/// Writes text atomically: to a temporary file, then renamed, so a killed run never leaves half a file.
-inline void write_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-    out << text;
-    if (!out.flush()) throw std::runtime_error("cannot write " + tmp);
-  }
-  std::filesystem::rename(tmp, path);
 }
 
 }  // namespace phipack_examples

@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
   const auto& packing = file.packing;
   double size = 0;
   for (std::size_t i = 0; i < packing.size(); ++i)
-    size += 2 * phipack::detail::radius_of(packing.shape(i)) / double(packing.size());
+    size += 2 * phipack::bounding_radius(packing.shape(i)) / double(packing.size());
   if (near < 0) near = 1e-3 * size;
   phipack::CertifyOptions<double> options;
   options.reach = std::max(rho, near);

@@ -35,7 +35,8 @@ void same(const Packing<FileShape>& a, const Packing<FileShape>& b) {
     CHECK(a.placement(i).translation == b.placement(i).translation);  // bit for bit
     CHECK(a.placement(i).rotation == b.placement(i).rotation);
     CHECK(a.shape(i).index() == b.shape(i).index());
-    CHECK(phipack::detail::volume_of(a.shape(i)) == phipack::detail::volume_of(b.shape(i)));
+    const auto volume = [](const FileShape& s) { return std::visit([](const auto& x) { return x.volume(); }, s); };
+    CHECK(volume(a.shape(i)) == volume(b.shape(i)));
   }
   const auto ca = phipack::certify(a), cb = phipack::certify(b);
   CHECK(ca.min_distance == cb.min_distance);

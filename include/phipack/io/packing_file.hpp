@@ -393,17 +393,21 @@ nlohmann::json packing_json(const Packing<Shape>& packing, const PackingFileExtr
   return file_json(container, shapes, objects, extras.units);
 }
 
-/// Writes a file's JSON atomically (to PATH.tmp, then renamed): a killed run never leaves half a
-/// file. Numbers are written to round trip exactly.
-inline void write_file_json(const std::string& path, const nlohmann::json& file) {
+/// Writes text atomically: to PATH.tmp, then renamed, so a killed run never leaves half a file.
+inline void write_atomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp);
     if (!out) throw invalid_input(path + ": cannot be written");
-    out << file.dump() << '\n';
+    out << text;
     if (!out.flush()) throw invalid_input(path + ": cannot be written");
   }
   std::filesystem::rename(tmp, path);
+}
+
+/// Writes a file's JSON atomically; numbers are written to round trip exactly.
+inline void write_file_json(const std::string& path, const nlohmann::json& file) {
+  write_atomically(path, file.dump() + "\n");
 }
 
 /// Writes the packing file (packing_json), atomically.

@@ -140,11 +140,9 @@ inline void write_ply(const std::string& path, const std::vector<Mesh>& meshes,
   if (!out.flush()) throw invalid_input(path + ": cannot be written");
 }
 
-/// The PLY of a packing: every object's convex parts, coloured by its shape index (a fixed
-/// palette of nine colours).
-template <class Shape>
-void write_ply(const std::string& path, const Packing<Shape>& packing, int segments = 48) {
-  static constexpr std::array<std::array<int, 3>, 9> palette{{{31, 119, 180},
+/// A colour per index (shape, size class, geometry) from a fixed palette of nine.
+inline std::array<int, 3> palette(std::size_t k) {
+  static constexpr std::array<std::array<int, 3>, 9> colours{{{31, 119, 180},
                                                               {255, 127, 14},
                                                               {44, 160, 44},
                                                               {214, 39, 40},
@@ -153,6 +151,12 @@ void write_ply(const std::string& path, const Packing<Shape>& packing, int segme
                                                               {227, 119, 194},
                                                               {127, 127, 127},
                                                               {188, 189, 34}}};
+  return colours[k % colours.size()];
+}
+
+/// The PLY of a packing: every object's convex parts, coloured by its shape index (palette).
+template <class Shape>
+void write_ply(const std::string& path, const Packing<Shape>& packing, int segments = 48) {
   std::vector<Mesh> meshes;
   std::vector<std::array<int, 3>> colours;
   for (std::size_t i = 0; i < packing.size(); ++i) {
@@ -161,7 +165,7 @@ void write_ply(const std::string& path, const Packing<Shape>& packing, int segme
       append(m, world_mesh(part, at, segments));
     });
     meshes.push_back(std::move(m));
-    colours.push_back(palette[std::size_t(packing.shape_index(i)) % palette.size()]);
+    colours.push_back(palette(std::size_t(packing.shape_index(i))));
   }
   write_ply(path, meshes, colours);
 }
