@@ -6,6 +6,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
+# A fixed seed (FUZZ_SEED, default 1) makes each run explore the same inputs, so a red run is the
+# change's and not chance's; FUZZ_SEED=0 draws one (libFuzzer's own), for exploring by hand.
+seed=${FUZZ_SEED:-1}
 shift || true
 build=${BUILD_DIR:-build-sanitize}
 targets=("$@")
@@ -18,7 +21,7 @@ for t in "${targets[@]}"; do
   mkdir -p "$work/corpus"
   cp -n tests/fuzz/corpus/"$t"/* "$work/corpus/" 2> /dev/null || true
   echo "fuzz: $t for ${seconds} s"
-  "$build/tests/fuzz/phipack-fuzz-$t" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 \
+  "$build/tests/fuzz/phipack-fuzz-$t" -max_total_time="$seconds" -seed="$seed" -timeout=20 -rss_limit_mb=4096 \
     -artifact_prefix="$work/" -print_final_stats=1 "$work/corpus" 2>&1 | grep -E "^#[0-9]+ +(DONE|INITED)|stat::number_of_executed_units|contract failed|ERROR|SUMMARY" || true
   found=$(find "$work" -maxdepth 1 -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | head -n 3)
   if [ -n "$found" ]; then
