@@ -3,6 +3,7 @@
 // tolerance of it.
 #include <phipack/distance/contact_along.hpp>
 #include <phipack/distance/ray_cast.hpp>
+#include <phipack/shapes/cylinder.hpp>
 #include <phipack/shapes/generators.hpp>
 #include <phipack/shapes/sphere.hpp>
 
@@ -96,4 +97,28 @@ TEST_CASE("ray_cast: on random polyhedra it finds contact_along's contacts, with
     CHECK(reached <= gap + tolerance * (1 + 1e-6));
   }
   CHECK(contacts > 100);
+}
+
+// Two needles (aspects 566 and 283) end to end: their support points make a tetrahedron 7e6 long
+// and 1e-5 thick, whose triple products once put the ray's point inside it and claimed a contact
+// 2e-5 short, where the tolerance is 5.6e-6 (found by the fuzzer).
+TEST_CASE("ray_cast: needles end to end are not met short of the gap by a flat tetrahedron", "[distance][ray_cast]") {
+  const phipack::Cylinder<double> a(12578.60133754948, 7121533.6286024861), b(7121.5336286024867, 4031945.9900456993);
+  Placement<double> pa, pb;
+  pa.translation = Vec3<double>(-4260.4628403820579, -3988.0656523013022, 0);
+  pa.rotation << -0.96671840426918842, 0.13376106428812512, 0.21809058789352204, 0.25584277759443202,
+      0.50542479188898093, 0.82406932529778476, 0, 0.85243988493294254, -0.5228252505144636;
+  pb.translation = Vec3<double>(-4260.4628403820579, -3988.0656523015246, 7676266.2211536327);
+  pb.rotation << -0.96667929397444352, -0.25592612777011536, 0.0057410561455273398, 0.25599051269393786,
+      -0.96643586094525846, 0.021692950230251001, -3.430213600191648e-06, 0.022439781718900004, 0.99974819638979184;
+  const Vec3<double> u(-0.032544, 0.014003, 7676266.222485);
+  const double gap = 0.0055767746051116141, tolerance = 5.5767746051116142e-06;
+  const auto cast = phipack::ray_cast(a, pa, b, pb, u, gap, tolerance, 5576.7746051116137);
+  Placement<double> at = pa;
+  at.translation += cast.travel * u;
+  const auto d = phipack::signed_distance(a, at, b, pb);
+  INFO("status " << int(cast.status) << " travel " << cast.travel << " distance " << d.lower << " … " << d.upper);
+  CHECK(d.upper >= gap);  // the travel keeps the gap
+  if (cast.status == RayCastStatus::contact) CHECK(d.lower <= gap + tolerance);
+  CHECK(cast.travel > 0.73);  // and it gets there: 2e-5 from the band, 3e6 from the start
 }

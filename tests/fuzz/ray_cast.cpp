@@ -20,10 +20,15 @@ template <class A, class B>
 void check(const A& a, const Placement<double>& pa, const B& b, const Placement<double>& pb, const Vec3<double>& u,
            double gap, double tolerance, double limit) {
   const auto r = phipack::ray_cast(a, pa, b, pb, u, gap, tolerance, limit);
+  Placement<double> at = pa;
+  at.translation += r.travel * u;
+  const auto d = std::isfinite(r.travel) ? phipack::signed_distance(a, at, b, pb) : phipack::SignedDistance<double>{};
   const auto text = [&] {
-    char head[300];
-    std::snprintf(head, sizeof head, "travel %.17g status %d iterations %d gap %.17g tolerance %.17g limit %.17g\n",
-                  r.travel, int(r.status), r.iterations, gap, tolerance, limit);
+    char head[400];
+    std::snprintf(head, sizeof head,
+                  "travel %.17g status %d iterations %d gap %.17g tolerance %.17g limit %.17g; there the distance "
+                  "is in [%.17g, %.17g]\n",
+                  r.travel, int(r.status), r.iterations, gap, tolerance, limit, d.lower, d.upper);
     return std::string(head) + "A " + fuzz::describe(pa) + "\nB " + fuzz::describe(pb) + "\nu " + std::to_string(u[0]) +
            " " + std::to_string(u[1]) + " " + std::to_string(u[2]);
   };
@@ -32,9 +37,7 @@ void check(const A& a, const Placement<double>& pa, const B& b, const Placement<
   if ((r.status == RayCastStatus::none || r.status == RayCastStatus::beyond_limit) && r.travel != limit)
     fuzz::fail("none and beyond_limit report the limit", text());
   if (!std::isfinite(r.travel)) return;  // no limit and no contact: nothing to measure
-  Placement<double> at = pa;
-  at.translation += r.travel * u;
-  const auto d = phipack::signed_distance(a, at, b, pb);
+
   const double reach = double(a.bounding_radius() + b.bounding_radius());
   const double slack = 1024 * std::numeric_limits<double>::epsilon() *
                        (reach + pa.translation.norm() + pb.translation.norm() + r.travel * u.norm());

@@ -1,8 +1,8 @@
 // How far a convex shape can travel along a line before it comes within a gap of another, by one
 // GJK ray cast (van den Bergen, "Ray casting against general convex objects with application to
 // continuous collision detection", 2004) on their Minkowski difference inflated by the gap. Each
-// iteration costs one support point of each shape; contact_along instead runs Newton's method
-// on full signed distances, several of them.
+// iteration costs one exact support point of each shape (a polytope is scanned, not climbed);
+// contact_along instead runs Newton's method on full signed distances, several of them.
 //
 // A travelling along u meets B at the least t with −t·u in D = A − B (A-centred frame). The cast
 // keeps a point x = −t·u outside D ⊕ ball(gap) and advances t to the plane of a support point
@@ -79,7 +79,14 @@ unsigned nearest_of_hull(const std::array<Vec3<S>, 4>& y, int count, Vec3<S>& ne
       const S det = d1.dot(d2.cross(d3));
       if (det == S(0)) continue;
       const S mu1 = -o.dot(d2.cross(d3)) / det, mu2 = -d1.dot(o.cross(d3)) / det, mu3 = -d1.dot(d2.cross(o)) / det;
-      if (mu1 > S(0) && mu2 > S(0) && mu3 > S(0) && mu1 + mu2 + mu3 < S(1)) keep(mask, Vec3<S>::Zero(), S(0));
+      // The point those weights give, not the origin: on a flat tetrahedron (a needle's support
+      // points, 1e6 long and 1e-5 thick) the triple products' round-off can place an origin that
+      // lies outside it inside, and a contact would be claimed short of it. Any weights give a
+      // point of the hull, so its distance bounds the set's from above whatever their error.
+      if (mu1 > S(0) && mu2 > S(0) && mu3 > S(0) && mu1 + mu2 + mu3 < S(1)) {
+        const Vec3<S> point = o + mu1 * d1 + mu2 * d2 + mu3 * d3;
+        keep(mask, point, point.squaredNorm());
+      }
     }
   }
   return best_mask;
@@ -106,7 +113,8 @@ RayCast<S> ray_cast(const A& a, const Placement<S>& pa, const B& b, const Placem
   const auto& cb = core_of(b);
   using CA = std::decay_t<decltype(ca)>;
   using CB = std::decay_t<decltype(cb)>;
-  const detail::MinkowskiDifference<CA, CB, S> d{
+  // Exact supports: the travel keeps the gap only if each plane it advances to supports the set.
+  const detail::MinkowskiDifference<CA, CB, S, detail::ExactSupport> d{
       {ca}, pa.rotation, {cb}, pb.rotation, detail::translation_between(pa, pb)};
   const S radius = gap + inflation_of(a) + inflation_of(b);  // D's inflation
   const auto support = [&](const Vec3<S>& v) {               // of D ⊕ ball(radius), along v ≠ 0

@@ -53,12 +53,22 @@ struct LocalSupport {
   }
 };
 
+/// Local support point of one shape, exact: the shape's own support (a polytope's full scan, or
+/// its climb past ties). For algorithms whose answer rests on every support point being one, as
+/// the ray cast's travel does: the plain climb can stop at a vertex that only ties a neighbour in
+/// round-off, on a face Qhull left convex only to its tolerance, far short of the true support.
+template <class Shape, class S>
+struct ExactSupport {
+  const Shape& shape;
+  Vec3<S> operator()(const Vec3<S>& d) const { return shape.support(d); }
+};
+
 /// Minkowski difference of A and B in A's centred frame, its points multiplied by `scale`.
-template <class SA, class SB, class S>
+template <class SA, class SB, class S, template <class, class> class Support = LocalSupport>
 struct MinkowskiDifference {
-  LocalSupport<SA, S> a;
+  Support<SA, S> a;
   const Mat3<S>& ra;
-  LocalSupport<SB, S> b;
+  Support<SB, S> b;
   const Mat3<S>& rb;
   Vec3<S> tb;      ///< B's translation relative to A's (already scaled)
   S scale = S(1);  ///< a power of two (exact): see frame_scale
