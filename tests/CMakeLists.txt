@@ -18,6 +18,7 @@ add_executable(phipack-tests
   scene/close_pairs.cpp
   scene/periodic_cell.cpp
   scene/pressure.cpp
+  scene/detail_pressure.cpp
   scene/profile.cpp
   scene/shape_set.cpp
   phi/quasi_phi.cpp
@@ -37,9 +38,12 @@ add_executable(phipack-tests
   distance/extremes.cpp
   compact/monte_carlo.cpp
   compact/npt.cpp
+  compact/detail_npt.cpp
   compact/event_chain.cpp
+  compact/detail_event_chain.cpp
   compact/piston.cpp
-  compact/stages.cpp)
+  compact/detail_stages.cpp
+  compact/detail_move_sizes.cpp)
 if(PHIPACK_WITH_NLOPT)
   target_sources(phipack-tests PRIVATE nlp/nlopt_backend.cpp nlp/packing_problem.cpp)
 endif()
@@ -59,7 +63,7 @@ if(PHIPACK_WITH_IPOPT)
   target_sources(phipack-tests PRIVATE nlp/ipopt_backend.cpp)
 endif()
 if(PHIPACK_WITH_CLP)
-  target_sources(phipack-tests PRIVATE lp/clp_backend.cpp compact/compaction.cpp compact/cell_lp.cpp)
+  target_sources(phipack-tests PRIVATE lp/clp_backend.cpp compact/compaction.cpp compact/detail_lp_stages.cpp compact/cell_lp.cpp)
 endif()
 if(PHIPACK_WITH_CBC)
   target_sources(phipack-tests PRIVATE lp/cbc_backend.cpp)

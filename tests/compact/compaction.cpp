@@ -11,16 +11,14 @@ using namespace phipack;
 
 namespace {
 
-// Every pair proven apart (lower bound ≥ 0) and every particle inside: the compaction's promise.
+// Every pair proven apart (lower bound ≥ 0) and every particle proven inside: the compaction's promise.
 template <class Shape>
 void require_certified(const std::vector<Shape>& shapes, const std::vector<int>& shape_of,
                        const std::vector<Placement<double>>& at, const Vec3<double>& box) {
-  for (std::size_t i = 0; i < at.size(); ++i) {
-    REQUIRE(detail::wall_slack(shapes[std::size_t(shape_of[i])], at[i], box, true) >= 0);
-    for (std::size_t j = i + 1; j < at.size(); ++j)
-      REQUIRE(detail::pair_lower(shapes[std::size_t(shape_of[i])], at[i], shapes[std::size_t(shape_of[j])], at[j]) >=
-              0);
-  }
+  const auto c = certify(Packing<Shape>(shapes, shape_of, at, Container{box, true}));
+  INFO("closest pair " << c.closest.first << ", " << c.closest.second << " at " << c.min_distance << "; worst outside "
+                       << c.worst_outside);
+  REQUIRE(c.holds());
 }
 
 // Compacts the packing of `at` in the box and writes the result back to `at`.
@@ -118,8 +116,7 @@ TEST_CASE("a scene of cylinders and spheres compacts through its shape set, and 
                                    Placement<double>::translated({1, 1, 4})};
   const std::vector<int> bell_of{0, 0};
   const auto r2 = compacted(bells, bell_of, b, box, o);
-  CHECK(detail::pair_lower(bells[0], b[0], bells[0], b[1]) >= 0);
-  CHECK(detail::wall_slack(bells[0], b[1], box, true) >= 0);
+  CHECK(certify(Packing<Bell>(bells, bell_of, b, Container{box, true})).holds());
   CHECK(r2.potential_after == Approx(1.9).margin(1e-3));  // standing on end, one on the other
 }
 
@@ -155,49 +152,4 @@ TEST_CASE("compaction rejects bad input with a clear error, naming the field", "
   bad = o;
   bad.max_steps = 1;
   CHECK(compact(p, bad, lp::ClpSolver{}).stopped == CompactionStop::max_steps);
-}
-
-TEST_CASE("LP compaction stages: blocks, the pairs within reach, the walls, the moves", "[compact]") {
-  // A 4 × 4 × 4 lattice of cubes 0.1 apart, blocks of about 8: every movable cube in one block,
-  // the blocks from the bottom up.
-  const std::vector<ConvexPolyhedron<double>> shapes{platonic_solid<double>(PlatonicSolid::cube, 1.0)};
-  std::vector<Placement<double>> at;
-  for (int z = 0; z < 4; ++z)
-    for (int y = 0; y < 4; ++y)
-      for (int x = 0; x < 4; ++x)
-        at.push_back(Placement<double>::translated({0.55 + 1.1 * x, 0.55 + 1.1 * y, 0.55 + 1.1 * z}));
-  Packing<ConvexPolyhedron<double>> packing(shapes, std::vector<int>(at.size(), 0), at, Container{{4.4, 4.4, 4.4}});
-  CompactionOptions o;
-  o.block_particles = 8;
-  o.movable.assign(at.size(), 1);
-  o.movable[5] = 0;
-  const auto [scene, placements] = detail::prepare_compaction(packing, o, "test");
-  auto work = placements;
-  ThreadCrew crew(1);
-  detail::LpCompaction<ConvexPolyhedron<double>> lp({packing, work, scene, crew, work.size()}, o);
-  lp.begin_step(0.05, 0.02);
-  const auto blocks = lp.blocks(0);
-  std::vector<int> seen(at.size(), 0);
-  double lowest_top = -1;
-  for (const auto& b : blocks) {
-    double low = 1e300;
-    for (std::size_t i : b) ++seen[i], low = std::min(low, work[i].translation.z());
-    CHECK(low >= lowest_top - 1e-12);  // bottom up
-    lowest_top = low;
-  }
-  for (std::size_t i = 0; i < at.size(); ++i) CHECK(seen[i] == (i == 5 ? 0 : 1));
-  // The pairs of a block: each face neighbour is 0.1 away, within the step's reach; a cube in a
-  // corner is 0.05 from its walls.
-  std::vector<std::size_t> corner{0, 1};
-  lp.activate(corner);
-  const auto pairs = lp.measure_pairs(corner);
-  int with_contacts = 0;
-  for (const auto& p : pairs) with_contacts += p.contacts.empty() ? 0 : 1;
-  CHECK(with_contacts >= 3);
-  for (const auto& p : pairs)
-    for (const auto& c : p.contacts) CHECK(c.d.lower >= 0.1 - 1e-9);
-  const auto walls = lp.measure_walls(corner);
-  CHECK(walls.slack[0] == Approx(0.05));
-  CHECK(walls.required[0] == Approx(0.5 * std::min(0.05, 0.5 * 2e-6 * scene.mean_radius)));
-  lp.deactivate(corner);
 }

@@ -73,7 +73,7 @@ TEST_CASE("Monte Carlo stages: acceptance, the cell a centre may not leave, the 
   CHECK_FALSE(run.stays_home(1, Placement<double>::translated({1, 1, 2.5 + 10})));
   // Proven apart from every neighbour: the floating cube may not move into the other.
   MonteCarloReport unused;
-  detail::CellWork work{detail::MoveCounts(1, {0, 0}), detail::MoveCounts(1, {0, 0}), 0};
+  detail::MoveCounters work(1, 2);
   CHECK(run.free_of_neighbours(1, placements[1], work));
   CHECK_FALSE(
       run.free_of_neighbours(1, Placement<double>::translated({1.2, 1, placements[0].translation.z() + 0.9}), work));

@@ -195,19 +195,6 @@ TEST_CASE("npt: bad packings are refused with a sentence", "[npt]") {
   CHECK_THROWS_WITH(phipack::npt_compress(overlapping, short_run()), Catch::Contains("objects 0 and 1"));
 }
 
-TEST_CASE("npt: the jamming fit recovers the free-volume equation of state", "[npt]") {
-  std::vector<phipack::NptSweep> sweeps;
-  for (double p = 100; p < 1e6; p *= 1.1) {
-    const double phi = 0.7 * p / (p + 6);  // βP·v̄ = 6·φ / (0.7 − φ)
-    sweeps.push_back({0, p, phi, 0, 0, 0});
-  }
-  const auto [jammed, slope] = phipack::detail::jamming_fit(sweeps);
-  CHECK(jammed == Approx(0.7).epsilon(1e-9));
-  CHECK(slope == Approx(6).epsilon(1e-9));
-  sweeps.resize(5);
-  CHECK(std::isnan(phipack::detail::jamming_fit(sweeps).first));
-}
-
 TEST_CASE("npt: SplitMix64 is the reference generator, so cell streams are the same everywhere", "[npt]") {
   phipack::SplitMix64 rng(0);
   CHECK(rng() == 0xe220a8397b1dcdafULL);  // the reference implementation's first output from state 0

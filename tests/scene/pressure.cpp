@@ -35,10 +35,11 @@ TEST_CASE("pressure: the contact scale of spheres and of cubes face to face is e
   // Unit cubes 1.25 apart along x touch at (1 − x)·1.25 = 1, x = 0.2.
   const auto cube = phipack::platonic_solid<double>(phipack::PlatonicSolid::cube, 1.0);
   const auto cubes = pair_at(cube, 1.25);
-  bool stopped = false;
-  const double x = phipack::detail::contact_scale(cube, cubes.placement(0), cube, cubes.placement(1), 0.5, stopped);
-  CHECK(x == Approx(0.2).margin(1e-8));
-  CHECK_FALSE(stopped);
+  const auto histogram = phipack::scale_histogram(cubes, 0.4, 40);
+  CHECK(histogram.counts[std::size_t(0.2 / histogram.bin())] +
+            histogram.counts[std::size_t(0.2 / histogram.bin()) - 1] ==
+        2);
+  CHECK(histogram.unresolved == 0);
   // Beyond max_scale: not counted.
   CHECK(phipack::scale_histogram(cubes, 0.1, 10).counts == std::vector<long>(10, 0));
 }

@@ -18,6 +18,7 @@
 #pragma once
 
 #include "phipack/compact/compaction_scene.hpp"
+#include "phipack/compact/move_sizes.hpp"
 #include "phipack/core/random.hpp"
 #include "phipack/core/thread_crew.hpp"
 #include "phipack/distance/separation.hpp"
@@ -161,15 +162,6 @@ class AxisCache {
   std::vector<Entry> entries_;
 };
 
-/// Trials and kept moves per shape and move kind (0: translation, 1: turn).
-using MoveCounts = std::vector<std::array<long, 2>>;
-
-/// One thread's counts, a cache line apart from the next thread's (they are written per move).
-struct alignas(64) CellWork {
-  MoveCounts tried, kept;
-  long pair_tests = 0;
-};
-
 /// One Monte Carlo compaction over `at` (the packing's placements, changed in place).
 ///
 /// Checkerboard cells: of side at least 2·(largest radius) + margin, so the neighbours of a
@@ -192,10 +184,9 @@ class MonteCarloRun {
         side_(2 * context.scene.largest_radius + margin_),
         axes_(context.n),
         blocker_(context.n, -1),
-        size_(std::size_t(context.scene.shape_count), {0.05 * context.scene.mean_radius, 0.05}),
-        zero_(std::size_t(context.scene.shape_count), std::array<long, 2>{0, 0}),
-        tried_(zero_),
-        kept_(zero_),
+        // Move kinds 0, a translation (lengths), and 1, a turn (radians).
+        sizes_(std::size_t(context.scene.shape_count), {0.05 * context.scene.mean_radius, 0.05},
+               {0.5 * context.scene.mean_radius, 0.5}, options.acceptance),
         temperature_(options.temperature) {
     for (int a = 0; a < 3; ++a)
       counts_[std::size_t(a)] = std::max(1L, long(std::ceil(context.scene.box.size[a] / side_)) + 1);
@@ -204,9 +195,8 @@ class MonteCarloRun {
 
   [[nodiscard]] double temperature() const { return temperature_; }
 
-  /// One sweep: every movable particle tried once, cell by cell, colour by colour. Returns the
-  /// moves tried and kept.
-  std::pair<long, long> sweep(long index, MonteCarloReport& report) {
+  /// One sweep: every movable particle tried once, cell by cell, colour by colour.
+  MoveTally sweep(long index, MonteCarloReport& report) {
     sweep_ = index;
     std::mt19937_64 master(options_.seed ^ (0x9e3779b97f4a7c15ULL * std::uint64_t(index + 1)));
     for (int a = 0; a < 3; ++a) shift_[a] = side_ * unit_uniform(master);
@@ -220,53 +210,35 @@ class MonteCarloRun {
     }
     pack_cells();
     sweep_seed_ = master();
-    long tried = 0, kept = 0;
+    MoveTally moves;
     for (int colour = 0; colour < 8; ++colour) {
       std::vector<std::array<long, 3>> mine;
       for (long z = (colour >> 2) & 1; z < counts_[2]; z += 2)
         for (long y = (colour >> 1) & 1; y < counts_[1]; y += 2)
           for (long x = colour & 1; x < counts_[0]; x += 2)
             if (!cells_[cell_index({x, y, z})].empty()) mine.push_back({x, y, z});
-      std::vector<CellWork> work(std::size_t(c_.crew.size()), CellWork{zero_, zero_, 0});
+      std::vector<MoveCounters> work(std::size_t(c_.crew.size()), MoveCounters(sizes_.types(), 2));
       c_.crew.for_each(mine.size(), [&](std::size_t m, int worker) { sweep_cell(mine[m], work[std::size_t(worker)]); });
       for (const auto& w : work) {
         report.pair_tests += w.pair_tests;
-        for (std::size_t k = 0; k < size_.size(); ++k)
-          for (std::size_t kind = 0; kind < 2; ++kind) {
-            tried_[k][kind] += w.tried[k][kind];
-            kept_[k][kind] += w.kept[k][kind];
-            tried += w.tried[k][kind];
-            kept += w.kept[k][kind];
-          }
+        sizes_.count(w);
+        moves += w.total();
       }
     }
-    return {tried, kept};
+    return moves;
   }
 
-  /// Larger moves when too many are kept, smaller when too few, once a shape and kind has been
-  /// tried 50 times since it was last tuned (a rare shape waits several sweeps); then the
-  /// temperature cools. Returns the mean translation and turn sizes.
-  std::pair<double, double> tune() {
-    const auto kinds = double(size_.size());
-    double mean_move = 0, mean_turn = 0;
-    for (std::size_t k = 0; k < size_.size(); ++k) {
-      for (std::size_t kind = 0; kind < 2; ++kind) {
-        if (tried_[k][kind] < 50) continue;
-        const double rate = double(kept_[k][kind]) / double(tried_[k][kind]);
-        const double factor = std::clamp(rate / options_.acceptance, 0.5, 1.5);
-        size_[k][kind] *= factor;
-        size_[k][kind] = std::min(size_[k][kind], kind == 0 ? 0.5 * c_.scene.mean_radius : 0.5);
-        tried_[k][kind] = kept_[k][kind] = 0;
-      }
-      mean_move += size_[k][0] / kinds;
-      mean_turn += size_[k][1] / kinds;
-    }
+  /// The move sizes tuned (MoveSizes: every 50 trials of a shape and kind), then the temperature
+  /// cooled.
+  void tune() {
+    sizes_.tune();
     temperature_ *= cooling_;
-    return {mean_move, mean_turn};
   }
+  /// The move sizes, per shape type and kind (0: translation, 1: turn).
+  [[nodiscard]] const MoveSizes& move_sizes() const { return sizes_; }
 
   /// One cell's moves, in an order drawn from the cell's own stream.
-  void sweep_cell(const std::array<long, 3>& c, CellWork& work) {
+  void sweep_cell(const std::array<long, 3>& c, MoveCounters& work) {
     auto& members = cells_[cell_index(c)];
     if (members.empty()) return;
     std::mt19937_64 rng(sweep_seed_ ^ (0xbf58476d1ce4e5b9ULL * std::uint64_t(cell_index(c) + 1)));
@@ -280,14 +252,14 @@ class MonteCarloRun {
       const auto k = std::size_t(c_.packing.shape_index(i));
       const int kind = unit_uniform(rng) < 0.5 ? 0 : 1;
       const Placement<double> trial = trial_move(i, kind, rng, gauss);
-      ++work.tried[k][std::size_t(kind)];
+      work.trial(k, std::size_t(kind));
       const double draw = unit_uniform(rng);  // drawn for every move, so the stream does not depend on the outcome
       if (!metropolis(i, up_lift(i, trial), draw) || !stays_home(i, trial) || !inside_walls(i, trial) ||
           !free_of_neighbours(i, trial, work))
         continue;
       c_.at[i] = trial;
       packed_[cell_index(home_[i])][slot_[i]] = packed_centre(i);
-      ++work.kept[k][std::size_t(kind)];
+      work.keep(k, std::size_t(kind));
     }
   }
 
@@ -298,13 +270,13 @@ class MonteCarloRun {
     const auto k = std::size_t(c_.packing.shape_index(i));
     Placement<double> trial = c_.at[i];
     if (kind == 0) {
-      for (int a = 0; a < 3; ++a) trial.translation[a] += size_[k][0] * (2 * unit_uniform(rng) - 1);
+      for (int a = 0; a < 3; ++a) trial.translation[a] += sizes_.size(k, 0) * (2 * unit_uniform(rng) - 1);
     } else {
       // Drawn in a fixed order (a constructor's arguments have none: compilers differ), z first:
       // the order GCC gave, so the documented trajectories stand.
       const double z = gauss(rng), y = gauss(rng), x = gauss(rng);
       Vec3<double> w(x, y, z);
-      w *= size_[k][1] * unit_uniform(rng) / std::max(w.norm(), 1e-300);
+      w *= sizes_.size(k, 1) * unit_uniform(rng) / std::max(w.norm(), 1e-300);
       trial = moved(c_.at[i], Vec3<double>::Zero(), w, 1.0);
     }
     return trial;
@@ -343,7 +315,7 @@ class MonteCarloRun {
   /// that blocked this particle's last rejected move is tested first: it usually blocks the next
   /// one too, and then one test decides instead of a dozen. Only a blocker in the cells around is
   /// looked at: any other may be moving on another thread.
-  bool free_of_neighbours(std::size_t i, const Placement<double>& trial, CellWork& work) {
+  bool free_of_neighbours(std::size_t i, const Placement<double>& trial, MoveCounters& work) {
     const auto& h = home_[i];
     const auto around = [&](int j) {
       for (int a = 0; a < 3; ++a)
@@ -399,7 +371,7 @@ class MonteCarloRun {
   [[nodiscard]] double up_lift(std::size_t i, const Placement<double>& trial) const {
     return c_.scene.up.dot(trial.translation - c_.at[i].translation);
   }
-  bool apart_from(std::size_t i, const Placement<double>& trial, int j, CellWork& work) {
+  bool apart_from(std::size_t i, const Placement<double>& trial, int j, MoveCounters& work) {
     const auto jj = std::size_t(j);
     const double reach = c_.scene.radius[i] + c_.scene.radius[jj] + margin_;
     if ((c_.at[jj].translation - trial.translation).squaredNorm() > reach * reach) return true;
@@ -416,10 +388,9 @@ class MonteCarloRun {
   std::vector<std::vector<Eigen::Vector4d>> packed_;  ///< per cell, beside cells_ (pack_cells)
   std::vector<std::size_t> slot_;                     ///< per particle, its place in its cell's lists
   double packed_slack_ = 0;
-  std::vector<AxisCache> axes_;              ///< per particle
-  std::vector<int> blocker_;                 ///< per particle, the neighbour that blocked its last rejected move
-  std::vector<std::array<double, 2>> size_;  ///< move sizes per shape and kind, tuned as the sweeps go
-  MoveCounts zero_, tried_, kept_;
+  std::vector<AxisCache> axes_;  ///< per particle
+  std::vector<int> blocker_;     ///< per particle, the neighbour that blocked its last rejected move
+  MoveSizes sizes_;              ///< per shape and kind, tuned as the sweeps go
   double temperature_;
   double cooling_ = options_.cooling();
   long sweep_ = 0;
@@ -448,16 +419,16 @@ MonteCarloReport monte_carlo_compact(Packing<Shape>& packing, const MonteCarloOp
       report.stopped = MonteCarloStop::time;
       break;
     }
-    const auto [tried, kept] = run.sweep(sweep, report);
-    report.tried += tried;
-    report.kept += kept;
-    const auto [move, turn] = run.tune();
+    const MoveTally moves = run.sweep(sweep, report);
+    report.tried += moves.tried;
+    report.kept += moves.kept;
+    run.tune();
     report.potential_after = scene.potential(at);
     const MonteCarloSweep info{sweep + 1,
-                               tried ? double(kept) / double(tried) : 0.0,
+                               moves.acceptance(),
                                report.potential_after,
-                               move,
-                               turn,
+                               run.move_sizes().mean(0),
+                               run.move_sizes().mean(1),
                                run.temperature(),
                                clock.seconds()};
     report.sweeps.push_back(info);

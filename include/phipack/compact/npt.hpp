@@ -31,6 +31,7 @@
 #include "phipack/compact/compaction_scene.hpp"
 #include "phipack/compact/event_chain.hpp"
 #include "phipack/compact/monte_carlo.hpp"
+#include "phipack/compact/move_sizes.hpp"
 #include "phipack/core/random.hpp"
 #include "phipack/core/rotation.hpp"
 #include "phipack/core/thread_crew.hpp"
@@ -192,38 +193,10 @@ struct NptReport {
 
 namespace detail {
 
-/// Move sizes per (shape type, move kind), each scaled after every `every` trials towards an
-/// acceptance: by the kept share over the target, within [0.5, 1.5], and at most a cap.
-class MoveSizes {
- public:
-  MoveSizes(std::size_t types, std::size_t kinds, double start, double cap, double target, long every = 50)
-      : kinds_(kinds),
-        size_(types * kinds, start),
-        cap_(cap),
-        target_(target),
-        every_(every),
-        tried_(size_.size(), 0),
-        kept_(size_.size(), 0) {}
-  [[nodiscard]] double size(std::size_t type, std::size_t kind) const { return size_[type * kinds_ + kind]; }
-  void count(std::size_t type, std::size_t kind, long tried, long kept) {
-    tried_[type * kinds_ + kind] += tried;
-    kept_[type * kinds_ + kind] += kept;
-  }
-  void tune() {
-    for (std::size_t k = 0; k < size_.size(); ++k) {
-      if (tried_[k] < every_) continue;
-      const double rate = double(kept_[k]) / double(tried_[k]);
-      size_[k] = std::min(cap_, size_[k] * std::clamp(rate / target_, 0.5, 1.5));
-      tried_[k] = kept_[k] = 0;
-    }
-  }
-
- private:
-  std::size_t kinds_;
-  std::vector<double> size_;
-  double cap_, target_;
-  long every_;
-  std::vector<long> tried_, kept_;
+/// What one quick-compression step did.
+struct QuickStep {
+  bool kept = false;  ///< every overlap was removed: the smaller volume stands
+  long sweeps = 0;    ///< the soft sweeps it took
 };
 
 /// One NPT compression over the packing's objects in its periodic cell.
@@ -245,9 +218,9 @@ class NptRun {
         n_(packing.size()),
         types_(shape_types(packing)),
         // Translations are in mean radii, turns in radians; both start at 0.05 and stay below 1.
-        moves_(types_, 2, 0.05, 1.0, options.acceptance),
+        moves_(types_, {0.05, 0.05}, {1.0, 1.0}, options.acceptance),
         // Cell moves are ten a sweep against one per particle: tuned after every 10 of a kind, from 1 %.
-        cell_sizes_(1, 3, 0.01, 0.1, options.cell_acceptance, 10) {
+        cell_sizes_(1, {0.01, 0.01, 0.01}, {0.1, 0.1, 0.1}, options.cell_acceptance, 10) {
     sizes_ = particle_sizes(packing);
     margin_ = options.margin > 0 ? options.margin : 1e-7 * sizes_.mean;
     side_ = 2 * sizes_.largest + margin_;
@@ -274,7 +247,7 @@ class NptRun {
   [[nodiscard]] const Mat3<double>& lattice() const { return lattice_; }
   [[nodiscard]] long pair_tests() const { return pair_tests_; }
   [[nodiscard]] const ChainCounts& chain_counts() const { return chain_counts_; }
-  [[nodiscard]] std::pair<long, long> cell_counts() const { return {cell_tried_, cell_kept_}; }
+  [[nodiscard]] const MoveTally& cell_counts() const { return cell_moves_; }
 
   /// The placements, centres wrapped into the cell.
   [[nodiscard]] std::vector<Placement<double>> placements() const { return at_; }
@@ -288,8 +261,8 @@ class NptRun {
   [[nodiscard]] std::pair<int, int> blocking() const { return blocking_; }
 
   /// One sweep at reduced pressure `pressure`: a move per particle, then the cell moves.
-  /// Returns particle moves tried and kept.
-  std::pair<long, long> sweep(long index, double pressure) {
+  /// Returns the particle moves.
+  MoveTally sweep(long index, double pressure) {
     const auto moves = particle_sweep(index, false);
     if (options_.chains > 0) event_chains(index);
     strain_bound_ = options_.cell_moves > 0 ? strain_bound(0.05) : 0.0;
@@ -304,9 +277,8 @@ class NptRun {
   /// One quick-compression step: the volume shrunk by the share `step` (centres with it), then
   /// sweeps under the soft rule — a move is kept when the particle overlaps no more neighbours
   /// than before — until no pair of images overlaps, at most `relax` sweeps (numbered from
-  /// `index`). Kept if the overlaps were all removed, undone otherwise. Returns whether it was
-  /// kept, and the sweeps it took.
-  std::pair<bool, long> compress_step(double step, long index, long relax) {
+  /// `index`). Kept if the overlaps were all removed, undone otherwise.
+  QuickStep compress_step(double step, long index, long relax) {
     wrap_all();
     saved_f_ = f_;
     saved_at_ = at_;
@@ -326,8 +298,8 @@ class NptRun {
   }
 
   /// One move per particle, cell by cell, colour by colour; `soft` keeps moves that do not add
-  /// overlaps (quick compression) rather than only those free of them. Returns moves tried and kept.
-  std::pair<long, long> particle_sweep(long index, bool soft) {
+  /// overlaps (quick compression) rather than only those free of them.
+  MoveTally particle_sweep(long index, bool soft) {
     soft_ = soft;
     sweep_ = index;
     std::mt19937_64 master(options_.seed ^ (0x9e3779b97f4a7c15ULL * std::uint64_t(index + 1)));
@@ -335,7 +307,7 @@ class NptRun {
     grid_for(lattice_, master);
     pack_cells();
     sweep_seed_ = master();
-    long tried = 0, kept = 0;
+    MoveTally moves;
     for (int colour = 0; colour < 8; ++colour) {
       colour_cells_.clear();
       for (long z = (colour >> 2) & 1; z < counts_[2]; z += 2)
@@ -343,25 +315,19 @@ class NptRun {
           for (long x = colour & 1; x < counts_[0]; x += 2)
             if (!cells_[cell_index({x, y, z})].empty()) colour_cells_.push_back({x, y, z});
       work_.resize(std::size_t(crew_.size()));
-      for (auto& w : work_) {
-        w.counts.assign(types_ * 4, 0);
-        w.pair_tests = 0;
-      }
+      for (auto& w : work_) w.counts.reset(types_, 2);
       // In ranges: colour after colour, a thread moves the particles of the same slab of cells.
       crew_.for_each_in_ranges(colour_cells_.size(), [&](std::size_t m, int worker) {
         sweep_cell(colour_cells_[m], work_[std::size_t(worker)]);
       });
       for (const auto& w : work_) {
-        pair_tests_ += w.pair_tests;
-        for (std::size_t k = 0; k < w.counts.size() / 2; ++k) {
-          moves_.count(k / 2, k % 2, w.counts[2 * k], w.counts[2 * k + 1]);
-          tried += w.counts[2 * k];
-          kept += w.counts[2 * k + 1];
-        }
+        pair_tests_ += w.counts.pair_tests;
+        moves_.count(w.counts);
+        moves += w.counts.total();
       }
     }
     moves_.tune();
-    return {tried, kept};
+    return moves;
   }
 
   /// The sweep's event chains, one after another from the sweep's own stream, on a grid whose
@@ -386,8 +352,8 @@ class NptRun {
       if (!(e.norm() > 0)) continue;
       run_chain(i, e.normalized(), options_.chain_length * sizes_.mean, range);
     }
-    pair_tests_ += chain_work_.pair_tests;
-    chain_work_.pair_tests = 0;
+    pair_tests_ += chain_work_.counts.pair_tests;
+    chain_work_.counts.pair_tests = 0;
   }
 
   /// The largest isotropic compression, by bisection on the scale, at which every pair of
@@ -410,8 +376,7 @@ class NptRun {
 
  private:
   struct alignas(64) Work {
-    std::vector<long> counts;  ///< per (type, kind): tried, kept
-    long pair_tests = 0;
+    MoveCounters counts;              ///< per (type, kind), and the pair tests
     std::vector<int> order;           ///< scratch: a cell's members in the order they move
     std::vector<std::uint32_t> near;  ///< scratch: a cell's members whose spheres reach a trial's
     double bound = 0;                 ///< strain_bound's least so far, on this thread
@@ -705,13 +670,13 @@ class NptRun {
     const auto type = std::size_t(packing_.shape_index(i));
     const int kind = unit_uniform(rng) < 0.5 ? 0 : 1;
     const auto [trial, f] = trial_move(i, kind, rng, gauss);
-    ++work.counts[4 * type + 2 * std::size_t(kind)];
+    work.counts.trial(type, std::size_t(kind));
     if (!stays_home(i, f) || !(soft_ ? no_more_overlaps(i, trial, work) : free_of_neighbours(i, trial, work))) return;
     at_[i] = trial;
     f_[i] = f;
     packed_[cell_index(home_[i])][slot_[i]] = packed_centre(i, trial.translation);
     if (soft_ && overlapping_[i]) moved_[i] = 1;
-    ++work.counts[4 * type + 2 * std::size_t(kind) + 1];
+    work.counts.keep(type, std::size_t(kind));
   }
 
   /// A translation uniform in the cube of the type's move size (times the mean radius), or a
@@ -786,12 +751,12 @@ class NptRun {
     const ImageShift first_shift = blocker_[i].second;
     const bool tried_first = first >= 0 && around(i, std::size_t(first));
     if (tried_first && !apart(i, trial, std::size_t(first), first_shift,
-                              image_of(std::size_t(first), first_shift, lattice_, at_), work.pair_tests))
+                              image_of(std::size_t(first), first_shift, lattice_, at_), work.counts.pair_tests))
       return false;
     return for_each_near(i, trial.translation, work.near, [&](std::size_t j, const ImageShift& s) {
       if (tried_first && int(j) == first && s == first_shift) return true;
       if (!spheres_meet(i, trial.translation, j, s, lattice_, at_)) return true;  // the exact test
-      if (apart(i, trial, j, s, image_of(j, s, lattice_, at_), work.pair_tests)) return true;
+      if (apart(i, trial, j, s, image_of(j, s, lattice_, at_), work.counts.pair_tests)) return true;
       blocker_[i] = {int(j), s};
       return false;
     });
@@ -815,7 +780,7 @@ class NptRun {
     for_each_near(i, p.translation, work.near, [&](std::size_t j, const ImageShift& s) {
       if (!spheres_meet(i, p.translation, j, s, lattice_, at_)) return true;
       const Placement<double> pj = image_of(j, s, lattice_, at_);
-      if (!apart(i, p, j, s, pj, work.pair_tests)) {
+      if (!apart(i, p, j, s, pj, work.counts.pair_tests)) {
         ++count;
         distance += (pj.translation - p.translation).norm();
       }
@@ -880,7 +845,7 @@ class NptRun {
     const double mean_volume = sizes_.volume / double(n_);
     const double log_p = -(pressure / mean_volume) * (v_new - v) + double(n_ + 1) * std::log(v_new / v);
     const double draw = unit_uniform(rng);
-    ++cell_tried_;
+    ++cell_moves_.tried;
     long kept = 0;
     if ((log_p >= 0 || draw < std::exp(log_p)) && (kind != 2 || reduced(trial)) && wide_enough(trial)) {
       // Within the sweep's strain bound the move is proven without a pair test; beyond it, every
@@ -896,7 +861,7 @@ class NptRun {
     }
     if (kept) {
       set_lattice(trial);
-      ++cell_kept_;
+      ++cell_moves_.kept;
     }
     cell_sizes_.count(0, kind, 1, kept);
   }
@@ -1134,7 +1099,8 @@ class NptRun {
   std::vector<std::array<int, 3>> wrap_;
   std::vector<Cell> colour_cells_;
   std::vector<Work> work_;
-  long sweep_ = 0, pair_tests_ = 0, cell_tried_ = 0, cell_kept_ = 0;
+  long sweep_ = 0, pair_tests_ = 0;
+  MoveTally cell_moves_;
   bool soft_ = false;
   std::vector<char> overlapping_;  ///< per object, in a soft sweep: overlapping at its start
   std::vector<char> moved_;        ///< per object: moved in a soft sweep while marked overlapping
@@ -1247,11 +1213,11 @@ NptReport npt_compress(Packing<Shape>& packing, const NptOptions& options,
       report.stopped = NptStop::time;
       break;
     }
-    const auto [kept, used] = run.compress_step(step, index, options.quick_relax);
-    index += used;
-    step = kept ? std::min(1.5 * step, 0.05) : 0.5 * step;
+    const detail::QuickStep quick = run.compress_step(step, index, options.quick_relax);
+    index += quick.sweeps;
+    step = quick.kept ? std::min(1.5 * step, 0.05) : 0.5 * step;
     ++report.quick_steps;
-    report.quick_kept += kept ? 1 : 0;
+    report.quick_kept += quick.kept ? 1 : 0;
     const NptSweep info{index, std::numeric_limits<double>::infinity(), run.density(), 0.0, 0.0, clock.seconds()};
     report.quick.push_back(info);
     if (progress) progress(info);
@@ -1263,16 +1229,11 @@ NptReport npt_compress(Packing<Shape>& packing, const NptOptions& options,
       break;
     }
     const double pressure = options.pressure(sweep);
-    const auto [tried, kept] = run.sweep(index + sweep, pressure);
-    report.tried += tried;
-    report.kept += kept;
+    const MoveTally moves = run.sweep(index + sweep, pressure);
+    report.tried += moves.tried;
+    report.kept += moves.kept;
     report.final_pressure = pressure;
-    const auto [cell_tried, cell_kept] = run.cell_counts();
-    const NptSweep info{index + sweep + 1,
-                        pressure,
-                        run.density(),
-                        tried ? double(kept) / double(tried) : 0.0,
-                        cell_tried ? double(cell_kept) / double(cell_tried) : 0.0,
+    const NptSweep info{index + sweep + 1, pressure, run.density(), moves.acceptance(), run.cell_counts().acceptance(),
                         clock.seconds()};
     report.sweeps.push_back(info);
     if (options.measure_every > 0 && (sweep + 1) % options.measure_every == 0)
@@ -1283,7 +1244,8 @@ NptReport npt_compress(Packing<Shape>& packing, const NptOptions& options,
   if (options.squeeze) run.squeeze();
   report.density_after = run.density();
   std::tie(report.extrapolated_density, report.extrapolation_slope) = detail::jamming_fit(report.sweeps);
-  std::tie(report.cell_tried, report.cell_kept) = run.cell_counts();
+  report.cell_tried = run.cell_counts().tried;
+  report.cell_kept = run.cell_counts().kept;
   report.pair_tests = run.pair_tests();
   report.chains = run.chain_counts();
   // Cell moves within the strain bound, and those decided by the budgets, were proven by an

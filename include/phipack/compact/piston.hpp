@@ -230,8 +230,8 @@ class PistonRun {
   }
   [[nodiscard]] long pair_tests() const { return report_.pair_tests + lid_.pair_tests(); }
 
-  /// One sweep of particle moves (tried, kept).
-  std::pair<long, long> particle_sweep(long index) {
+  /// One sweep of particle moves.
+  MoveTally particle_sweep(long index) {
     const auto moves = run_.sweep(index, report_);
     run_.tune();
     return moves;
@@ -250,23 +250,21 @@ class PistonRun {
       }
     }
     for (int m = 0; m < options_.lid_moves; ++m) {
-      const double s = std::exp(step_ * (2 * unit_uniform(rng) - 1));
+      const double s = std::exp(step_.size(0, 0) * (2 * unit_uniform(rng) - 1));
       const double draw = unit_uniform(rng);
       const bool scaled = unit_uniform(rng) < 0.5;
       const double log_p = log_acceptance(pressure, s, scaled);
       ++report.lid_tried;
-      ++tried_;
+      long kept = 0;
       if ((log_p >= 0 || draw < std::exp(log_p)) && (s <= 1 || !options_.capped || s * lid() <= top_) &&
           lid_.proven(at_, lid(), s * lid(), scaled)) {
         apply(s * lid());
         ++report.lid_kept;
-        ++kept_;
+        kept = 1;
       }
+      step_.count(0, 0, 1, kept);
     }
-    if (tried_ >= 20) {  // tuned like the particle moves, every 20 lid moves
-      step_ = std::min(0.05, step_ * std::clamp(double(kept_) / double(tried_) / options_.lid_acceptance, 0.5, 1.5));
-      tried_ = kept_ = 0;
-    }
+    step_.tune();
   }
 
   /// The largest compression, by bisection on the scale, that stays proven. Returns the density gained.
@@ -325,9 +323,11 @@ class PistonRun {
   MonteCarloRun<Shape> run_;
   LidMoves<Shape> lid_;
   double mean_volume_;
-  double top_;                          ///< the container's height: the lid never rises above it
-  double step_ = 1e-3, greedy_ = 1e-3;  ///< the random lid moves' size in ln H; the greedy share
-  long tried_ = 0, kept_ = 0;
+  double top_;  ///< the container's height: the lid never rises above it
+  /// The random lid moves' size in ln H, from 1e-3 and at most 0.05, tuned like the particle
+  /// moves every 20 lid moves.
+  MoveSizes step_{1, {1e-3}, {0.05}, options_.lid_acceptance, 20};
+  double greedy_ = 1e-3;     ///< the greedy share
   MonteCarloReport report_;  ///< the particle sweeps' pair tests
 };
 
@@ -367,17 +367,14 @@ PistonReport piston_compress(Packing<Shape>& packing, const PistonOptions& optio
       break;
     }
     const double pressure = options.pressure(sweep);
-    const auto [tried, kept] = run.particle_sweep(sweep);
+    const MoveTally moves = run.particle_sweep(sweep);
     run.lid_sweep(sweep, pressure, report);
-    report.tried += tried;
-    report.kept += kept;
-    const PistonSweep info{sweep + 1,
-                           pressure,
-                           run.density(),
-                           run.lid(),
-                           tried ? double(kept) / double(tried) : 0.0,
-                           report.lid_tried ? double(report.lid_kept) / double(report.lid_tried) : 0.0,
-                           clock.seconds()};
+    report.tried += moves.tried;
+    report.kept += moves.kept;
+    const PistonSweep info{
+        sweep + 1,      pressure,           run.density(),
+        run.lid(),      moves.acceptance(), report.lid_tried ? double(report.lid_kept) / double(report.lid_tried) : 0.0,
+        clock.seconds()};
     report.sweeps.push_back(info);
     if (progress) progress(info);
   }

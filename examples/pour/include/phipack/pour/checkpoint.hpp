@@ -90,8 +90,7 @@ inline void load_checkpoint(Pouring& p, const std::string& text) {
     Pose<double> pose;
     for (int k = 0; k < 3; ++k) pose.translation[k] = std::strtod(v[k].c_str(), nullptr);
     for (int k = 0; k < 3; ++k) pose.euler[k] = std::strtod(v[3 + k].c_str(), nullptr);
-    if (!phipack::detail::all_finite(pose.translation) || !phipack::detail::all_finite(pose.euler))
-      damaged("a particle's pose");
+    if (!pose.translation.allFinite() || !pose.euler.allFinite()) damaged("a particle's pose");
     particles.emplace_back(shape, pose);
   }
   p.rng_ = rng;
