@@ -43,7 +43,8 @@ add_executable(phipack-tests
   compact/detail_event_chain.cpp
   compact/piston.cpp
   compact/detail_stages.cpp
-  compact/detail_move_sizes.cpp)
+  compact/detail_move_sizes.cpp
+  compact/detail_periodic_grid.cpp)
 if(PHIPACK_WITH_NLOPT)
   target_sources(phipack-tests PRIVATE nlp/nlopt_backend.cpp nlp/packing_problem.cpp)
 endif()

@@ -40,7 +40,9 @@
 // The LP backend is any lp::LinearProgramSolver (lp/clp_backend.hpp): this header never sees it.
 #pragma once
 
+#include "phipack/compact/compaction_options.hpp"
 #include "phipack/compact/compaction_scene.hpp"
+#include "phipack/compact/detail/lp_block_program.hpp"
 #include "phipack/core/thread_crew.hpp"
 #include "phipack/distance/signed_distance.hpp"
 #include "phipack/lp/linear_program.hpp"
@@ -57,134 +59,13 @@
 
 namespace phipack {
 
-/// Sequential linear programming's options (the container is the packing's; the rest of what
-/// both compactions share is in CompactionSettings).
-struct CompactionOptions : CompactionSettings {
-  /// Trust region per translation coordinate, in the packing's length unit. 0 (default): 0.02 × the
-  /// mean bounding radius.
-  double step = 0;
-  double turn = 0.02;   ///< trust region per rotation-vector coordinate, radians (default 0.02)
-  double floor = 0.02;  ///< stop when the trust region has shrunk below this share of its start (default 0.02)
-  int max_steps = 100;  ///< at most this many steps (default 100)
-  /// Objects per block (about): larger packings are solved block by block, the rest fixed (an LP's
-  /// cost grows faster than its size). 0: one LP over all. Default 400.
-  int block_particles = 400;
-
-  /// Throws invalid_input naming the first bad field.
-  void validate(std::size_t objects) const {
-    validate_settings(objects, "compact");
-    if (!(step >= 0) || !std::isfinite(step)) throw invalid_input("phipack: compact: step must be finite and ≥ 0");
-    if (!(turn >= 0) || !std::isfinite(turn)) throw invalid_input("phipack: compact: turn must be finite and ≥ 0");
-    if (!(floor > 0 && floor <= 1)) throw invalid_input("phipack: compact: floor must lie in (0, 1]");
-    if (max_steps < 0) throw invalid_input("phipack: compact: max_steps must be ≥ 0");
-    if (block_particles < 0) throw invalid_input("phipack: compact: block_particles must be ≥ 0");
-  }
-};
-
-struct CompactionStep {
-  int step = 0;
-  int moved = 0;       ///< particles whose move was kept in full
-  int backed_off = 0;  ///< particles whose move was halved or undone
-  std::size_t pairs = 0, rows = 0, columns = 0;
-  double potential = 0;  ///< volume-weighted mean height of the centres (along −gravity) after the step
-  double predicted = 0;  ///< the drop the LP predicted
-  double drop = 0;       ///< the drop kept after backing off
-  double step_size = 0, turn = 0;
-  double lp_seconds = 0, distance_seconds = 0, seconds = 0;  ///< seconds: since the compaction began
-  lp::LpStatus status = lp::LpStatus::optimal;               ///< of the last block whose LP failed, if any
-  int lp_iterations = 0;
-  int blocks = 0;         ///< LPs solved in the step
-  int failed_blocks = 0;  ///< LPs the backend did not solve (their particles stay put)
-};
-
-/// Why a compaction ended.
-enum class CompactionStop {
-  converged,  ///< the trust region shrank below its floor
-  max_steps,  ///< CompactionOptions::max_steps steps were taken
-  time,       ///< the time limit was reached
-};
-
-struct CompactionReport {
-  double potential_before = 0, potential_after = 0;
-  std::vector<CompactionStep> steps;
-  double seconds = 0;
-  CompactionStop stopped = CompactionStop::converged;
-};
-
 namespace detail {
-
-/// The world points of a convex part with n·p ≥ h(n) − depth: every such vertex of a
-/// polyhedron; for other shapes the support point along n and along eight directions tilted
-/// 0.3 rad about it (round shapes have no finite set of contact points, and the certificate after
-/// the step catches what the sample misses).
-template <ConvexShape C>
-void near_points(const C& c, const Placement<double>& at, const Vec3<double>& n, double depth,
-                 std::vector<Vec3<double>>& out) {
-  out.clear();
-  const Vec3<double> local = at.direction_to_local(n);
-  if constexpr (requires { c.vertices(); }) {
-    double h = -std::numeric_limits<double>::infinity();
-    for (const auto& v : c.vertices()) h = std::max(h, local.dot(v));
-    for (const auto& v : c.vertices())
-      if (local.dot(v) >= h - depth) out.push_back(at.to_world(v));
-  } else {
-    const Vec3<double> s = c.support(local);
-    const double h = local.dot(s);
-    out.push_back(at.to_world(s));
-    const Vec3<double> u = local.unitOrthogonal(), w = local.cross(u);
-    constexpr double tilt = 0.3;
-    for (int k = 0; k < 8; ++k) {
-      const double phi = k * std::numbers::pi / 4;
-      const Vec3<double> d = std::cos(tilt) * local + std::sin(tilt) * (std::cos(phi) * u + std::sin(phi) * w);
-      const Vec3<double> p = c.support(d);
-      if (local.dot(p) >= h - depth && (p - s).squaredNorm() > 0) out.push_back(at.to_world(p));
-    }
-  }
-}
-
-/// The least proven lower bound of the signed distance over all pairs of convex parts.
-template <class Shape>
-double pair_lower(const Shape& a, const Placement<double>& pa, const Shape& b, const Placement<double>& pb) {
-  double lower = std::numeric_limits<double>::infinity();
-  for_each_convex(a, pa, [&](const auto& ca, const Placement<double>& wa) {
-    for_each_convex(b, pb, [&](const auto& cb, const Placement<double>& wb) {
-      lower = std::min(lower, double(signed_distance(ca, wa, cb, wb).lower));
-    });
-  });
-  return lower;
-}
-
-/// A lower bound kept ≥ 0 stays ≥ half of itself or of the margin (round-off and the LP's
-/// tolerance must not undo a step); one already below 0 (a packing given so) must not fall.
-inline double kept_lower(double lower, double kept_margin) {
-  return lower >= 0 ? 0.5 * std::min(kept_margin, lower) : lower;
-}
-
-/// A pair of a block's step: its objects, the lower bound it must keep, and its pairs of convex
-/// parts within reach with their signed distances (in the order for_each_convex visits them).
-struct StepPair {
-  struct PartContact {
-    int part;
-    SignedDistance<double> d;
-  };
-  std::size_t i = 0, j = 0;
-  double required = 0;
-  std::vector<PartContact> contacts;
-};
-
-/// A block's objects against the walls: the slack each has now and the slack it must keep.
-struct BlockWalls {
-  std::vector<double> slack, required;
-};
-
-/// The moves the LP gave a block, per object of the block.
-struct BlockMoves {
-  std::vector<Vec3<double>> dx, dw;
-};
 
 /// One compaction by sequential LP over `at` (the packing's placements, changed in place).
 template <class Shape>
 class LpCompaction {
+  friend class LpBlockProgram<LpCompaction>;  // the LP reads the particles and the step
+
  public:
   LpCompaction(const CompactionContext<Shape>& context, const CompactionOptions& options)
       : c_(context),
@@ -257,9 +138,9 @@ class LpCompaction {
     info.distance_seconds += seconds_since(t_distance);
     const BlockWalls walls = measure_walls(block);
     lp::LinearProgram program;
-    add_columns(block, program);
-    info.pairs += add_pair_rows(pairs, program);
-    add_wall_rows(block, walls, program);
+    program_.add_columns(block, program);
+    info.pairs += program_.add_pair_rows(pairs, program);
+    program_.add_wall_rows(block, walls, program);
     info.rows += std::size_t(program.rows());
     info.columns += std::size_t(program.columns());
     ++info.blocks;
@@ -271,7 +152,7 @@ class LpCompaction {
       info.status = solution.status;
       ++info.failed_blocks;
     } else {
-      const BlockMoves moves = read_moves(solution, block, info);
+      const BlockMoves moves = program_.read_moves(solution, block, info);
       const auto t_check = Clock::now();
       apply_and_back_off(block, pairs, walls, moves, info);
       info.distance_seconds += seconds_since(t_check);
@@ -331,124 +212,6 @@ class LpCompaction {
       if (w.slack[b] < 0.5 * margin_ + second_order(i)) turns_[i] = 0;
     }
     return w;
-  }
-
-  /// Per particle of the block, (Δx / unit, ω) split into positive and negative parts, each with
-  /// a small cost so that an unused coordinate is 0, not at a bound.
-  void add_columns(const std::vector<std::size_t>& block, lp::LinearProgram& program) {
-    for (std::size_t i : block) {
-      column_of_[i] = program.columns();
-      const double weight = c_.scene.volume[i] / largest_weight_;
-      for (int a = 0; a < 6; ++a) {
-        const double bound = a < 3 ? step_ / unit_ : (turns_[i] ? turn_ : 0.0);
-        const double gain = a < 3 ? weight * c_.scene.up[a] : 0.0;  // cost of +1 along a: the rise of the potential
-        const double idle = a < 3 ? 1e-3 * weight : 1e-2 * weight * c_.scene.radius[i] / unit_;
-        program.add_column(gain + idle, 0, bound);   // positive part
-        program.add_column(-gain + idle, 0, bound);  // negative part
-      }
-    }
-  }
-
-  /// The rows of the pairs: the points of A near the contact stay on A's side of a plane with the
-  /// pair's normal, B's on B's side, by the margin plus the turns' error bound. Returns the
-  /// number of pairs with rows.
-  std::size_t add_pair_rows(const std::vector<StepPair>& pairs, lp::LinearProgram& program) {
-    std::size_t with_rows = 0;
-    for (const StepPair& p : pairs) {
-      if (p.contacts.empty()) continue;
-      ++with_rows;
-      const double both = reach(p.i) + reach(p.j);
-      int part = 0;
-      std::size_t next = 0;  // p.contacts is in the order the parts are visited
-      for_each_convex(c_.packing.shape(p.i), c_.at[p.i], [&](const auto& ca, const Placement<double>& wa) {
-        for_each_convex(c_.packing.shape(p.j), c_.at[p.j], [&](const auto& cb, const Placement<double>& wb) {
-          const int here = part++;
-          if (next == p.contacts.size() || p.contacts[next].part != here) return;
-          add_contact_rows(p, p.contacts[next++].d, both, ca, wa, cb, wb, program);
-        });
-      });
-    }
-    return with_rows;
-  }
-
-  /// The rows of one pair of convex parts. A pair closer than it must be now (a contact of the
-  /// packing given) may use the deficit as slack, at a cost far above any gain of potential, so
-  /// the LP opens the gap where it can.
-  template <class A, class B>
-  void add_contact_rows(const StepPair& p, const SignedDistance<double>& d, double both, const A& ca,
-                        const Placement<double>& wa, const B& cb, const Placement<double>& wb,
-                        lp::LinearProgram& program) {
-    const Vec3<double> nrm = d.normal;
-    const double gap = d.value;
-    const double high_a = support_value(ca, wa, nrm), low_b = -support_value(cb, wb, Vec3<double>(-nrm));
-    const double mu0 = 0.5 * (high_a + low_b);
-    const double need = margin_ + second_order(p.i) + second_order(p.j);
-    const double deficit = std::max(0.0, need - gap);
-    const int mu = program.add_column(0, -both / unit_, both / unit_);
-    const int slack = deficit > 0 ? program.add_column(penalty, 0, deficit / unit_) : -1;
-    const double depth = 0.5 * std::max(gap, 0.0) + 2 * both + margin_;
-    near_points(ca, wa, nrm, depth, points_);
-    for (const auto& q : points_) {
-      const int row = program.add_row(-lp::infinity, (mu0 - 0.5 * need - nrm.dot(q)) / unit_);
-      add_point(program, row, p.i, q, nrm);
-      program.add_entry(row, mu, -1);
-      if (slack >= 0) program.add_entry(row, slack, -0.5);
-    }
-    near_points(cb, wb, Vec3<double>(-nrm), depth, points_);
-    for (const auto& q : points_) {
-      const int row = program.add_row((mu0 + 0.5 * need - nrm.dot(q)) / unit_, lp::infinity);
-      add_point(program, row, p.j, q, nrm);
-      program.add_entry(row, mu, -1);
-      if (slack >= 0) program.add_entry(row, slack, 0.5);
-    }
-  }
-
-  /// The rows of the walls: the points of a particle near a wall stay inside by half the margin.
-  void add_wall_rows(const std::vector<std::size_t>& block, const BlockWalls& walls, lp::LinearProgram& program) {
-    for (std::size_t b = 0; b < block.size(); ++b) {
-      const std::size_t i = block[b];
-      if (walls.slack[b] > margin_ + reach(i)) continue;
-      for_each_convex(c_.packing.shape(i), c_.at[i], [&](const auto& c, const Placement<double>& w) {
-        for (int axis = 0; axis < 3; ++axis)
-          for (int side_of = 0; side_of < 2; ++side_of) {
-            if (side_of == 1 && axis == 2 && !c_.scene.box.lid) continue;
-            Vec3<double> e = Vec3<double>::Zero();
-            e[axis] = side_of == 0 ? -1 : 1;
-            const double bound = side_of == 0 ? 0.0 : c_.scene.box.size[axis];  // e·p ≤ bound
-            const double slack = bound - support_value(c, w, e);
-            if (slack > margin_ + reach(i)) continue;
-            const double need = 0.5 * margin_ + second_order(i);
-            const double deficit = std::max(0.0, need - slack);
-            const int relax = deficit > 0 ? program.add_column(penalty, 0, deficit / unit_) : -1;
-            near_points(c, w, e, 2 * reach(i) + margin_ + std::max(slack, 0.0), points_);
-            for (const auto& q : points_) {
-              const int row = program.add_row(-lp::infinity, (bound - need - e.dot(q)) / unit_);
-              add_point(program, row, i, q, e);
-              if (relax >= 0) program.add_entry(row, relax, -1);
-            }
-          }
-      });
-    }
-  }
-
-  /// The block's moves from the LP's solution, and the drop it predicts.
-  BlockMoves read_moves(const lp::LpSolution& solution, const std::vector<std::size_t>& block,
-                        CompactionStep& info) const {
-    BlockMoves m{std::vector<Vec3<double>>(block.size(), Vec3<double>::Zero()),
-                 std::vector<Vec3<double>>(block.size(), Vec3<double>::Zero())};
-    for (std::size_t b = 0; b < block.size(); ++b) {
-      const std::size_t i = block[b];
-      const auto first = std::size_t(column_of_[i]);
-      for (int a = 0; a < 6; ++a) {
-        const double v = solution.x[first + std::size_t(2 * a)] - solution.x[first + std::size_t(2 * a + 1)];
-        if (a < 3)
-          m.dx[b][a] = v * unit_;
-        else
-          m.dw[b][a - 3] = turns_[i] ? v : 0.0;
-      }
-      info.predicted += c_.scene.volume[i] / c_.scene.total_volume * -c_.scene.up.dot(m.dx[b]);
-    }
-    return m;
   }
 
   /// Applies the moves with exact rotations and certifies every pair with rows and every wall
@@ -531,8 +294,6 @@ class LpCompaction {
   }
 
  private:
-  static constexpr double penalty = 10;  // per unit of a row's deficit: ten times the largest gain per unit of drop
-
   static double seconds_since(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   }
@@ -544,21 +305,6 @@ class LpCompaction {
   [[nodiscard]] double second_order(std::size_t i) const {
     return active_[i] && turns_[i] ? 1.5 * turn_ * turn_ * c_.scene.radius[i] : 0.0;
   }
-  void add_term(lp::LinearProgram& program, int row, std::size_t i, int a, double g) const {
-    program.add_entry(row, column_of_[i] + 2 * a, g);
-    program.add_entry(row, column_of_[i] + 2 * a + 1, -g);
-  }
-  /// Row entries for a point p of particle i moving along e: e·Δx + ((p − c) × e)·ω, over unit.
-  void add_point(lp::LinearProgram& program, int row, std::size_t i, const Vec3<double>& p,
-                 const Vec3<double>& e) const {
-    if (column_of_[i] < 0) return;
-    const Vec3<double> lever = (p - c_.at[i].translation).cross(e) / unit_;
-    for (int a = 0; a < 3; ++a) {
-      if (e[a] != 0) add_term(program, row, i, a, e[a]);
-      if (turns_[i] && lever[a] != 0) add_term(program, row, i, 3 + a, lever[a]);
-    }
-  }
-
   CompactionContext<Shape> c_;
   const CompactionOptions& options_;
   double margin_, unit_;       // the LP is written in units of the mean bounding radius...
@@ -572,7 +318,7 @@ class LpCompaction {
   std::vector<Vec3<double>> centres_;
   std::vector<std::pair<int, int>> candidates_;
   std::vector<std::vector<int>> pairs_near_;
-  std::vector<Vec3<double>> points_;
+  LpBlockProgram<LpCompaction> program_{*this};
 };
 
 }  // namespace detail

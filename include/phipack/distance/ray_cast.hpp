@@ -165,6 +165,9 @@ RayCast<S> ray_cast(const A& a, const Placement<S>& pa, const B& b, const Placem
     for (int k = 0; k < count; ++k)
       if (carry & (1u << k)) p[std::size_t(kept++)] = p[std::size_t(k)];
     count = kept;
+    // Four points carrying a point away from x: a tetrahedron flat in round-off, with no room for
+    // a fifth. The travel reached stands; the contact is not decided.
+    if (count == 4 && !(nearest.squaredNorm() <= tolerance * tolerance)) break;
     if (!advanced && !(nearest.squaredNorm() < v.squaredNorm())) break;  // no progress
     v = nearest;
   }
