@@ -4,6 +4,7 @@
 #include <phipack/scene/certificate.hpp>
 
 #include <random>
+#include <sstream>
 
 using namespace phipack;
 
@@ -123,4 +124,75 @@ TEST_CASE("piston: packings it cannot press are refused with a sentence", "[pist
   Hulls periodic = loose(4, 1);
   periodic.set_periodic_cell(PeriodicCell::box(Vec3<double>::Constant(20)));
   REQUIRE_THROWS(piston_compress(periodic, o));
+}
+
+// The contact theorem of a hard wall, in the form that holds for any box: under a piston at βP the
+// mean force on the lid is P times its area, and a hard wall's force is kT times the density of
+// centres at contact with it, integrated over the wall. So the centres within h of contact with the
+// floor and the lid, per h and per area of both, tend to βP as h → 0 (edges and corners included:
+// they are part of the force). Spheres in a wide, low box (the height relaxes as slowly as the
+// fluid diffuses across it); the density beside the walls fitted by a parabola over bins of 0.02
+// diameters and taken at contact; four chains of runs of 20 sweeps, averaged: one chain's
+// estimate scatters by about 3 % (the lid's slow fluctuations), their mean by about 1.5 %.
+namespace {
+
+/// One chain's density of centres at contact with the floor and the lid, and βP.
+std::pair<double, double> contact_density(std::uint64_t seeds) {
+  using Ball = Sphere<double>;
+  const double radius = 0.5, side = 14, volume = 4.0 / 3.0 * 3.141592653589793 * radius * radius * radius;
+  std::vector<Placement<double>> at;
+  for (int z = 0; z < 2; ++z)
+    for (int y = 0; y < 12; ++y)
+      for (int x = 0; x < 12; ++x)
+        at.push_back(Placement<double>::translated({0.6 + 1.15 * x, 0.6 + 1.15 * y, 0.6 + 2.0 * z}));
+  Packing<Ball> packing({Ball(radius)}, std::vector<int>(at.size(), 0), at, Container{{side, side, 3.9}, true});
+  const double reduced = 0.6;  // βP·v: a fluid near φ = 0.2
+  PistonOptions run;
+  run.start_pressure = run.final_pressure = reduced;
+  run.sweeps = 20;
+  run.greedy = false;  // a compression by the strain bound is not a move of the ensemble
+  run.squeeze = false;
+  run.lid_moves = 20;  // the lid's step is tuned anew in each run: enough moves to grow it
+  constexpr int bins = 6;
+  const double w = 0.02;
+  std::array<double, bins> counts{};
+  long snapshots = 0;
+  for (int k = 0; k < 1000; ++k) {
+    run.seed = seeds + std::uint64_t(k);
+    piston_compress(packing, run);
+    if (k < 100) continue;  // the fluid settles from its lattice
+    const double lid = packing.container()->size[2];
+    for (std::size_t i = 0; i < packing.size(); ++i) {
+      const double z = packing.placement(i).translation[2];
+      for (const double h : {z - radius, lid - radius - z}) {  // from contact with the floor, with the lid
+        const auto b = long(std::floor(h / w));
+        if (b >= 0 && b < bins) counts[std::size_t(b)] += 1;
+      }
+    }
+    ++snapshots;
+  }
+  REQUIRE(certify(packing).holds());
+  // ρ(h) in each bin, a least-squares parabola through the bins' middles, its value at h = 0.
+  Eigen::Matrix<double, bins, 3> design;
+  Eigen::Matrix<double, bins, 1> rho;
+  for (int b = 0; b < bins; ++b) {
+    const double h = (b + 0.5) * w;
+    design.row(b) << 1, h, h * h;
+    rho[b] = counts[std::size_t(b)] / (double(snapshots) * 2 * side * side * w);
+  }
+  return {Eigen::Vector3d(design.colPivHouseholderQr().solve(rho))[0], reduced / volume};
+}
+
+}  // namespace
+
+TEST_CASE("piston: hard spheres under a piston obey the contact theorem at the floor and the lid", "[piston][slow]") {
+  double sum = 0, pressure = 0;
+  std::ostringstream each;
+  for (std::uint64_t chain = 0; chain < 4; ++chain) {
+    const auto [contact, beta_p] = contact_density(1 + 100000 * chain);
+    sum += contact, pressure = beta_p;
+    each << ' ' << contact;
+  }
+  INFO("density at contact, chain by chain:" << each.str() << "; βP " << pressure);
+  CHECK(sum / 4 == Approx(pressure).epsilon(0.02));
 }
