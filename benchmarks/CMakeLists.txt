@@ -36,6 +36,9 @@ endif()
 # Hard-particle Monte Carlo trial moves per second at high density, 1 and 2 threads.
 add_executable(phipack-trial-moves trial_moves.cpp)
 target_link_libraries(phipack-trial-moves PRIVATE phipack::phipack phipack_warnings Threads::Threads)
+if(TARGET phipack::pour)  # Duriagina 2023's Table 1, for the fraction-3 scene
+  target_link_libraries(phipack-trial-moves PRIVATE phipack::pour)
+endif()
 
 # The NPT sampler against Carnahan & Starling's hard-sphere equation of state, and the pressure
 # the scale distribution function measures.
