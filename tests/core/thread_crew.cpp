@@ -2,6 +2,7 @@
 #include <phipack/core/thread_crew.hpp>
 
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -59,4 +60,36 @@ TEST_CASE("a thread crew's workers that fell asleep between loops are woken for 
     CHECK(wrong == 0);
   }
   CHECK(seen[0] + seen[1] + seen[2] == 12);
+}
+
+TEST_CASE("a thread crew runs its loops alone when spreading them is slower, and spread when it is faster",
+          "[core][threads]") {
+  using namespace std::chrono_literals;
+  phipack::ThreadCrew crew(2);
+  CHECK(crew.spread());
+  // The worker is slow (as one preempted by another process would be): the timing of the first
+  // loops finds the caller alone faster, and the loops after it run alone, each index once.
+  const auto slow_worker = [](std::size_t, int worker) { std::this_thread::sleep_for(worker == 0 ? 100us : 4ms); };
+  for (unsigned long loop = 0; loop < phipack::ThreadCrew::probe_loops; ++loop) crew.for_each(16, slow_worker);
+  CHECK_FALSE(crew.spread());
+  std::vector<std::atomic<int>> hits(100);
+  std::atomic<int> by_worker{0};
+  crew.for_each_in_ranges(hits.size(), [&](std::size_t k, int worker) {
+    ++hits[k];
+    by_worker += worker != 0;
+  });
+  int wrong = 0;
+  for (const auto& h : hits) wrong += h != 1;
+  CHECK(wrong == 0);
+  CHECK(by_worker == 0);
+  // Every index takes a while on any thread: at the next timing spreading wins again. (The crew
+  // has run probe_loops + 1 loops; the next timing starts at loop probe_every.)
+  const unsigned long done = phipack::ThreadCrew::probe_loops + 1;
+  for (unsigned long loop = done; loop < phipack::ThreadCrew::probe_every + phipack::ThreadCrew::probe_loops; ++loop) {
+    const bool timing = loop % phipack::ThreadCrew::probe_every < phipack::ThreadCrew::probe_loops;
+    crew.for_each(timing ? 8 : 2, [&](std::size_t, int) {
+      if (timing) std::this_thread::sleep_for(1ms);
+    });
+  }
+  CHECK(crew.spread());
 }

@@ -8,6 +8,12 @@
 // Loop indices are handed out from a shared counter, so the thread that runs index k is not fixed:
 // a loop whose iterations write only their own outputs gives the same result on any number of
 // threads.
+//
+// The same freedom lets the crew run a loop on the caller alone when that is faster: on a machine
+// where another process holds a core, a worker is preempted for a time slice (milliseconds) in the
+// middle of loops that take a tenth of that, and every loop then waits for it. Every
+// `probe_every` loops the crew times `probe_loops` loops, alternately spread and on the caller
+// alone, and runs the loops that follow the faster way.
 #pragma once
 
 #include <algorithm>
@@ -54,6 +60,9 @@ class ThreadCrew {
   /// How long a worker spins for the next loop, and the caller for the workers to finish, before
   /// sleeping.
   static constexpr std::chrono::microseconds spin{200};
+  /// Loops between two timings of spread against alone, and the loops each timing takes (half
+  /// of them alone).
+  static constexpr unsigned long probe_every = 1024, probe_loops = 16;
 
   /// `threads` counts the calling thread, which takes part in every loop; 1 (or less) runs loops
   /// on the caller alone.
@@ -73,6 +82,8 @@ class ThreadCrew {
 
   /// The number of threads a loop runs on, the caller's included.
   [[nodiscard]] int size() const { return int(workers_.size()) + 1; }
+  /// Whether loops are spread over the threads now (else the caller runs them alone: see the top).
+  [[nodiscard]] bool spread() const { return spread_; }
 
   /// f(k, worker) for every k in [0, n), worker in [0, size()) naming the thread (for per-thread
   /// scratch). Returns when all are done; the first exception thrown by any f is rethrown here.
@@ -80,6 +91,11 @@ class ThreadCrew {
   void for_each(std::size_t n, F&& f) {
     if (n == 0) return;
     if (workers_.empty() || n == 1) {
+      for (std::size_t k = 0; k < n; ++k) f(k, 0);
+      return;
+    }
+    const Timed timed(*this, n);
+    if (!timed.spread) {
       for (std::size_t k = 0; k < n; ++k) f(k, 0);
       return;
     }
@@ -101,6 +117,11 @@ class ThreadCrew {
   template <class F>
   void for_each_in_ranges(std::size_t n, F&& f) {
     if (workers_.empty() || n <= 1) {
+      for (std::size_t k = 0; k < n; ++k) f(k, 0);
+      return;
+    }
+    const Timed timed(*this, n);
+    if (!timed.spread) {
       for (std::size_t k = 0; k < n; ++k) f(k, 0);
       return;
     }
@@ -138,6 +159,32 @@ class ThreadCrew {
   }
 
  private:
+  /// One loop's choice of spread or alone, and its timing while the crew compares the two (from
+  /// construction to destruction: the loop's run).
+  struct Timed {
+    ThreadCrew& crew;
+    bool spread, timing;
+    std::chrono::steady_clock::time_point start;
+    std::size_t n;
+    Timed(ThreadCrew& c, std::size_t indices) : crew(c), n(indices) {
+      const unsigned long k = crew.loops_++ % probe_every;
+      timing = k < probe_loops;
+      spread = timing ? k % 2 == 0 : crew.spread_;
+      if (timing) start = std::chrono::steady_clock::now();
+    }
+    Timed(const Timed&) = delete;
+    Timed& operator=(const Timed&) = delete;
+    ~Timed() {
+      if (!timing) return;
+      crew.probe_[spread ? 0 : 1] +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / double(n);
+      if (crew.loops_ % probe_every != probe_loops) return;
+      // The timing is over: per index, spread against alone over the same sequence of loops.
+      crew.spread_ = crew.probe_[0] <= crew.probe_[1];
+      crew.probe_[0] = crew.probe_[1] = 0;
+    }
+  };
+
   /// job(worker) once on every thread, the caller's as worker 0; returns when all are done and
   /// rethrows the first exception.
   void run_on_every_thread(const std::function<void(int)>& job) {
@@ -206,6 +253,11 @@ class ThreadCrew {
   std::atomic<int> busy_{0};
   std::atomic<bool> stop_{false};
   std::exception_ptr error_;
+  // Loops run, whether they are spread now, and the seconds per index spread and alone in the
+  // present timing (the caller's thread alone touches these).
+  unsigned long loops_ = 0;
+  bool spread_ = true;
+  double probe_[2] = {0, 0};
 };
 
 }  // namespace phipack
