@@ -54,7 +54,8 @@ struct Powder {
 Powder powder(const std::string& scene, long n) {
   Powder p;
   if (scene == "octahedra") {
-    p.shapes = {phipack::platonic_solid<double>(phipack::PlatonicSolid::octahedron).centered().scaled_to_mean_width(1.0)};
+    p.shapes = {
+        phipack::platonic_solid<double>(phipack::PlatonicSolid::octahedron).centered().scaled_to_mean_width(1.0)};
     p.shape_of.assign(std::size_t(n), 0);
   } else if (scene == "fraction-3") {
 #if __has_include(<phipack/pour/duriagina2023.hpp>)
@@ -146,8 +147,8 @@ int main(int argc, char** argv) {
   const long sweeps = argc > 3 ? std::atol(argv[3]) : 200;
   const int rounds = argc > 4 ? std::atoi(argv[4]) : 3;
   const std::string scene = argc > 5 ? argv[5] : "hulls";
-  const bool known = scene == "hulls" || scene == "octahedra" || scene == "walled" ||
-                     (scene == "fraction-3" && with_fraction_3);
+  const bool known =
+      scene == "hulls" || scene == "octahedra" || scene == "walled" || (scene == "fraction-3" && with_fraction_3);
   if (n < 1 || !(density > 0 && density < 1) || sweeps < 1 || rounds < 1 || !known) {
     std::fprintf(stderr,
                  "usage: phipack-trial-moves [N ≥ 1] [density in (0, 1)] [sweeps ≥ 1] [rounds ≥ 1] "
