@@ -6,6 +6,7 @@
 
 #include <phipack/core/placement.hpp>
 #include <phipack/distance/signed_distance.hpp>
+#include <phipack/phi/containment.hpp>
 #include <phipack/scene/cell_grid.hpp>
 
 #include <algorithm>
@@ -105,5 +106,19 @@ class Pile {
   CellGrid<double> grid_;
   std::vector<Particle> particles_;
 };
+
+/// Step 10: the particles of the pile proven wholly inside the room (by the walls' proven slacks,
+/// with no tolerance), by index.
+inline std::vector<int> proven_inside(const Pile& pile, const Room& room) {
+  std::vector<int> keep;
+  const auto& all = pile.particles();
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const auto& p = all[i];
+    const auto slack =
+        proven_face_slacks(pile.shape(p.shape), to_placement(p.pose), Vec3<double>(room.L, room.W, room.H));
+    if (*std::min_element(slack.begin(), slack.end()) >= 0) keep.push_back(int(i));
+  }
+  return keep;
+}
 
 }  // namespace phipack::pour

@@ -23,7 +23,10 @@
 #pragma once
 
 #include "phipack/pour/active_layer.hpp"
+#include "phipack/pour/algorithm_s.hpp"
+#include "phipack/pour/compaction_round.hpp"
 #include "phipack/pour/drop.hpp"
+#include "phipack/pour/normalise.hpp"
 #include "phipack/pour/options.hpp"
 #include "phipack/pour/pile.hpp"
 #include "phipack/pour/settle.hpp"
@@ -43,13 +46,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <limits>
 #include <memory>
-#include <numbers>
 #include <random>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -57,13 +57,6 @@
 namespace phipack::pour {
 
 class Pouring;
-/// An LP step of a compaction round, for progress output.
-struct CompactionStepInfo {
-  int round;
-  const char* method;  ///< "lp" (an LP step), "mc" or "npt" (every 50th sweep)
-  long step;
-  double potential;  ///< volume-weighted mean height of the centres (lp, mc) or the lid's (npt), normalised units
-};
 /// A point of the density–time curve: the filling factor (particles wholly inside l × w × h)
 /// when a pour phase or a compaction round ended, and the seconds the algorithms had taken.
 struct Stage {
@@ -84,8 +77,10 @@ class Pouring {
 
   /// Checks the options (std::invalid_argument says what is wrong) and prepares an empty container.
   explicit Pouring(Options options) : o_(std::move(options)), rng_(o_.seed) {
-    validate_and_normalise();
-    build_shapes();
+    r_ = normalise(o_, max_room);
+    room_ = {o_.container[0] / r_, o_.container[1] / r_, o_.container[2] / r_, false};
+    pile_ = Pile(normalised_shapes(o_, r_, room_), room_);
+    layer_.delta = o_.layer * pile_.max_radius();  // step 2
   }
 
   [[nodiscard]] bool done() const { return done_; }
@@ -183,17 +178,7 @@ class Pouring {
 
   /// Step 10: the particles proven wholly inside l × w × h (by the walls' proven slacks, with no
   /// tolerance).
-  [[nodiscard]] std::vector<int> inside() const {
-    std::vector<int> keep;
-    const auto& all = particles();
-    for (std::size_t i = 0; i < all.size(); ++i) {
-      const auto& p = all[i];
-      const auto slack =
-          proven_face_slacks(pile_.shape(p.shape), to_placement(p.pose), Vec3<double>(room_.L, room_.W, room_.H));
-      if (*std::min_element(slack.begin(), slack.end()) >= 0) keep.push_back(int(i));
-    }
-    return keep;
-  }
+  [[nodiscard]] std::vector<int> inside() const { return proven_inside(pile_, room_); }
 
   /// Shape `k` in container units, and a particle's pose in container units (step 9).
   [[nodiscard]] Poly shape_in_container_units(int k) const { return pile_.shape(k).scaled(r_); }
@@ -206,78 +191,6 @@ class Pouring {
  private:
   friend std::string save_checkpoint(const Pouring& p);
   friend void load_checkpoint(Pouring& p, const std::string& text);
-
-  // ---- Step 1 and input checks
-  void validate_and_normalise() {
-    const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
-    if (o_.classes.empty()) throw std::invalid_argument("no size classes");
-    double sum = 0;
-    for (const auto& c : o_.classes) {
-      if (!positive(c.feret) || !(c.share >= 0) || !std::isfinite(c.share))
-        throw std::invalid_argument("a size class needs a positive Feret diameter and a share >= 0");
-      sum += c.share;
-    }
-    if (std::abs(sum - 1) > 1e-6)
-      throw std::invalid_argument("the size-class shares sum to " + std::to_string(sum) + ", not 1");
-    if (o_.types.empty()) o_.types = irregular_types(o_.seed);
-    sum = 0;
-    for (const auto& t : o_.types) {
-      if (!(t.share >= 0) || !std::isfinite(t.share)) throw std::invalid_argument("a shape share must be >= 0");
-      sum += t.share;
-    }
-    if (std::abs(sum - 1) > 1e-6)
-      throw std::invalid_argument("the shape-type shares sum to " + std::to_string(sum) + ", not 1");
-    if (!positive(o_.container[0]) || !positive(o_.container[1]) || !positive(o_.container[2]))
-      throw std::invalid_argument("the container needs three positive, finite sides");
-    check_ranges(o_);
-#if !PHIPACK_WITH_IPOPT
-    if (o_.solver == Solver::ipopt) throw std::invalid_argument("this build has no IPOPT backend");
-#endif
-#if !PHIPACK_WITH_CLP
-    if (o_.compact == Compaction::lp || o_.compact == Compaction::both)
-      throw std::invalid_argument("this build has no Clp: --compact lp and both need it");
-#endif
-    if (o_.compact != Compaction::none && o_.finish != Finish::level)
-      throw std::invalid_argument(
-          "compaction needs the levelling finish (it refills the room it opens): --finish cut, Duriagina 2023's "
-          "step 10 alone, goes with --compact none");
-    if (o_.monte_carlo.temperature > 0 && o_.monte_carlo.final_temperature > o_.monte_carlo.temperature)
-      throw std::invalid_argument("compact_final_temperature: at most compact_temperature (the anneal cools)");
-    r_ = 0;
-    for (const auto& c : o_.classes) r_ += c.feret * c.share;
-    // Checked before anything is allocated: the room in mean Feret diameters cubed bounds the
-    // particle count and the cell grid's size.
-    const double room = (o_.container[0] / r_) * (o_.container[1] / r_) * (o_.container[2] / r_);
-    if (!(room <= max_room)) {
-      char text[300];
-      std::snprintf(text, sizeof text,
-                    "the container %g x %g x %g is too large: %.3g cubed mean Feret diameters (%g), and at most %g "
-                    "(about that many particles) is allowed",
-                    o_.container[0], o_.container[1], o_.container[2], room, r_, max_room);
-      throw std::invalid_argument(text);
-    }
-    room_ = {o_.container[0] / r_, o_.container[1] / r_, o_.container[2] / r_, false};
-  }
-
-  void build_shapes() {
-    std::vector<Poly> shapes;
-    for (const auto& t : o_.types) {
-      for (const auto& c : o_.classes) shapes.push_back(t.prototype.scaled_to_mean_width(c.feret / r_));
-    }
-    pile_ = Pile(std::move(shapes), room_);
-    for (std::size_t k = 0; k < pile_.shapes().size(); ++k) {
-      const auto& s = pile_.shapes()[k];
-      if (o_.classes[k % o_.classes.size()].share > 0 && o_.types[k / o_.classes.size()].share > 0 &&
-          2 * s.bounding_radius() >= std::min({room_.L, room_.W, room_.H})) {
-        std::ostringstream what;
-        what << "the container is smaller than a particle (" << o_.types[k / o_.classes.size()].name << ", Feret "
-             << o_.classes[k % o_.classes.size()].feret << ", bounding diameter " << 2 * s.bounding_radius() * r_
-             << ")";
-        throw std::invalid_argument(what.str());
-      }
-    }
-    layer_.delta = o_.layer * pile_.max_radius();  // step 2
-  }
 
   // ---- Algorithms Q and G: the first index whose cumulative share reaches a uniform draw
   double uniform() { return unit_uniform(rng_); }
@@ -294,58 +207,14 @@ class Pouring {
   int algorithm_q() { return draw(o_.classes); }
   int algorithm_g() { return draw(o_.types); }
 
-  /// Euler angles of a uniformly random rotation (z-x-z: cos θ2 uniform).
-  Vec3<double> random_orientation() {
-    const double a = 2 * std::numbers::pi * uniform();
-    const double b = std::acos(std::clamp(2 * uniform() - 1, -1.0, 1.0));
-    const double c = 2 * std::numbers::pi * uniform();
-    return {a, b, c};
-  }
-
   [[nodiscard]] Drop drop() const { return {pile_, layer_, o_.margin}; }
   [[nodiscard]] Settle settler() const { return {pile_, layer_, room_, o_}; }
 
-  // ---- Algorithm S
-  /// The lowest of the g landings first, then the next lowest, up to Options::starts of them. When
-  /// no landing is feasible, one particle with z = +∞.
+  // ---- Algorithm S (algorithm_s.hpp), its draws from the pour's stream
   std::vector<Particle> algorithm_s(int shape) {
-    const auto& s = pile_.shape(shape);
-    const double R = s.bounding_radius();
-    // The draws come first, in Duriagina 2023's order; the drops are independent and run side by side.
-    std::vector<Pose<double>> drops;
-    Vec3<double> euler = random_orientation();                    // S2: the angles are fixed for all trials...
-    for (int k = 0; k < o_.trials; ++k) {                         // S3–S7
-      if (k > 0 && o_.turn_trials) euler = random_orientation();  // ...unless asked to draw them per trial
-      const auto at0 = to_placement(Pose<double>{Vec3<double>::Zero(), euler});
-      // Exact x, y ranges that keep the particle between the walls in this orientation.
-      const double x0 = support_value(s, at0, Vec3<double>(-1, 0, 0));
-      const double x1 = room_.L - support_value(s, at0, Vec3<double>(1, 0, 0));
-      const double y0 = support_value(s, at0, Vec3<double>(0, -1, 0));
-      const double y1 = room_.W - support_value(s, at0, Vec3<double>(0, 1, 0));
-      const double below = support_value(s, at0, Vec3<double>(0, 0, -1));
-      const double x = x0 + (x1 - x0) * uniform();
-      const double y = y0 + (y1 - y0) * uniform();
-      drops.push_back({{x, y, std::max(layer_.h_max + R, std::max(below, layer_.z_floor(R)))}, euler});  // above all
-    }
-    const Drop d = drop();
-    in_parallel(drops.size(), [&](std::size_t k) {
-      drops[k].translation[2] = o_.drop == DropRule::lowest ? d.lowest_feasible(s, drops[k]) : d.fall(s, drops[k]);
-    });
-    std::vector<Pose<double>> landed;
-    for (const auto& p : drops)
-      if (std::isfinite(p.translation[2])) landed.push_back(p);
-    // Stable, so equal heights keep the order they were drawn in.
-    std::stable_sort(landed.begin(), landed.end(),
-                     [](const auto& a, const auto& b) { return a.translation[2] < b.translation[2]; });
-    std::vector<Particle> out;
-    for (std::size_t k = 0; k < landed.size() && int(k) < o_.starts; ++k)
-      out.push_back(pile_.make_particle(shape, landed[k]));
-    if (out.empty()) {
-      Particle none{shape, {}, R, 0, 0};
-      none.pose.translation[2] = std::numeric_limits<double>::infinity();
-      out.push_back(none);
-    }
-    return out;
+    const auto draw_uniform = [&] { return uniform(); };
+    const auto parallel = [&](std::size_t n, const auto& work) { in_parallel(n, work); };
+    return pour::algorithm_s(pile_, layer_, room_, o_, shape, draw_uniform, parallel);
   }
 
   // ---- Algorithm D, from several starts, then shaken
@@ -420,8 +289,8 @@ class Pouring {
     stages_.push_back(
         {what, long(inside().size()), filling_factor(), stats_.s_seconds + stats_.d_seconds + stats_.compact_seconds});
   }
-  /// One round: every particle moves at once, down, inside the lidded box, certified pair by
-  /// pair (phipack::compact); the pile is then rebuilt from the new poses and the levelling goes on.
+  /// One round (compact_pile): every particle moves at once, down, inside the lidded box; the pile
+  /// is then rebuilt from the new poses, proven again, and the levelling goes on.
   void compaction_round() {
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<Placement<double>> at;
@@ -430,47 +299,15 @@ class Pouring {
       at.push_back(to_placement(q.pose));
       shape_of.push_back(q.shape);
     }
-    const Vec3<double> box(room_.L, room_.W, room_.H);
+    const Container box{Vec3<double>(room_.L, room_.W, room_.H), true};
     const int round = int(stats_.compact_rounds) + 1;
     // After the first round only the top moves: the levelling refilled it, the rest has been
     // compacted once and would cost a sweep per particle for little.
     std::vector<char> movable;
     if (round > 1 && o_.compact_window > 0)
       for (const auto& p : at) movable.push_back(char(p.translation[2] > room_.H - o_.compact_window));
-    Packing<Poly> packing(pile_.shapes(), shape_of, at, Container{box, true});
-    double before = 0, after = 0;
-    if (o_.compact == Compaction::mc || o_.compact == Compaction::both) {
-      MonteCarloOptions m = o_.monte_carlo;
-      m.threads = o_.shake_threads;
-      m.movable = movable;
-      m.margin = o_.compact_margin;
-      m.seed = o_.seed + std::uint64_t(round);  // its own stream: the pour's is untouched
-      const MonteCarloReport report = monte_carlo_compact(packing, m, [&](const MonteCarloSweep& w) {
-        if (on_compaction_step && w.sweep % 50 == 0) on_compaction_step({round, "mc", long(w.sweep), w.potential});
-      });
-      before = report.potential_before;
-      after = report.potential_after;
-      stats_.compact_sweeps += long(report.sweeps.size());
-    }
-    if (o_.compact == Compaction::npt) {
-      before = mean_height(packing);
-      press(packing, round);
-      after = mean_height(packing);
-    }
-#if PHIPACK_WITH_CLP
-    if (o_.compact == Compaction::lp || o_.compact == Compaction::both) {
-      CompactionOptions c = o_.lp_compaction;
-      c.threads = o_.shake_threads;
-      c.movable = movable;
-      c.margin = o_.compact_margin;
-      const CompactionReport report = compact(packing, c, lp::ClpSolver{}, [&](const CompactionStep& step) {
-        if (on_compaction_step) on_compaction_step({round, "lp", long(step.step), step.potential});
-      });
-      if (o_.compact == Compaction::lp) before = report.potential_before;
-      after = report.potential_after;
-      stats_.compact_steps += long(report.steps.size());
-    }
-#endif
+    Packing<Poly> packing(pile_.shapes(), shape_of, at, box);
+    const RoundReport report = compact_pile(o_, packing, round, movable, on_compaction_step);
     at = packing.placements();
     std::vector<Particle> moved;
     for (std::size_t i = 0; i < at.size(); ++i) {
@@ -478,83 +315,18 @@ class Pouring {
       const auto was = to_placement(q.pose);
       moved.push_back(was.translation == at[i].translation && was.rotation == at[i].rotation
                           ? q
-                          : particle_inside(shape_of[i], at[i]));
+                          : particle_inside(pile_, room_, shape_of[i], at[i]));
     }
     rebuild(moved);
-    check_proven(round);
+    std::vector<Placement<double>> kept;
+    for (const auto& q : particles()) kept.push_back(to_placement(q.pose));
+    require_proven(Packing<Poly>(pile_.shapes(), shape_of, kept, box), round);
     ++stats_.compact_rounds;
-    stats_.compact_drop += before - after;
+    stats_.compact_sweeps += report.sweeps;
+    stats_.compact_steps += report.steps;
+    stats_.compact_drop += report.before - report.after;
     stats_.compact_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     misses_in_row_ = 0;
-  }
-
-  /// After a round the pile holds the compaction's placements as Euler angles, which hold the
-  /// rotation only to round-off: every pair and wall is proven again (certify), and a pile that
-  /// is not proven apart and inside is an error, never a packing to go on with.
-  void check_proven(int round) const {
-    std::vector<Placement<double>> at;
-    std::vector<int> shape_of;
-    for (const auto& q : particles()) {
-      at.push_back(to_placement(q.pose));
-      shape_of.push_back(q.shape);
-    }
-    const Packing<Poly> pile(pile_.shapes(), shape_of, at, Container{Vec3<double>(room_.L, room_.W, room_.H), true});
-    const auto c = certify(pile);
-    if (c.holds()) return;
-    char text[300];
-    std::snprintf(text, sizeof text,
-                  "phipack::pour: compaction round %d left particles %d and %d at a proven distance of %.3g and a "
-                  "particle up to %.3g outside (normalised units)",
-                  round, c.closest.first, c.closest.second, c.min_distance, c.worst_outside);
-    throw std::logic_error(text);
-  }
-
-  /// The volume-weighted mean height of the centres: what a compaction lowers (the potential of
-  /// monte_carlo_compact and compact, for the piston too).
-  static double mean_height(const Packing<Poly>& packing) {
-    double weighted = 0, volume = 0;
-    for (std::size_t i = 0; i < packing.size(); ++i) {
-      const double v = packing.shape(i).volume();
-      weighted += v * packing.placement(i).translation[2];
-      volume += v;
-    }
-    return volume > 0 ? weighted / volume : 0.0;
-  }
-
-  /// The round's piston (phipack::piston_compress): the Monte Carlo anneal under gravity with the
-  /// lid pressing, capped at the room's height; the room it opens is left for the levelling.
-  void press(Packing<Poly>& packing, int round) {
-    PistonOptions o = o_.piston;
-    o.sweeps = o_.monte_carlo.sweeps;
-    o.temperature = o_.monte_carlo.temperature;
-    o.final_temperature = o_.monte_carlo.final_temperature;
-    o.threads = o_.shake_threads;
-    o.margin = o_.compact_margin;
-    o.seed = o_.seed + std::uint64_t(round);
-    const PistonReport report = piston_compress(packing, o, [&](const PistonSweep& w) {
-      if (on_compaction_step && w.sweep % 50 == 0) on_compaction_step({round, "npt", w.sweep, w.lid});
-    });
-    stats_.compact_sweeps += long(report.sweeps.size());
-    packing.set_container(Container{Vec3<double>(room_.L, room_.W, room_.H), true});
-  }
-
-  /// The particle at `at` as the pile keeps it, by Euler angles. They hold the rotation to
-  /// round-off, so a particle touching a wall may come out by that much: it is moved back in by
-  /// as much (the compaction keeps every pair apart by far more).
-  Particle particle_inside(int shape, const Placement<double>& at) const {
-    Pose<double> pose{at.translation, euler_zxz_from_matrix(at.rotation)};
-    const auto& s = pile_.shape(shape);
-    const auto placed = to_placement(pose);
-    const Vec3<double> box(room_.L, room_.W, room_.H);
-    for (int a = 0; a < 3; ++a) {
-      Vec3<double> e = Vec3<double>::Zero();
-      e[a] = 1;
-      const double low = -support_value(s, placed, Vec3<double>(-e)), high = support_value(s, placed, e) - box[a];
-      const double tiny = 8 * std::numeric_limits<double>::epsilon() * (box[a] + s.bounding_radius());
-      if (low < 0 && -low < tiny) pose.translation[a] += -low + tiny;
-      if (high > 0 && high < tiny) pose.translation[a] -= high + tiny;
-    }
-    return pile_.make_particle(shape, pose);
   }
 
   /// The pile made again of `kept` (after step 10 or a compaction round).
