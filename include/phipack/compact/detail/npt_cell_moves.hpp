@@ -87,11 +87,7 @@ class NptCellMoves {
         return false;
       });
     };
-    const auto first = std::size_t(std::max(0, blocking_.first));
-    if (first < run_.n_ && !test(first)) return false;
-    for (std::size_t i = 0; i < run_.n_; ++i)
-      if (i != first && !test(i)) return false;
-    return true;
+    return every_object_passes(test);
   }
 
  private:
@@ -293,6 +289,13 @@ class NptCellMoves {
       }
       return true;
     };
+    return every_object_passes(test);
+  }
+
+  /// Whether test(i) holds for every object, the first of the pair that failed last tried first
+  /// (it usually fails again).
+  template <class Test>
+  bool every_object_passes(const Test& test) const {
     const auto first = std::size_t(std::max(0, blocking_.first));
     if (first < run_.n_ && !test(first)) return false;
     for (std::size_t i = 0; i < run_.n_; ++i)
