@@ -23,14 +23,14 @@ endif()
 if(PHIPACK_WITH_NLOPT)
   find_package(fmt REQUIRED)
   add_executable(phipack-nlp-trade nlp_trade.cpp)
-  target_link_libraries(phipack-nlp-trade PRIVATE phipack::phipack phipack_warnings fmt::fmt)
+  target_link_libraries(phipack-nlp-trade PRIVATE phipack::nlopt $<TARGET_NAME_IF_EXISTS:phipack::ipopt> phipack_warnings fmt::fmt)
   target_compile_definitions(phipack-nlp-trade PRIVATE PHIPACK_WITH_IPOPT=$<BOOL:${PHIPACK_WITH_IPOPT}>)
 endif()
 
 # Compaction step and sweep times against the particle count (Clp for the LP steps).
 if(PHIPACK_WITH_CLP)
   add_executable(phipack-compaction-scaling compaction_scaling.cpp)
-  target_link_libraries(phipack-compaction-scaling PRIVATE phipack::phipack phipack_warnings Threads::Threads)
+  target_link_libraries(phipack-compaction-scaling PRIVATE phipack::lp phipack_warnings Threads::Threads)
 endif()
 
 # Hard-particle Monte Carlo trial moves per second at high density, 1 and 2 threads.

@@ -6,7 +6,7 @@ target_link_libraries(phipack-tour PRIVATE phipack::phipack phipack_warnings fmt
 
 if(PHIPACK_WITH_NLOPT AND CLI11_FOUND)
   add_executable(phipack-pack-box pack_min_volume.cpp)
-  target_link_libraries(phipack-pack-box PRIVATE phipack::phipack phipack_warnings fmt::fmt CLI11::CLI11)
+  target_link_libraries(phipack-pack-box PRIVATE phipack::nlopt $<TARGET_NAME_IF_EXISTS:phipack::ipopt> phipack_warnings fmt::fmt CLI11::CLI11)
   target_compile_definitions(phipack-pack-box PRIVATE PHIPACK_WITH_IPOPT=$<BOOL:${PHIPACK_WITH_IPOPT}>)
 endif()
 
@@ -20,23 +20,20 @@ if(TARGET phipack::platform AND CLI11_FOUND)
   target_link_libraries(phipack-platform PRIVATE phipack::platform phipack_warnings fmt::fmt CLI11::CLI11)
 endif()
 # Jamming in a periodic cell: the library's npt_compress with a thin main.
-if(CLI11_FOUND AND TARGET nlohmann_json::nlohmann_json AND PHIPACK_WITH_CLP)
+if(CLI11_FOUND AND TARGET phipack::io AND TARGET phipack::lp)
   add_executable(phipack-jam jam/jam.cpp)
-  target_link_libraries(phipack-jam PRIVATE phipack::phipack phipack_warnings fmt::fmt CLI11::CLI11
-                                            nlohmann_json::nlohmann_json)
+  target_link_libraries(phipack-jam PRIVATE phipack::io phipack::lp phipack_warnings fmt::fmt CLI11::CLI11)
 endif()
 # Density against the distance from the walls of a walled packing (a pour's packing.json).
-if(CLI11_FOUND AND TARGET nlohmann_json::nlohmann_json)
+if(CLI11_FOUND AND TARGET phipack::io)
   add_executable(phipack-profile tools/profile.cpp)
-  target_link_libraries(phipack-profile PRIVATE phipack::phipack phipack_warnings fmt::fmt CLI11::CLI11
-                                                nlohmann_json::nlohmann_json)
+  target_link_libraries(phipack-profile PRIVATE phipack::io phipack_warnings fmt::fmt CLI11::CLI11)
 endif()
 
 # Any packing file certified, pair by pair and wall by wall (phipack/io/packing_file.hpp).
-if(CLI11_FOUND AND TARGET nlohmann_json::nlohmann_json)
+if(CLI11_FOUND AND TARGET phipack::io)
   add_executable(phipack-certify tools/certify.cpp)
-  target_link_libraries(phipack-certify PRIVATE phipack::phipack phipack_warnings fmt::fmt CLI11::CLI11
-                                                nlohmann_json::nlohmann_json)
+  target_link_libraries(phipack-certify PRIVATE phipack::io phipack_warnings fmt::fmt CLI11::CLI11)
   install(TARGETS phipack-certify)
 endif()
 

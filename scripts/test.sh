@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds everything (library checks, tests, examples, benchmarks), runs the tests with ctest, then
-# installs phipack into a temporary prefix and builds an outside project against it (the library,
-# phipack::pour called as one function, and phipack::platform). Then the tests again, built with
+# installs phipack into a temporary prefix and builds two outside projects against it (the core
+# alone, with NLopt, nlohmann-json and pkg-config hidden; the components phipack::pour, called as
+# one function, and phipack::platform). Then the tests again, built with
 # Clang under AddressSanitizer and UndefinedBehaviorSanitizer (ctest -LE slow), and each libFuzzer
 # target for FUZZ_SECONDS (default 60) from its seed corpus (scripts/fuzz.sh).
 # Usage: scripts/test.sh            (from the repository root; BUILD_DIR overrides ./build,
@@ -18,11 +19,17 @@ ctest --test-dir "$build" --output-on-failure -j "$jobs"
 prefix=$(mktemp -d)
 trap 'rm -rf "$prefix"' EXIT
 cmake --install "$build" --prefix "$prefix" > /dev/null
-cmake -S tests/packaging -B "$build/packaging" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release > /dev/null
+# The core alone, with the optional dependencies hidden: it must need none of them.
+cmake -S tests/packaging -B "$build/packaging" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON -DCMAKE_DISABLE_FIND_PACKAGE_NLopt=ON \
+  -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON > /dev/null
 cmake --build "$build/packaging" > /dev/null
 "$build/packaging/consumer"
-"$build/packaging/consumer-pour"
-"$build/packaging/consumer-platform"
+cmake -S tests/packaging/components -B "$build/packaging-components" -DCMAKE_PREFIX_PATH="$prefix" \
+  -DCMAKE_BUILD_TYPE=Release > /dev/null
+cmake --build "$build/packaging-components" > /dev/null
+"$build/packaging-components/consumer-pour"
+"$build/packaging-components/consumer-platform"
 
 san=${SANITIZE_BUILD_DIR:-build-sanitize}
 cmake -S . -B "$san" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHIPACK_SANITIZE=ON \

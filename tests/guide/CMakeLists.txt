@@ -19,8 +19,8 @@ function(phipack_guide_page name)
 endfunction()
 
 phipack_guide_page(own_shape LIBS phipack::phipack)
-if(TARGET nlohmann_json::nlohmann_json)
-  phipack_guide_page(custom_experiment LIBS phipack::phipack nlohmann_json::nlohmann_json)
+if(TARGET phipack::io)
+  phipack_guide_page(custom_experiment LIBS phipack::io)
   # The page's packing file, checked by the independent checker it names.
   add_test(NAME "guide: custom_experiment, checked by check_packing.py"
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/examples/tools/check_packing.py experiment.json

@@ -1,4 +1,4 @@
-// Uses the installed headers and target: two unit cubes 0.5 apart, measured and certified as a
+// Uses the installed core headers and target alone: two unit cubes 0.5 apart, measured and certified as a
 // phipack::Packing in a box; then 27 cubes compressed in a periodic cell.
 #include <phipack/compact/npt.hpp>
 #include <phipack/phipack.hpp>
