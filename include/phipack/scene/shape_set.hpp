@@ -5,6 +5,7 @@
 // cylinder-only scene instantiates no polyhedron code at all).
 #pragma once
 
+#include "phipack/distance/separation.hpp"
 #include "phipack/phi/phi.hpp"
 
 #include <variant>
@@ -66,6 +67,69 @@ S containment_phi(const Set& shape, const Placement<S>& at, const Vec3<S>& size,
 template <AnyShapeSet Set>
 auto bounding_radius(const Set& shape) {
   return std::visit([](const auto& x) { return x.bounding_radius(); }, shape);
+}
+
+/// Volume of a member (a union's is the sum of its parts').
+template <AnyShapeSet Set>
+auto volume(const Set& shape) {
+  return std::visit([](const auto& x) { return x.volume(); }, shape);
+}
+
+/// Mean width (mean Feret diameter) of a member.
+template <AnyShapeSet Set>
+auto mean_width(const Set& shape) {
+  return std::visit([](const auto& x) { return x.mean_width(); }, shape);
+}
+
+/// A support point of a member in its local frame for the direction n (a union's: of its hull).
+template <AnyShapeSet Set, class S>
+Vec3<S> support(const Set& shape, const Vec3<S>& n) {
+  return std::visit(
+      [&](const auto& x) -> Vec3<S> {
+        if constexpr (ConvexShape<std::decay_t<decltype(x)>>)
+          return x.support(n);
+        else
+          return x.hull_support(n);
+      },
+      shape);
+}
+
+namespace detail {
+/// proven_apart of two objects, convex or unions: a union is apart from another object when each
+/// of its parts is. The pair's one cached axis is tried first for every pair of parts.
+template <class A, class B, class S>
+bool proven_apart_by_parts(const A& a, const Placement<S>& pa, const B& b, const Placement<S>& pb, S margin,
+                           Vec3<S>& axis, int max_iterations) {
+  if constexpr (ConvexShape<A> && ConvexShape<B>) {
+    return proven_apart(a, pa, b, pb, margin, axis, max_iterations);
+  } else if constexpr (!ConvexShape<A>) {
+    bool apart = true;
+    a.for_each_part([&](const auto& part) {
+      apart =
+          apart && proven_apart_by_parts(part.shape, pa.compose(part.placement), b, pb, margin, axis, max_iterations);
+    });
+    return apart;
+  } else {
+    bool apart = true;
+    b.for_each_part([&](const auto& part) {
+      apart =
+          apart && proven_apart_by_parts(a, pa, part.shape, pb.compose(part.placement), margin, axis, max_iterations);
+    });
+    return apart;
+  }
+}
+}  // namespace detail
+
+/// Whether two members are proven apart by more than `margin` (proven_apart; a union member by its
+/// parts). `axis` is the pair's cached direction, as for two convex shapes.
+template <AnyShapeSet Set, class S>
+bool proven_apart(const Set& a, const Placement<S>& pa, const Set& b, const Placement<S>& pb, S margin, Vec3<S>& axis,
+                  int max_iterations = 64) {
+  return std::visit(
+      [&](const auto& x, const auto& y) {
+        return detail::proven_apart_by_parts(x, pa, y, pb, margin, axis, max_iterations);
+      },
+      a, b);
 }
 
 }  // namespace phipack
