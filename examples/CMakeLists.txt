@@ -53,6 +53,11 @@ if(PHIPACK_BUILD_TESTS AND TARGET phipack-platform AND Python3_FOUND)
   add_test(NAME examples.platform_cli
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/examples/platform_cli.sh $<TARGET_FILE:phipack-platform>)
 endif()
+if(PHIPACK_BUILD_TESTS AND TARGET phipack-platform AND Python3_FOUND)
+  add_test(NAME examples.check_packing
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/examples/check_packing_cli.sh
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_packing.py $<TARGET_FILE:phipack-platform>)
+endif()
 if(PHIPACK_BUILD_TESTS AND TARGET phipack-certify AND TARGET phipack-pour AND TARGET phipack-jam
    AND TARGET phipack-platform AND Python3_FOUND)
   add_test(NAME examples.certify_cli
