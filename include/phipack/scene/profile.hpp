@@ -1,19 +1,28 @@
-// Solid fraction against the distance from each wall of a walled packing of convex polyhedra:
-// where the layers a wall orders gain or lose density, and the interior's figure against the box.
+// Solid fraction in any box of a walled packing, and against the distance from each wall: where
+// the layers a wall orders gain or lose density, a layer's or a pile's density below its top, and
+// the interior's figure against the box. Any scene: polyhedra, round shapes, unions, shape sets.
 //
-// Each region's share is exact: every polyhedron is clipped by the region's walls that cut it
-// (its faces clipped, closed by a cap on each plane) and its volume summed from the cones of its
-// faces to a point inside.
+// A polyhedron's share of a region is exact: it is clipped by the region's walls that cut it (its
+// faces clipped, closed by a cap on each plane) and its volume summed from the cones of its faces
+// to a point inside. A round shape is clipped so as its inscribed mesh of `round_segments` around
+// (shapes/mesh.hpp), the share scaled by the shape's exact volume over the mesh's: the whole shape
+// counts exactly, a cut one to about (2π / segments)² of its volume (1e-3 at the default 96).
+// A union counts as the sum of its parts (exact for parts that do not overlap, as its volume()).
 #pragma once
 
+#include "phipack/scene/objects.hpp"
 #include "phipack/scene/packing.hpp"
 #include "phipack/shapes/convex_polyhedron.hpp"
+#include "phipack/shapes/mesh.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace phipack {
@@ -31,6 +40,14 @@ FaceLoops face_loops(const ConvexPolyhedron<S>& shape, const Placement<double>& 
     for (int v : face)
       loop.push_back(at.rotation * shape.vertices()[std::size_t(v)].template cast<double>() + at.translation);
   }
+  return out;
+}
+
+inline FaceLoops face_loops(const Mesh& local, const Placement<double>& at) {
+  FaceLoops out;
+  for (const auto& t : local.triangles)
+    out.push_back({at.to_world(local.vertices[std::size_t(t[0])]), at.to_world(local.vertices[std::size_t(t[1])]),
+                   at.to_world(local.vertices[std::size_t(t[2])])});
   return out;
 }
 
@@ -87,32 +104,97 @@ inline double volume(const FaceLoops& solid) {
 
 }  // namespace detail
 
-/// The volume of the polyhedron at `at` inside the box [lo, hi] (exact: the polyhedron clipped by
-/// each wall that cuts it).
-template <class S>
-double volume_in_box(const ConvexPolyhedron<S>& shape, const Placement<double>& at, const Vec3<double>& lo,
-                     const Vec3<double>& hi) {
+namespace detail {
+/// A convex shape's solid (world face loops) and the factor that turns the solid's clipped volume
+/// into the shape's: 1 for a polyhedron, exact volume over mesh volume for a round shape.
+template <ConvexShape Shape>
+std::pair<FaceLoops, double> solid_of(const Shape& shape, const Placement<double>& at, int round_segments) {
+  if constexpr (std::is_same_v<Shape, ConvexPolyhedron<scalar_of<Shape>>>) {
+    return {face_loops(shape, at), 1.0};
+  } else {
+    FaceLoops solid;
+    if constexpr (requires { local_mesh(shape, round_segments); }) {
+      solid = face_loops(local_mesh(shape, round_segments), at);
+    } else {  // a user's shape: the hull of its support points in round_segments² directions
+      std::vector<Vec3<double>> points;
+      const int count = round_segments * round_segments;
+      for (int i = 0; i < count; ++i) {
+        const double z = 1 - (2 * i + 1.0) / count, r = std::sqrt(1 - z * z);
+        const double a = std::numbers::pi * (3 - std::sqrt(5.0)) * i;
+        const Vec3<scalar_of<Shape>> n(r * std::cos(a), r * std::sin(a), z);
+        points.push_back(shape.support(n).template cast<double>());
+      }
+      solid = face_loops(ConvexPolyhedron<double>::from_points(points), at);
+    }
+    return {solid, double(shape.volume()) / volume(solid)};
+  }
+}
+
+/// The volume of the convex shape at `at` inside the box [lo, hi].
+template <ConvexShape Shape>
+double convex_volume_in_box(const Shape& shape, const Placement<double>& at, const Vec3<double>& lo,
+                            const Vec3<double>& hi, int round_segments) {
   const double r = shape.bounding_radius();
   const Vec3<double>& c = at.translation;
   if (((c - lo).array() >= r).all() && ((hi - c).array() >= r).all()) return double(shape.volume());
   if (((c - lo).array() <= -r).any() || ((hi - c).array() <= -r).any()) return 0;
-  detail::FaceLoops solid = detail::face_loops(shape, at);
+  auto [solid, factor] = solid_of(shape, at, round_segments);
   for (int axis = 0; axis < 3 && !solid.empty(); ++axis) {
     Vec3<double> e = Vec3<double>::Zero();
     e[axis] = 1;
-    if (c[axis] - lo[axis] < r) solid = detail::clipped(solid, -e, -lo[axis]);
-    if (!solid.empty() && hi[axis] - c[axis] < r) solid = detail::clipped(solid, e, hi[axis]);
+    if (c[axis] - lo[axis] < r) solid = clipped(solid, -e, -lo[axis]);
+    if (!solid.empty() && hi[axis] - c[axis] < r) solid = clipped(solid, e, hi[axis]);
   }
-  return detail::volume(solid);
+  return factor * volume(solid);
 }
 
-/// The volume of the polyhedron at `at` on the side n·x ≤ c of a plane (n a unit vector).
-template <class S>
-double volume_below(const ConvexPolyhedron<S>& shape, const Placement<double>& at, const Vec3<double>& n, double c) {
+template <ConvexShape Shape>
+double convex_volume_below(const Shape& shape, const Placement<double>& at, const Vec3<double>& n, double c,
+                           int round_segments) {
   const double centre = n.dot(at.translation), r = shape.bounding_radius();
   if (c <= centre - r) return 0;
   if (c >= centre + r) return double(shape.volume());
-  return detail::volume(detail::clipped(detail::face_loops(shape, at), n, c));
+  auto [solid, factor] = solid_of(shape, at, round_segments);
+  return factor * volume(clipped(solid, n, c));
+}
+}  // namespace detail
+
+/// The volume of the object at `at` inside the box [lo, hi] (a convex shape, a union by its parts,
+/// a shape set's member): exact for polyhedra, to ~(2π / round_segments)² for a cut round shape.
+template <class Shape>
+double volume_in_box(const Shape& shape, const Placement<double>& at, const Vec3<double>& lo, const Vec3<double>& hi,
+                     int round_segments = 96) {
+  double v = 0;
+  detail::for_each_convex(shape, at, [&](const auto& part, const Placement<double>& w) {
+    v += detail::convex_volume_in_box(part, w, lo, hi, round_segments);
+  });
+  return v;
+}
+
+/// The volume of the object at `at` on the side n·x ≤ c of a plane (n a unit vector).
+template <class Shape>
+double volume_below(const Shape& shape, const Placement<double>& at, const Vec3<double>& n, double c,
+                    int round_segments = 96) {
+  double v = 0;
+  detail::for_each_convex(shape, at, [&](const auto& part, const Placement<double>& w) {
+    v += detail::convex_volume_below(part, w, n, c, round_segments);
+  });
+  return v;
+}
+
+/// The solid fraction of the box [lo, hi] (inside the packing's container): the objects' volume in
+/// it over its volume. A layer is the container's footprint between two heights; a pile's density
+/// below its top is the box from the floor to a height under its highest objects.
+template <class Shape>
+double density_in_box(const Packing<Shape>& packing, const Vec3<double>& lo, const Vec3<double>& hi,
+                      int round_segments = 96) {
+  static_cast<void>(packing.require_container("density_in_box"));
+  if (!lo.allFinite() || !hi.allFinite() || !((hi - lo).array() > 0).all())
+    throw invalid_input("phipack: density_in_box needs a box of finite corners lo < hi");
+  double v = 0;
+  for (std::size_t i = 0; i < packing.size(); ++i)
+    v += volume_in_box(packing.shape(i), packing.placement(i), lo, hi, round_segments);
+  return v / (hi - lo).prod();
 }
 
 /// The solid fraction in slabs parallel to one wall, from the wall inwards.
@@ -128,12 +210,13 @@ struct PackingProfile {
   double interior = 0;             ///< of the box less `skin` at every wall
 };
 
-/// The profiles of a packing of polyhedra in a box with a lid: `slabs` slabs of width `bin` from
-/// each wall, each over the cross-section that keeps `skin` from the other four walls (so one
-/// wall's layers are not mixed into another's profile), and the box's and the interior's
-/// fractions. Exact: every object clipped to each region.
-template <class S>
-PackingProfile packing_profile(const Packing<ConvexPolyhedron<S>>& packing, double bin, int slabs, double skin) {
+/// The profiles of a walled packing: `slabs` slabs of width `bin` from each wall, each over the
+/// cross-section that keeps `skin` from the other four walls (so one wall's layers are not mixed
+/// into another's profile), and the box's and the interior's fractions. Every object clipped to
+/// each region (volume_in_box).
+template <class Shape>
+PackingProfile packing_profile(const Packing<Shape>& packing, double bin, int slabs, double skin,
+                               int round_segments = 96) {
   const Container& box = packing.require_container("packing_profile");
   if (!(bin > 0) || !std::isfinite(bin)) throw invalid_input("phipack: packing_profile needs a bin > 0");
   if (slabs < 1) throw invalid_input("phipack: packing_profile needs at least one slab");
@@ -143,9 +226,7 @@ PackingProfile packing_profile(const Packing<ConvexPolyhedron<S>>& packing, doub
   out.bin = bin;
   out.skin = skin;
   const auto region = [&](const Vec3<double>& lo, const Vec3<double>& hi) {
-    double v = 0;
-    for (std::size_t i = 0; i < packing.size(); ++i) v += volume_in_box(packing.shape(i), packing.placement(i), lo, hi);
-    return v / (hi - lo).prod();
+    return density_in_box(packing, lo, hi, round_segments);
   };
   const char* names[3][2] = {{"x low", "x high"}, {"y low", "y high"}, {"floor", "lid"}};
   const Vec3<double> inner_lo = Vec3<double>::Constant(skin), inner_hi = box.size - inner_lo;
