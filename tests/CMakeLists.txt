@@ -21,6 +21,7 @@ add_executable(phipack-tests
   scene/detail_pressure.cpp
   scene/profile.cpp
   scene/shape_set.cpp
+  scene/dilute.cpp
   phi/quasi_phi.cpp
   phi/containment.cpp
   phi/phi.cpp

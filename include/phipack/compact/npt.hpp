@@ -41,6 +41,7 @@
 #include "phipack/core/random.hpp"
 #include "phipack/core/rotation.hpp"
 #include "phipack/core/thread_crew.hpp"
+#include "phipack/scene/dilute.hpp"
 #include "phipack/scene/packing.hpp"
 #include "phipack/scene/pressure.hpp"
 
@@ -415,41 +416,6 @@ NptPressure measured_pressure(const Packing<Shape>& packing, const NptRun<Shape>
 }
 
 }  // namespace detail
-
-/// A dilute start for npt_compress: `count` objects, shape `shape_of(k)` of `shapes` for object
-/// k, on a simple cubic lattice of spacing `spacing` × the largest bounding diameter (at least 1,
-/// so no two can touch), in random orientations, the lattice sites left empty spread at random;
-/// the periodic cell is the lattice's cube.
-template <class Shape, class ShapeOf>
-Packing<Shape> dilute_packing(std::vector<Shape> shapes, std::size_t count, ShapeOf&& shape_of, std::uint64_t seed,
-                              double spacing = 1.05) {
-  if (shapes.empty()) throw invalid_input("phipack: dilute_packing needs a shape");
-  if (!(spacing >= 1) || !std::isfinite(spacing)) throw invalid_input("phipack: dilute_packing needs a spacing ≥ 1");
-  double largest = 0;
-  for (const auto& s : shapes) largest = std::max(largest, detail::radius_of(s));
-  const auto side = std::size_t(std::ceil(std::cbrt(double(count)) - 1e-9));
-  const double step = 2 * largest * spacing;
-  std::vector<std::size_t> sites(side * side * side);
-  for (std::size_t k = 0; k < sites.size(); ++k) sites[k] = k;
-  std::mt19937_64 rng(seed);
-  std::shuffle(sites.begin(), sites.end(), rng);
-  std::sort(sites.begin(), sites.begin() + std::ptrdiff_t(count));
-  std::vector<int> kinds(count);
-  std::vector<Placement<double>> at(count);
-  std::normal_distribution<double> gauss;
-  for (std::size_t k = 0; k < count; ++k) {
-    const std::size_t s = sites[k];
-    at[k].translation =
-        step * Vec3<double>(double(s % side) + 0.5, double(s / side % side) + 0.5, double(s / side / side) + 0.5);
-    std::array<double, 4> g{};
-    for (auto& x : g) x = gauss(rng);  // one after another: the order of a call's arguments is not fixed
-    const Eigen::Quaterniond q(g[0], g[1], g[2], g[3]);
-    at[k].rotation = rotation_from_quaternion(q.normalized());
-    kinds[k] = int(shape_of(k));
-  }
-  return Packing<Shape>(std::move(shapes), std::move(kinds), std::move(at),
-                        PeriodicCell::box(Vec3<double>::Constant(step * double(std::max<std::size_t>(side, 1)))));
-}
 
 /// Compresses the packing (its placements and its periodic cell change) by NPT hard-particle
 /// Monte Carlo under the options' pressure schedule. Throws invalid_input for a packing that is
