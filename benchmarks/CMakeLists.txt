@@ -51,3 +51,7 @@ target_link_libraries(phipack-hard-sphere-eos PRIVATE phipack::phipack phipack_w
 add_executable(phipack-stability stability.cpp)
 target_include_directories(phipack-stability PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(phipack-stability PRIVATE phipack::phipack phipack_warnings)
+
+# monte_carlo_compact from a loose start (docs/results/loose_start.md).
+add_executable(phipack-loose-start loose_start.cpp)
+target_link_libraries(phipack-loose-start PRIVATE phipack::phipack phipack_warnings Threads::Threads)
