@@ -1,13 +1,14 @@
-// phipack-profile: the solid fraction against the distance from each wall of a walled packing of
-// polyhedra (a pour's packing.json), in bins of a share of the mean Feret diameter d, each slab
-// over the cross-section that keeps --skin from the other walls. Prints a Markdown table (one row
-// a bin, one column a wall, the four side walls also averaged), the box's and the interior's
-// fractions, and with --json writes the same as JSON.
+// phipack-profile: the solid fraction against the distance from each wall of a walled packing (a
+// pour's packing.json, a platform's, any file of docs/packing_format.md), in bins of a share of
+// the mean Feret diameter d, each slab over the cross-section that keeps --skin from the other
+// walls. Prints a Markdown table (one row a bin, one column a wall, the four side walls also
+// averaged), the box's and the interior's fractions, and with --json writes the same as JSON.
 //
 //   phipack-profile packing.json [--bin 0.25] [--slabs 12] [--skin 2] [--json profile.json]
 #include <phipack/io/packing_file.hpp>
 
 #include <phipack/scene/profile.hpp>
+#include <phipack/scene/shape_set.hpp>
 
 #include <fmt/core.h>
 #include <CLI/CLI.hpp>
@@ -16,7 +17,7 @@
 #include <nlohmann/json.hpp>
 
 int main(int argc, char** argv) {
-  CLI::App app{"Solid fraction against the distance from each wall of a walled packing of polyhedra"};
+  CLI::App app{"Solid fraction against the distance from each wall of a walled packing"};
   std::string input, json_out;
   double bin = 0.25;
   int slabs = 12;
@@ -29,11 +30,11 @@ int main(int argc, char** argv) {
   app.add_option("--json", json_out, "also write the profile as JSON");
   CLI11_PARSE(app, argc, argv);
   try {
-    const auto packing = phipack::packing_as<phipack::ConvexPolyhedron<double>>(phipack::read_packing(input).packing,
-                                                                                "phipack-profile (convex polyhedra)");
+    const auto packing = phipack::read_packing(input).packing;
     if (!packing.container()) throw std::invalid_argument(input + " is not a walled packing");
     double d = 0;  // the mean Feret diameter of the objects: the mean of their mean widths
-    for (std::size_t i = 0; i < packing.size(); ++i) d += packing.shape(i).mean_width() / double(packing.size());
+    for (std::size_t i = 0; i < packing.size(); ++i)
+      d += phipack::mean_width(packing.shape(i)) / double(packing.size());
     const auto profile = phipack::packing_profile(packing, bin * d, slabs, skin * d);
     fmt::print("{} objects, mean Feret diameter {:.4g}, bins of {} d\n\n| from the wall (d) |", packing.size(), d, bin);
     for (const auto& w : profile.walls) fmt::print(" {} |", w.wall);

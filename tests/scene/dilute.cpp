@@ -23,7 +23,7 @@ TEST_CASE("dilute_walled_packing: a mixed scene inside its box, apart, the same 
   const auto c = certify(p);
   CHECK(c.holds());
   CHECK(c.min_distance > 0.05 * step / 2 - 1e-12);  // (spacing − 1) × the largest bounding diameter, at least
-  CHECK(c.worst_outside <= 0);  // every object proven inside
+  CHECK(c.worst_outside <= 0);                      // every object proven inside
   const auto again = dilute_walled_packing(
       cylinders_and_cubes(), 50, [](std::size_t k) { return k % 2; }, 7, 1.05, 3);
   for (std::size_t i = 0; i < p.size(); ++i) CHECK(again.placement(i).translation == p.placement(i).translation);

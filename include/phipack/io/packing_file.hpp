@@ -5,9 +5,9 @@
 // are read back so too. Reading is strict: an unknown key is named with the nearest known one,
 // and a bad value with its place in the file ("objects[3].rotation: ...").
 //
-// Needs nlohmann-json (the library's geometry headers never include this one). Numbers are
-// written so that they read back to the same double: a packing written and read is the same
-// packing, bit for bit, and holds the same certificate.
+// Needs nlohmann-json, the component phipack::io (the geometry headers never include this one).
+// Numbers are written so that they read back to the same double: a packing written and read is
+// the same packing, bit for bit, and holds the same certificate.
 #pragma once
 
 #include "phipack/io/json_keys.hpp"

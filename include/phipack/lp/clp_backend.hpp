@@ -1,6 +1,6 @@
 // The LP backend on COIN-OR Clp (Debian's coinor-libclp-dev): dual simplex on a sparse matrix.
-// It is the one header that sees Clp's types; include it only where the program links Clp
-// (phipack::phipack does when CMake finds it: PHIPACK_WITH_CLP).
+// It is the one header that sees Clp's types; include it only where the program links the
+// component phipack::lp (built when CMake finds Clp: PHIPACK_WITH_CLP).
 #pragma once
 
 #include "phipack/lp/linear_program.hpp"

@@ -1,5 +1,5 @@
-// IPOPT backend for phipack::nlp::Problem (Debian: coinor-libipopt-dev; phipack::phipack links it
-// when CMake finds it, and PHIPACK_WITH_IPOPT is then defined to 1 for the tests).
+// IPOPT backend for phipack::nlp::Problem (Debian: coinor-libipopt-dev): link the component
+// phipack::ipopt (built when CMake finds IPOPT; PHIPACK_WITH_IPOPT is then 1 for the tests).
 //
 // IPOPT reads the sparse Jacobian structure as declared; the Hessian is approximated by
 // limited-memory BFGS (the problem supplies none). Bounds of ±∞ become IPOPT's ±1e20.

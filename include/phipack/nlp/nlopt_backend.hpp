@@ -1,5 +1,5 @@
-// NLopt backend for phipack::nlp::Problem. Needs NLopt (Debian: libnlopt-cxx-dev; CMake target
-// NLopt::nlopt, which phipack::phipack links when CMake finds it).
+// NLopt backend for phipack::nlp::Problem. Needs NLopt (Debian: libnlopt-cxx-dev): link the
+// component phipack::nlopt.
 //
 // NLopt wants c(x) ≤ 0 with a dense m × n Jacobian, so g(x) ≥ 0 is passed as −g(x) ≤ 0 and the
 // sparse Jacobian is scattered into a dense one (fine for the small local problems of packing;

@@ -157,6 +157,14 @@ double convex_volume_below(const Shape& shape, const Placement<double>& at, cons
   auto [solid, factor] = solid_of(shape, at, round_segments);
   return factor * volume(clipped(solid, n, c));
 }
+
+/// Σ f(part, its world placement) over the object's convex parts.
+template <class Shape, class F>
+double sum_over_parts(const Shape& shape, const Placement<double>& at, F&& f) {
+  double sum = 0;
+  for_each_convex(shape, at, [&](const auto& part, const Placement<double>& w) { sum += f(part, w); });
+  return sum;
+}
 }  // namespace detail
 
 /// The volume of the object at `at` inside the box [lo, hi] (a convex shape, a union by its parts,
@@ -164,22 +172,18 @@ double convex_volume_below(const Shape& shape, const Placement<double>& at, cons
 template <class Shape>
 double volume_in_box(const Shape& shape, const Placement<double>& at, const Vec3<double>& lo, const Vec3<double>& hi,
                      int round_segments = 96) {
-  double v = 0;
-  detail::for_each_convex(shape, at, [&](const auto& part, const Placement<double>& w) {
-    v += detail::convex_volume_in_box(part, w, lo, hi, round_segments);
+  return detail::sum_over_parts(shape, at, [&](const auto& part, const Placement<double>& w) {
+    return detail::convex_volume_in_box(part, w, lo, hi, round_segments);
   });
-  return v;
 }
 
 /// The volume of the object at `at` on the side n·x ≤ c of a plane (n a unit vector).
 template <class Shape>
 double volume_below(const Shape& shape, const Placement<double>& at, const Vec3<double>& n, double c,
                     int round_segments = 96) {
-  double v = 0;
-  detail::for_each_convex(shape, at, [&](const auto& part, const Placement<double>& w) {
-    v += detail::convex_volume_below(part, w, n, c, round_segments);
+  return detail::sum_over_parts(shape, at, [&](const auto& part, const Placement<double>& w) {
+    return detail::convex_volume_below(part, w, n, c, round_segments);
   });
-  return v;
 }
 
 /// The solid fraction of the box [lo, hi] (inside the packing's container): the objects' volume in
