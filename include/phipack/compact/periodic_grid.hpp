@@ -36,7 +36,7 @@ class PeriodicGrid {
     for (int a = 0; a < 3; ++a) {
       long n = std::max(1L, long(std::floor(w[a] / side)));
       // Even (or 1): the checkerboard's two colours along the axis alternate across the wrap too.
-      // Odd counts with a third colour for the last slab were measured (docs/compaction.md).
+      // Odd counts with a third colour for the last slab were measured (docs/results/jamming.md).
       if (n > 1 && n % 2 == 1) --n;
       counts_[std::size_t(a)] = n;
       shift_[a] = shifted ? unit_uniform(rng) / double(n) : 0.0;
