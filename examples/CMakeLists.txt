@@ -64,6 +64,15 @@ if(PHIPACK_BUILD_TESTS AND TARGET phipack-certify AND TARGET phipack-pour AND TA
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/examples/certify_cli.sh $<TARGET_FILE:phipack-certify>
                    $<TARGET_FILE:phipack-pour> $<TARGET_FILE:phipack-jam> $<TARGET_FILE:phipack-platform>)
 endif()
+# The Snakemake workflow (workflows/) on the quick configuration.
+find_program(SNAKEMAKE snakemake)
+if(PHIPACK_BUILD_TESTS AND TARGET phipack-pour AND TARGET phipack-jam AND SNAKEMAKE)
+  add_test(NAME examples.workflow
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/examples/workflow_cli.sh ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE_DIR:phipack-pour>)
+elseif(PHIPACK_BUILD_TESTS)
+  message(STATUS "phipack: snakemake not found (scripts/setup.sh installs it): the workflow test is skipped")
+endif()
 # HOOMD-blue's GSD both ways, with Debian's python3-gsd (under Debian's /usr/bin/python3).
 if(PHIPACK_BUILD_TESTS AND TARGET phipack-certify AND TARGET phipack-jam)
   execute_process(COMMAND /usr/bin/python3 -c "import gsd.hoomd" RESULT_VARIABLE gsd_missing OUTPUT_QUIET ERROR_QUIET)

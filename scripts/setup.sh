@@ -20,6 +20,7 @@ pkgs=(
   lib3mf-dev libzip-dev    # 3MF build files of the build platforms (lib3MF.pc links -lzip)
   python3                  # the example tests' independent packing checker, benchmark table scripts
   python3-gsd              # HOOMD-blue's GSD files both ways (examples/tools/gsd_packing.py)
+  snakemake python3-matplotlib  # workflows/: runs of many seeds and settings, their tables and figures
   clang libclang-rt-14-dev # the sanitized test build and the libFuzzer targets (scripts/fuzz.sh)
 )
 optional=(coinor-libipopt-dev)
