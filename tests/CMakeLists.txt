@@ -44,6 +44,8 @@ add_executable(phipack-tests
   compact/detail_event_chain.cpp
   compact/piston.cpp
   compact/detail_stages.cpp
+  compact/schedule.cpp
+  compact/detail_checkerboard_sweep.cpp
   compact/detail_move_sizes.cpp
   compact/detail_periodic_grid.cpp)
 if(PHIPACK_WITH_NLOPT)

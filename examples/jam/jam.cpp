@@ -184,7 +184,7 @@ void take_quick_protocol(const CLI::App& app, phipack::NptOptions& o) {
 }
 
 /// The options of the NPT run itself, on top of the protocol's.
-void add_npt_options(CLI::App& app, phipack::NptOptions& o) {
+void add_npt_options(CLI::App& app, phipack::NptOptions& o, std::string& pressures) {
   app.add_option("--seconds", o.seconds, "wall-time limit; the run stops early at it (default none)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--quick-sweeps", o.quick_sweeps, "sweeps of quick compression at most (default 40000)")
@@ -200,6 +200,9 @@ void add_npt_options(CLI::App& app, phipack::NptOptions& o) {
   app.add_option("--start-pressure", o.start_pressure, "reduced pressure βP·v̄ of the first NPT sweep (default 20)");
   app.add_option("--ramp-pressure", o.ramp_pressure, "reduced pressure at the end of the ramp (default 200)");
   app.add_option("--final-pressure", o.final_pressure, "reduced pressure of the last sweep (default 1e6)");
+  app.add_option("--pressures", pressures,
+                 "instead of the three pressures: knots SWEEP:PRESSURE,... geometric in between (the slow ramp is "
+                 "0:20,40000:200,79999:1e6)");
   app.add_option("--measure-every", o.measure_every,
                  "measure the pressure the packing holds (scale distribution) every this many NPT sweeps, into "
                  "summary.json's pressures (default 0: never)")
@@ -227,7 +230,7 @@ int main(int argc, char** argv) {
   phipack::NptOptions o = phipack::NptOptions::slow_ramp();
   phipack::CellLpOptions lp;
   lp.max_steps = 0;
-  std::string protocol = "slow";
+  std::string protocol = "slow", pressures;
   app.add_option("--protocol", protocol,
                  "slow (default): quick compression only to 0.55, then βP·v̄ 20 → 200 over 40000 sweeps and on to 1e6 "
                  "over 40000 more; quick: NptOptions' own defaults, jammed in quick compression, then 100 → 1000 over "
@@ -246,7 +249,7 @@ int main(int argc, char** argv) {
   int threads = 0;
   app.add_option("--threads", threads, "threads, 0 for every core (the result does not depend on them; default 0)")
       ->check(CLI::Range(0, 256));
-  add_npt_options(app, o);
+  add_npt_options(app, o, pressures);
   app.add_option("--lp-steps", lp.max_steps, "LP steps after the Monte Carlo (cell_lp_compress; default 0)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--lp-strain", lp.strain, "the LP's strain bound a step (default 0.003)");
@@ -264,6 +267,7 @@ int main(int argc, char** argv) {
   std::optional<phipack::Packing<Poly>> start;
   o.threads = threads > 0 ? threads : int(std::max(1U, std::thread::hardware_concurrency()));
   try {
+    if (!pressures.empty()) o.pressures = phipack::Schedule::parse(pressures);
     o.validate();
     lp.validate();
     if (int(!hull.empty()) + int(!from.empty()) + int(app.count("--solid") > 0) > 1)

@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <random>
 #include <set>
 #include <tuple>
@@ -83,4 +84,48 @@ TEST_CASE("periodic grid: an object rehomed after a long move is in its new cell
   for (std::size_t k = 0; k < home.size(); ++k)
     if (home[k] == 0) found = (packed[k].head<3>() - at[0].translation).norm() < 1e-12;
   CHECK(found);
+}
+
+TEST_CASE("periodic grid: the cells within reach hold every image within it, and are fewer than 27",
+          "[compact][grid]") {
+  Mat3<double> lattice;  // rows are the lattice vectors: sheared
+  lattice << 10.0, 0, 0, 2.5, 9.0, 0, -1.5, 2.0, 11.0;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Vec3<double>> f(200);
+  for (auto& x : f) x = Vec3<double>(u(rng), u(rng), u(rng));
+  PeriodicGrid grid;
+  grid.lay(lattice, f, 2.2, rng, true);
+  const double reach = 1.6;  // a pair's reach, under the cells' width
+  long cells = 0, needed = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    std::set<std::tuple<std::size_t, int, int, int>> seen;
+    grid.for_each_cell_within(i, lattice, f[i], reach, [&](std::size_t c, const std::array<int, 3>& period) {
+      ++cells;
+      for (int j : grid.members(c)) {
+        const ImageShift s = grid.shift_between(i, std::size_t(j), period);
+        seen.insert({std::size_t(j), s[0], s[1], s[2]});
+      }
+      return true;
+    });
+    for (std::size_t j = 0; j < f.size(); ++j)
+      for (int a = -2; a <= 2; ++a)
+        for (int b = -2; b <= 2; ++b)
+          for (int c = -2; c <= 2; ++c) {
+            const Vec3<double> d = lattice.transpose() * (f[j] + Vec3<double>(a, b, c) - f[i]);
+            if (j == i || d.norm() >= reach) continue;
+            ++needed;
+            INFO("object " << i << ", image of " << j << " by " << a << " " << b << " " << c);
+            CHECK(seen.count({j, a, b, c}) == 1);
+          }
+  }
+  CHECK(needed > 100);
+  CHECK(double(cells) < 0.6 * 27 * double(f.size()));
+  // A grid laid for another lattice visits all 27.
+  long all = 0;
+  grid.for_each_cell_within(0, 1.01 * lattice, f[0], reach, [&](std::size_t, const std::array<int, 3>&) {
+    ++all;
+    return true;
+  });
+  CHECK(all == 27);
 }

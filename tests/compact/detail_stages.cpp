@@ -38,9 +38,12 @@ TEST_CASE("compaction stages: the scene, the kept bound and the options' checks"
   o.temperature = 1;
   o.final_temperature = 0.01;
   o.sweeps = 2;
-  CHECK(o.cooling() == Approx(0.1));
+  CHECK(o.temperature_schedule().at(1) == Approx(0.1));
+  CHECK(o.temperature_schedule().at(2) == Approx(0.01));
   o.temperature = 0;
-  CHECK(o.cooling() == 1);
+  CHECK(o.temperature_schedule().at(1) == 0);
+  o.temperatures = Schedule().then(0, 1).then(10, -1);
+  CHECK_THROWS_WITH(detail::prepare_compaction(packing, o, "test"), Catch::Contains("temperatures"));
 }
 
 TEST_CASE("Monte Carlo stages: acceptance, the cell a centre may not leave, the walls", "[compact]") {

@@ -28,6 +28,11 @@ if cmp -s <(cut -d, -f2 "$dir/a/curve.csv") <(cut -d, -f2 "$dir/q/curve.csv"); t
   exit 1
 fi
 
+# --pressures: the same ramp as knots (the ramp skipped: 20, then 200 at once, to 1e6 at the
+# last sweep) is the same run.
+"$jam" "${args[@]}" --pressures 0:20,0:200,59:1e6 --out "$dir/k" > /dev/null
+cmp "$dir/a/packing.json" "$dir/k/packing.json"
+
 # The pressure measured along the run: the same packing, and the pressures in the summary.
 "$jam" "${args[@]}" --measure-every 20 --out "$dir/m" > /dev/null
 cmp "$dir/a/packing.json" "$dir/m/packing.json"
@@ -93,6 +98,7 @@ if python3 "$checker" "$dir/bad.json" > /dev/null; then echo "checker missed an 
 printf '0 0 0\n1 0 0\n0 1 0\n0 0 one\n' > "$dir/typo.txt"
 for bad in "--solid sphere" "--n 0" "--final-pressure -1" "--solid cube --hull x.txt" "--from no-such.json" "--hull $dir/typo.txt" \
   "--from $dir/bad.json --sweeps 0" "--lp-strain 0.2" "--chains -1" "--chain-length 0" "--quick-relax 0" "--protocol fast" \
+  "--pressures 0:20,x" "--pressures 5:1,2:3" "--pressures 0:-1" \
   "--from $dir/box.json --dilate 1"; do
   set +e
   msg=$("$jam" $bad --out "$dir/bad" 2>&1)

@@ -10,7 +10,11 @@ trap 'rm -rf "$dir"' EXIT
 base=(--fraction 3 --container 500 500 400 --trials 5 --seed 3 --quiet)
 args=("${base[@]}" --compact none)  # the pour alone (the default compacts: tested below)
 
-"$pour" "${args[@]}" --out "$dir/whole" > /dev/null
+# Not quiet: its progress, into a file, gives the pour's rate and time left.
+loud=()
+for a in "${args[@]}"; do [[ $a == --quiet ]] || loud+=("$a"); done
+"$pour" "${loud[@]}" --out "$dir/whole" > /dev/null 2> "$dir/whole.err"
+grep -q 'particles, height .* ms a particle, .* left' "$dir/whole.err"
 for f in summary.json packing.json packing.ply front.svg top.svg; do test -s "$dir/whole/$f"; done
 grep -q '"certified": true' "$dir/whole/summary.json"
 python3 "$checker" "$dir/whole/packing.json"

@@ -12,13 +12,15 @@
 // pressure in the pile: depth D under the free surface carries about φ·D / (T R̄) per mean
 // particle volume in units of T, so at T = 0.02 a pile is jammed a few particles down and hardly
 // sinks, while annealing from T ≈ 0.3 starts from a dense fluid near the top (docs/compaction.md).
-// The stages are the members of detail::MonteCarloRun: a trial move (trial_move), its acceptance
-// (metropolis, stays_home, inside_walls, free_of_neighbours), a cell's moves (sweep_cell), a sweep
-// colour by colour (sweep), and the tuning of the move sizes (tune).
+// The sweep is the one trial-move loop of every container (detail/checkerboard_sweep.hpp); the
+// walled box's stages are the members of detail::MonteCarloRun: a move's acceptance (try_move:
+// metropolis, stays_home, inside_walls, free_of_neighbours) and the tuning of the move sizes (tune).
 #pragma once
 
 #include "phipack/compact/compaction_scene.hpp"
+#include "phipack/compact/detail/checkerboard_sweep.hpp"
 #include "phipack/compact/move_sizes.hpp"
+#include "phipack/compact/schedule.hpp"
 #include "phipack/core/random.hpp"
 #include "phipack/core/thread_crew.hpp"
 #include "phipack/distance/separation.hpp"
@@ -30,6 +32,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -43,9 +46,12 @@ struct MonteCarloOptions : CompactionSettings {
   /// The temperature of the first sweep, in mean bounding radii of height per mean particle
   /// volume (default 0.3).
   double temperature = 0.3;
-  /// The temperature of the last sweep, reached by the same factor every sweep: below
-  /// `temperature` anneals, equal keeps it (a start of 0 stays 0). Default 1e-4.
+  /// The temperature after the last sweep, reached geometrically: below `temperature` anneals,
+  /// equal keeps it (a start of 0 stays 0). Default 1e-4 (with the defaults: Schedule::anneal()).
   double final_temperature = 1e-4;
+  /// A temperature schedule of its own, in place of `temperature` → `final_temperature` (values
+  /// ≥ 0; default none).
+  std::optional<Schedule> temperatures;
   long sweeps = 14000;      ///< a sweep is one trial move per movable particle (default 14 000)
   double acceptance = 0.3;  ///< the acceptance the move sizes are tuned to, per shape and move kind (default 0.3)
   std::uint64_t seed = 1;   ///< the result is a function of the seed (and not of the threads)
@@ -60,10 +66,13 @@ struct MonteCarloOptions : CompactionSettings {
       throw invalid_input(who + "final_temperature must be finite and ≥ 0");
     if (sweeps < 0) throw invalid_input(who + "sweeps must be ≥ 0");
     if (!(acceptance > 0 && acceptance < 1)) throw invalid_input(who + "acceptance must lie in (0, 1)");
+    if (temperatures) temperatures->validate("monte_carlo_compact", "temperatures", true);
   }
-  /// The factor the temperature is multiplied by after every sweep.
-  [[nodiscard]] double cooling() const {
-    return temperature > 0 ? std::pow(final_temperature / temperature, 1.0 / double(sweeps)) : 1.0;
+  /// The temperature of each sweep: `temperatures`, or geometric from `temperature` at the first
+  /// sweep to `final_temperature` after the last.
+  [[nodiscard]] Schedule temperature_schedule() const {
+    if (temperatures) return *temperatures;
+    return temperature > 0 ? Schedule::geometric(temperature, final_temperature, sweeps) : Schedule::constant(0);
   }
 };
 
@@ -94,20 +103,24 @@ struct MonteCarloReport {
 namespace detail {
 
 /// Whether every pair of convex parts of a and b is proven apart by more than `margin`; `axis`
-/// caches the pair's direction (for a convex pair; unions try each pair of parts cold). The
-/// placements are the compaction's own, made from checked ones, so they are not checked again.
+/// caches the pair's direction (for a convex pair; unions try each pair of parts cold), and
+/// `theirs`, when given, is b's cached direction towards a, tried turned round after `axis` (in a
+/// Monte Carlo run it is the fresher of the two when b moved last). The placements are the
+/// compaction's own, made from checked ones, so they are not checked again.
 template <class Shape>
 bool parts_apart(const Shape& a, const Placement<double>& pa, const Shape& b, const Placement<double>& pb,
-                 double margin, Vec3<double>& axis) {
+                 double margin, Vec3<double>& axis, const Vec3<double>* theirs = nullptr) {
   int parts = 0;
   for_each_convex(a, pa, [&](const auto&, const Placement<double>&) { ++parts; });
   for_each_convex(b, pb, [&](const auto&, const Placement<double>&) { ++parts; });
+  const Vec3<double> back = theirs != nullptr ? Vec3<double>(-*theirs) : Vec3<double>::Zero();
   bool apart = true;
   for_each_convex(a, pa, [&](const auto& ca, const Placement<double>& wa) {
     for_each_convex(b, pb, [&](const auto& cb, const Placement<double>& wb) {
       if (!apart) return;
       Vec3<double> cold = Vec3<double>::Zero();
-      apart = proven_apart_unchecked(ca, wa, cb, wb, margin, parts == 2 ? axis : cold);
+      apart = parts == 2 ? proven_apart_unchecked(ca, wa, cb, wb, margin, axis, 64, theirs ? &back : nullptr)
+                         : proven_apart_unchecked(ca, wa, cb, wb, margin, cold);
     });
   });
   return apart;
@@ -187,7 +200,8 @@ class MonteCarloRun {
         // Move kinds 0, a translation (lengths), and 1, a turn (radians).
         sizes_(std::size_t(context.scene.shape_count), {0.05 * context.scene.mean_radius, 0.05},
                {0.5 * context.scene.mean_radius, 0.5}, options.acceptance),
-        temperature_(options.temperature) {
+        temperatures_(options.temperature_schedule()),
+        temperature_(temperatures_.at(0)) {
     for (int a = 0; a < 3; ++a)
       counts_[std::size_t(a)] = std::max(1L, long(std::ceil(context.scene.box.size[a] / side_)) + 1);
     cells_.resize(std::size_t(counts_[0] * counts_[1] * counts_[2]));
@@ -195,9 +209,11 @@ class MonteCarloRun {
 
   [[nodiscard]] double temperature() const { return temperature_; }
 
-  /// One sweep: every movable particle tried once, cell by cell, colour by colour.
+  /// One sweep: every movable particle tried once, cell by cell, colour by colour
+  /// (checkerboard_sweep).
   MoveTally sweep(long index, MonteCarloReport& report) {
     sweep_ = index;
+    report_ = &report;
     std::mt19937_64 master(options_.seed ^ (0x9e3779b97f4a7c15ULL * std::uint64_t(index + 1)));
     for (int a = 0; a < 3; ++a) shift_[a] = side_ * unit_uniform(master);
     for (auto& c : cells_) c.clear();
@@ -209,76 +225,54 @@ class MonteCarloRun {
       cells_[cell_index(home_[i])].push_back(int(i));
     }
     pack_cells();
-    sweep_seed_ = master();
-    MoveTally moves;
-    for (int colour = 0; colour < 8; ++colour) {
-      std::vector<std::array<long, 3>> mine;
-      for (long z = (colour >> 2) & 1; z < counts_[2]; z += 2)
-        for (long y = (colour >> 1) & 1; y < counts_[1]; y += 2)
-          for (long x = colour & 1; x < counts_[0]; x += 2)
-            if (!cells_[cell_index({x, y, z})].empty()) mine.push_back({x, y, z});
-      std::vector<MoveCounters> work(std::size_t(c_.crew.size()), MoveCounters(sizes_.types(), 2));
-      c_.crew.for_each(mine.size(), [&](std::size_t m, int worker) { sweep_cell(mine[m], work[std::size_t(worker)]); });
-      for (const auto& w : work) {
-        report.pair_tests += w.pair_tests;
-        sizes_.count(w);
-        moves += w.total();
-      }
-    }
-    return moves;
+    return checkerboard_sweep(*this, c_.crew, master(), sizes_.types(), work_, colour_cells_);
   }
 
   /// The move sizes tuned (MoveSizes: every 50 trials of a shape and kind), then the temperature
-  /// cooled.
+  /// set to the next sweep's.
   void tune() {
     sizes_.tune();
-    temperature_ *= cooling_;
+    temperature_ = temperatures_.at(++tuned_);
   }
   /// The move sizes, per shape type and kind (0: translation, 1: turn).
   [[nodiscard]] const MoveSizes& move_sizes() const { return sizes_; }
 
-  /// One cell's moves, in an order drawn from the cell's own stream.
-  void sweep_cell(const std::array<long, 3>& c, MoveCounters& work) {
-    auto& members = cells_[cell_index(c)];
-    if (members.empty()) return;
-    std::mt19937_64 rng(sweep_seed_ ^ (0xbf58476d1ce4e5b9ULL * std::uint64_t(cell_index(c) + 1)));
-    std::normal_distribution<double> gauss;
-    std::vector<int> order;
-    for (int id : members)
-      if (options_.is_movable(std::size_t(id))) order.push_back(id);
-    std::shuffle(order.begin(), order.end(), rng);
-    for (int id : order) {
-      const auto i = std::size_t(id);
-      const auto k = std::size_t(c_.packing.shape_index(i));
-      const int kind = unit_uniform(rng) < 0.5 ? 0 : 1;
-      const Placement<double> trial = trial_move(i, kind, rng, gauss);
-      work.trial(k, std::size_t(kind));
-      const double draw = unit_uniform(rng);  // drawn for every move, so the stream does not depend on the outcome
-      if (!metropolis(i, up_lift(i, trial), draw) || !stays_home(i, trial) || !inside_walls(i, trial) ||
-          !free_of_neighbours(i, trial, work))
-        continue;
-      c_.at[i] = trial;
-      packed_[cell_index(home_[i])][slot_[i]] = packed_centre(i);
-      work.keep(k, std::size_t(kind));
-    }
+  // What checkerboard_sweep asks of a container.
+  using Random = std::mt19937_64;
+  static constexpr AxisDraw axis_draw = AxisDraw::z_first;  // the order GCC gave: the documented trajectories stand
+  void colour_cells(int colour, std::vector<GridCell>& out) const { cells_of_colour(counts_, cells_, colour, out); }
+  [[nodiscard]] std::size_t cell_index(const GridCell& c) const {
+    return std::size_t((c[2] * counts_[1] + c[1]) * counts_[0] + c[0]);
+  }
+  [[nodiscard]] const std::vector<int>& members(std::size_t c) const { return cells_[c]; }
+  [[nodiscard]] bool movable(std::size_t i) const { return options_.is_movable(i); }
+  [[nodiscard]] static int tries(std::size_t) { return 1; }
+  [[nodiscard]] std::size_t type(std::size_t i) const { return std::size_t(c_.packing.shape_index(i)); }
+  [[nodiscard]] double translation_size(std::size_t type) const { return sizes_.size(type, 0); }
+  [[nodiscard]] double turn_size(std::size_t type) const { return sizes_.size(type, 1); }
+  void count(const MoveCounters& counts) {
+    report_->pair_tests += counts.pair_tests;
+    sizes_.count(counts);
   }
 
-  /// A translation uniform in the cube of the shape's move size, or a turn about a uniform axis
-  /// by an angle uniform up to its turn size.
-  Placement<double> trial_move(std::size_t i, int kind, std::mt19937_64& rng,
-                               std::normal_distribution<double>& gauss) const {
-    const auto k = std::size_t(c_.packing.shape_index(i));
+  /// The move `d` of particle i, kept (and true) when it passes metropolis, stays_home,
+  /// inside_walls and free_of_neighbours.
+  bool try_move(std::size_t i, const MoveDraw& d, Random& rng, SweepWork& work) {
+    const Placement<double> trial = moved_by(i, d);
+    const double draw = unit_uniform(rng);  // drawn for every move, so the stream does not depend on the outcome
+    if (!metropolis(i, up_lift(i, trial), draw) || !stays_home(i, trial) || !inside_walls(i, trial) ||
+        !free_of_neighbours(i, trial, work.counts))
+      return false;
+    c_.at[i] = trial;
+    packed_[cell_index(home_[i])][slot_[i]] = packed_centre(i);
+    return true;
+  }
+
+  /// Particle i moved by `d`: translated, or turned about its centre.
+  [[nodiscard]] Placement<double> moved_by(std::size_t i, const MoveDraw& d) const {
+    if (d.kind == 1) return moved(c_.at[i], Vec3<double>::Zero(), d.step, 1.0);
     Placement<double> trial = c_.at[i];
-    if (kind == 0) {
-      for (int a = 0; a < 3; ++a) trial.translation[a] += sizes_.size(k, 0) * (2 * unit_uniform(rng) - 1);
-    } else {
-      // Drawn in a fixed order (a constructor's arguments have none: compilers differ), z first:
-      // the order GCC gave, so the documented trajectories stand.
-      const double z = gauss(rng), y = gauss(rng), x = gauss(rng);
-      Vec3<double> w(x, y, z);
-      w *= sizes_.size(k, 1) * unit_uniform(rng) / std::max(w.norm(), 1e-300);
-      trial = moved(c_.at[i], Vec3<double>::Zero(), w, 1.0);
-    }
+    trial.translation += d.step;
     return trial;
   }
 
@@ -325,9 +319,19 @@ class MonteCarloRun {
     const int first = blocker_[i] >= 0 && around(blocker_[i]) ? blocker_[i] : -1;
     if (first >= 0 && !apart_from(i, trial, first, work)) return false;
     const Vec3<double>& t = trial.translation;
-    for (long z = std::max(0L, h[2] - 1); z <= std::min(counts_[2] - 1, h[2] + 1); ++z)
-      for (long y = std::max(0L, h[1] - 1); y <= std::min(counts_[1] - 1, h[1] + 1); ++y)
-        for (long x = std::max(0L, h[0] - 1); x <= std::min(counts_[0] - 1, h[0] + 1); ++x) {
+    // A neighbour cell is looked in only when the trial's centre is within reach of the face
+    // between them (no point beyond the face is nearer): a particle smaller than the largest, or
+    // away from its cell's faces, skips most of the 26.
+    const double reach = c_.scene.radius[i] + c_.scene.largest_radius + margin_ + packed_slack_;
+    std::array<long, 3> lo{}, hi{};
+    for (std::size_t a = 0; a < 3; ++a) {
+      const double u = (t[long(a)] + shift_[long(a)]) - side_ * double(h[a]);  // from the cell's lower face
+      lo[a] = std::max(0L, u < reach ? h[a] - 1 : h[a]);
+      hi[a] = std::min(counts_[a] - 1, side_ - u < reach ? h[a] + 1 : h[a]);
+    }
+    for (long z = lo[2]; z <= hi[2]; ++z)
+      for (long y = lo[1]; y <= hi[1]; ++y)
+        for (long x = lo[0]; x <= hi[0]; ++x) {
           const std::size_t c = cell_index({x, y, z});
           const auto& packed = packed_[c];
           for (std::size_t k = 0; k < packed.size(); ++k) {
@@ -346,9 +350,6 @@ class MonteCarloRun {
   }
 
  private:
-  [[nodiscard]] std::size_t cell_index(const std::array<long, 3>& c) const {
-    return std::size_t((c[2] * counts_[1] + c[1]) * counts_[0] + c[0]);
-  }
   /// Each cell's members' centres and radii side by side, in the members' order: the neighbour
   /// loop's first sphere test reads them in one stream instead of gathering every placement.
   void pack_cells() {
@@ -376,7 +377,9 @@ class MonteCarloRun {
     const double reach = c_.scene.radius[i] + c_.scene.radius[jj] + margin_;
     if ((c_.at[jj].translation - trial.translation).squaredNorm() > reach * reach) return true;
     ++work.pair_tests;
-    return parts_apart(c_.packing.shape(i), trial, c_.packing.shape(jj), c_.at[jj], margin_, axes_[i].axis(j, sweep_));
+    // j's list is read, not written: j is in a cell around i's, which no other thread moves now.
+    return parts_apart(c_.packing.shape(i), trial, c_.packing.shape(jj), c_.at[jj], margin_, axes_[i].axis(j, sweep_),
+                       axes_[jj].find(long(i)));
   }
 
   CompactionContext<Shape> c_;
@@ -385,18 +388,21 @@ class MonteCarloRun {
   double margin_, mean_volume_, side_;
   std::array<long, 3> counts_{};
   std::vector<std::vector<int>> cells_;
+  std::vector<GridCell> colour_cells_;                ///< scratch: the cells of one colour
+  std::vector<SweepWork> work_;                       ///< per thread
+  MonteCarloReport* report_ = nullptr;                ///< the sweep's, for its pair tests
   std::vector<std::vector<Eigen::Vector4d>> packed_;  ///< per cell, beside cells_ (pack_cells)
   std::vector<std::size_t> slot_;                     ///< per particle, its place in its cell's lists
   double packed_slack_ = 0;
   std::vector<AxisCache> axes_;  ///< per particle
   std::vector<int> blocker_;     ///< per particle, the neighbour that blocked its last rejected move
   MoveSizes sizes_;              ///< per shape and kind, tuned as the sweeps go
+  Schedule temperatures_;
   double temperature_;
-  double cooling_ = options_.cooling();
+  long tuned_ = 0;  ///< the sweeps tuned after: temperature_ is the schedule's there
   long sweep_ = 0;
   Vec3<double> shift_ = Vec3<double>::Zero();
-  std::vector<std::array<long, 3>> home_;
-  std::uint64_t sweep_seed_ = 0;
+  std::vector<GridCell> home_;
 };
 
 }  // namespace detail

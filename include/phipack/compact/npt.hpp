@@ -22,14 +22,14 @@
 // colour of a checkerboard move side by side, each from its own random stream, as in
 // monte_carlo_compact).
 //
-// The stages are members of detail::NptRun: the cell grid of a lattice (grid_for, a
-// PeriodicGrid), a sweep
-// colour by colour (sweep) and one cell's moves (sweep_cell), a particle's trial (trial_move,
-// free_of_neighbours), the cell moves and their proofs (NptCellMoves, detail/npt_cell_moves.hpp),
-// the tuning of move sizes (MoveSizes), and the last isotropic squeeze (squeeze).
+// The particle sweep is the one trial-move loop of every container (detail/checkerboard_sweep.hpp);
+// the periodic cell's stages are members of detail::NptRun: the cell grid of a lattice (grid_for,
+// a PeriodicGrid), a move's acceptance (try_move, free_of_neighbours), the cell moves and their proofs (NptCellMoves,
+// detail/npt_cell_moves.hpp), the tuning of move sizes (MoveSizes), and the last isotropic squeeze (squeeze).
 #pragma once
 
 #include "phipack/compact/compaction_scene.hpp"
+#include "phipack/compact/detail/checkerboard_sweep.hpp"
 #include "phipack/compact/detail/npt_cell_moves.hpp"
 #include "phipack/compact/detail/npt_event_chains.hpp"
 #include "phipack/compact/detail/npt_quick_compression.hpp"
@@ -150,22 +150,7 @@ class NptRun {
     wrap_all();
     grid_for(lattice_, master);
     pack_cells();
-    sweep_seed_ = master();
-    MoveTally moves;
-    for (int colour = 0; colour < 8; ++colour) {
-      grid_.colour_cells(colour, colour_cells_);
-      work_.resize(std::size_t(crew_.size()));
-      for (auto& w : work_) w.counts.reset(types_, 2);
-      // In ranges: colour after colour, a thread moves the particles of the same slab of cells.
-      crew_.for_each_in_ranges(colour_cells_.size(), [&](std::size_t m, int worker) {
-        sweep_cell(colour_cells_[m], work_[std::size_t(worker)]);
-      });
-      for (const auto& w : work_) {
-        pair_tests_ += w.counts.pair_tests;
-        moves_.count(w.counts);
-        moves += w.counts.total();
-      }
-    }
+    const MoveTally moves = checkerboard_sweep(*this, crew_, master(), types_, work_, colour_cells_);
     moves_.tune();
     return moves;
   }
@@ -178,15 +163,47 @@ class NptRun {
     return density() - before;
   }
 
- private:
-  struct alignas(64) Work {
-    MoveCounters counts;              ///< per (type, kind), and the pair tests
-    std::vector<int> order;           ///< scratch: a cell's members in the order they move
-    std::vector<std::uint32_t> near;  ///< scratch: a cell's members whose spheres reach a trial's
-    double bound = 0;                 ///< strain_bound's least so far, on this thread
-  };
-  using Cell = GridCell;
+  // What checkerboard_sweep asks of a container.
+  using Work = SweepWork;
+  using Random = SplitMix64;
+  static constexpr AxisDraw axis_draw = AxisDraw::x_first;
+  void colour_cells(int colour, std::vector<GridCell>& out) const { grid_.colour_cells(colour, out); }
+  [[nodiscard]] std::size_t cell_index(const GridCell& c) const { return grid_.cell_index(c); }
+  [[nodiscard]] const std::vector<int>& members(std::size_t c) const { return grid_.members(c); }
+  [[nodiscard]] static bool movable(std::size_t) { return true; }
+  /// In a soft sweep an overlapping particle has several tries: it is where the rest waits.
+  [[nodiscard]] int tries(std::size_t i) const { return soft_ && quick_.overlapping(i) ? 8 : 1; }
+  [[nodiscard]] std::size_t type(std::size_t i) const { return std::size_t(packing_.shape_index(i)); }
+  /// Translations are in mean radii.
+  [[nodiscard]] double translation_size(std::size_t type) const { return moves_.size(type, 0) * sizes_.mean; }
+  [[nodiscard]] double turn_size(std::size_t type) const { return moves_.size(type, 1); }
+  void count(const MoveCounters& counts) {
+    pair_tests_ += counts.pair_tests;
+    moves_.count(counts);
+  }
 
+  /// The move `d` of particle i, kept (and true) when its centre stays in its cell and it is
+  /// proven apart from every image of every neighbour (in a soft sweep: when it adds no overlap).
+  bool try_move(std::size_t i, const MoveDraw& d, Random&, Work& work) {
+    Placement<double> trial = at_[i];
+    Vec3<double> f = f_[i];
+    if (d.kind == 0) {
+      trial.translation += d.step;
+      f += inverse_transpose_ * d.step;
+    } else {
+      trial = moved(at_[i], Vec3<double>::Zero(), d.step, 1.0);
+    }
+    if (!grid_.stays_home(i, f) ||
+        !(soft_ ? quick_.no_more_overlaps(i, trial, work) : free_of_neighbours(i, trial, work)))
+      return false;
+    at_[i] = trial;
+    f_[i] = f;
+    grid_.update(i, trial.translation, lattice_, sizes_.radius[i]);
+    if (soft_ && quick_.overlapping(i)) quick_.moved(i);
+    return true;
+  }
+
+ private:
   /// Whether no object can meet its own image: no lattice vector is shorter than the least
   /// width, and an object's image is then more than 2·radius + margin away.
   [[nodiscard]] bool wide_enough(const Mat3<double>& lattice) const {
@@ -219,13 +236,17 @@ class NptRun {
   }
 
   /// Whether object i at `pi` is proven apart from object j's image at `pj`, with the pair's
-  /// cached direction (kept by i).
+  /// cached direction (kept by i) and, with `theirs`, j's towards i turned round. j's list is
+  /// only read, which is safe while j is still and no other thread moves i's neighbours (a
+  /// colour of the checkerboard, or one thread); a loop over every object on several threads
+  /// passes `theirs` false.
   bool apart(std::size_t i, const Placement<double>& pi, std::size_t j, const ImageShift& s,
-             const Placement<double>& pj, long& tests) {
+             const Placement<double>& pj, long& tests, bool theirs = true) {
     const double reach = sizes_.radius[i] + sizes_.radius[j] + margin_;
     if ((pj.translation - pi.translation).squaredNorm() > reach * reach) return true;
     ++tests;
-    return parts_apart(packing_.shape(i), pi, packing_.shape(j), pj, margin_, axes_[i].axis(image_key(j, s), sweep_));
+    return parts_apart(packing_.shape(i), pi, packing_.shape(j), pj, margin_, axes_[i].axis(image_key(j, s), sweep_),
+                       theirs ? axes_[j].find(image_key(i, ImageShift{-s[0], -s[1], -s[2]})) : nullptr);
   }
 
   /// apart's own bounding-sphere test of i at `centre` and j's image by s, made on j's centre
@@ -245,62 +266,10 @@ class NptRun {
     return p;
   }
 
-  /// One cell's moves, in an order drawn from the cell's own stream.
-  void sweep_cell(const Cell& c, Work& work) {
-    const auto& members = grid_.members(grid_.cell_index(c));
-    SplitMix64 rng(sweep_seed_ ^ (0xbf58476d1ce4e5b9ULL * std::uint64_t(grid_.cell_index(c) + 1)));
-    std::normal_distribution<double> gauss;
-    auto& order = work.order;
-    order.assign(members.begin(), members.end());
-    std::shuffle(order.begin(), order.end(), rng);
-    for (int id : order) {
-      // In a soft sweep an overlapping particle has several tries: it is where the rest waits.
-      for (int t = 0, tries = soft_ && quick_.overlapping(std::size_t(id)) ? 8 : 1; t < tries; ++t)
-        move_one(id, rng, gauss, work);
-    }
-  }
-
-  /// One trial move of particle `id`, kept by the sweep's rule.
-  void move_one(int id, SplitMix64& rng, std::normal_distribution<double>& gauss, Work& work) {
-    const auto i = std::size_t(id);
-    const auto type = std::size_t(packing_.shape_index(i));
-    const int kind = unit_uniform(rng) < 0.5 ? 0 : 1;
-    const auto [trial, f] = trial_move(i, kind, rng, gauss);
-    work.counts.trial(type, std::size_t(kind));
-    if (!grid_.stays_home(i, f) ||
-        !(soft_ ? quick_.no_more_overlaps(i, trial, work) : free_of_neighbours(i, trial, work)))
-      return;
-    at_[i] = trial;
-    f_[i] = f;
-    grid_.update(i, trial.translation, lattice_, sizes_.radius[i]);
-    if (soft_ && quick_.overlapping(i)) quick_.moved(i);
-    work.counts.keep(type, std::size_t(kind));
-  }
-
-  /// A translation uniform in the cube of the type's move size (times the mean radius), or a
-  /// turn about a uniform axis by an angle uniform up to its turn size; and its fractional centre.
-  std::pair<Placement<double>, Vec3<double>> trial_move(std::size_t i, int kind, SplitMix64& rng,
-                                                        std::normal_distribution<double>& gauss) const {
-    const auto type = std::size_t(packing_.shape_index(i));
-    Placement<double> trial = at_[i];
-    Vec3<double> f = f_[i];
-    if (kind == 0) {
-      Vec3<double> d;
-      for (int a = 0; a < 3; ++a) d[a] = moves_.size(type, 0) * sizes_.mean * (2 * unit_uniform(rng) - 1);
-      trial.translation += d;
-      f += inverse_transpose_ * d;
-    } else {
-      Vec3<double> w;
-      for (int a = 0; a < 3; ++a) w[a] = gauss(rng);  // in order: a call's arguments have none
-      w *= moves_.size(type, 1) * unit_uniform(rng) / std::max(w.norm(), 1e-300);
-      trial = moved(at_[i], Vec3<double>::Zero(), w, 1.0);
-    }
-    return {trial, f};
-  }
-
   /// Calls f(j, s) for each neighbour image whose bounding sphere may reach object i's at
-  /// `centre`, by the cells' packed centres (a test a little wider than the exact one, which f
-  /// makes), in the order of for_each_neighbour; stops when f returns false. Each cell's members
+  /// `centre`, by the cells within reach (PeriodicGrid::for_each_cell_within) and their packed
+  /// centres (a test a little wider than the exact one, which f makes), in the order of
+  /// for_each_neighbour; stops when f returns false. Each cell's members
   /// are first tested side by side without a branch: most are too far. With `stretch` > 1 and
   /// `margins` the reach is (r_i + r_j + margins·margin)·stretch: the pairs a strain of
   /// 1 − 1/stretch could bring within that many margins.
@@ -310,25 +279,28 @@ class NptRun {
     // Seen from i's wrap: the centre, shifted as the packed centres are.
     const Vec3<double> q = grid_.wrapped(i, centre, lattice_);
     const double reach_i = (sizes_.radius[i] + margins * margin_) * stretch + grid_.slack();
-    return grid_.for_each_cell_around(i, [&](std::size_t c, const std::array<int, 3>& period) {
-      const Vec3<double> o = lattice_.transpose() * Vec3<double>(period[0], period[1], period[2]) - q;
-      const auto& members = grid_.members(c);
-      const auto& packed = grid_.packed(c);
-      near.resize(members.size());
-      std::size_t hits = 0;
-      for (std::size_t k = 0; k < members.size(); ++k) {
-        const double far = reach_i + packed[k][3] * stretch;
-        const double dx = packed[k][0] + o[0], dy = packed[k][1] + o[1], dz = packed[k][2] + o[2];
-        near[hits] = std::uint32_t(k);
-        hits += dx * dx + dy * dy + dz * dz > far * far ? 0 : 1;
-      }
-      for (std::size_t h = 0; h < hits; ++h) {
-        const auto j = std::size_t(members[near[h]]);
-        if (j == i) continue;  // itself, or its own image: the cell is wide enough (wide_enough)
-        if (!f(j, grid_.shift_between(i, j, period))) return false;
-      }
-      return true;
-    });
+    const Vec3<double> fractional = inverse_transpose_ * centre;
+    const double reach = reach_i + sizes_.largest * stretch + grid_.slack();
+    return grid_.for_each_cell_within(
+        i, lattice_, fractional, reach, [&](std::size_t c, const std::array<int, 3>& period) {
+          const Vec3<double> o = lattice_.transpose() * Vec3<double>(period[0], period[1], period[2]) - q;
+          const auto& members = grid_.members(c);
+          const auto& packed = grid_.packed(c);
+          near.resize(members.size());
+          std::size_t hits = 0;
+          for (std::size_t k = 0; k < members.size(); ++k) {
+            const double far = reach_i + packed[k][3] * stretch;
+            const double dx = packed[k][0] + o[0], dy = packed[k][1] + o[1], dz = packed[k][2] + o[2];
+            near[hits] = std::uint32_t(k);
+            hits += dx * dx + dy * dy + dz * dz > far * far ? 0 : 1;
+          }
+          for (std::size_t h = 0; h < hits; ++h) {
+            const auto j = std::size_t(members[near[h]]);
+            if (j == i) continue;  // itself, or its own image: the cell is wide enough (wide_enough)
+            if (!f(j, grid_.shift_between(i, j, period))) return false;
+          }
+          return true;
+        });
   }
 
   /// Whether the trial is proven apart from every image of every neighbour; the neighbour that
@@ -371,7 +343,6 @@ class NptRun {
   std::vector<Work> work_;
   long sweep_ = 0, pair_tests_ = 0;
   bool soft_ = false;
-  std::uint64_t sweep_seed_ = 0;
   Work chain_work_;  ///< the event chains' counts of pair tests, and their scratch
 };
 
@@ -449,12 +420,13 @@ NptReport npt_compress(Packing<Shape>& packing, const NptOptions& options,
     if (progress) progress(info);
   }
   report.density_after_quick = run.density();
+  const Schedule pressures = options.pressure_schedule();
   for (long sweep = 0; sweep < options.sweeps && report.stopped != NptStop::time; ++sweep) {
     if (clock.seconds() > options.seconds) {
       report.stopped = NptStop::time;
       break;
     }
-    const double pressure = options.pressure(sweep);
+    const double pressure = pressures.at(sweep);
     const MoveTally moves = run.sweep(index + sweep, pressure);
     report.tried += moves.tried;
     report.kept += moves.kept;

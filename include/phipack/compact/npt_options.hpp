@@ -3,11 +3,13 @@
 #pragma once
 
 #include "phipack/compact/event_chain.hpp"
+#include "phipack/compact/schedule.hpp"
 #include "phipack/core/types.hpp"
 
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,11 +19,13 @@ namespace phipack {
 struct NptOptions {
   // The pressure schedule of the NPT sweeps that follow the quick compression: they start from a
   // dense state, so from a pressure that holds it (a pressure near 1 would melt it again).
-  double start_pressure = 100;    ///< at the first NPT sweep (default 100)
-  double ramp_pressure = 1000;    ///< reached after ramp_sweeps (default 1000)
-  long ramp_sweeps = 1000;        ///< the first, geometric ramp (default 1000 sweeps)
-  double final_pressure = 1e6;    ///< reached at the last sweep, geometrically from ramp_pressure (default 1e6: jammed)
-  long sweeps = 40000;            ///< NPT sweeps in all, the ramp's included (default 40 000)
+  double start_pressure = 100;  ///< at the first NPT sweep (default 100)
+  double ramp_pressure = 1000;  ///< reached after ramp_sweeps (default 1000)
+  long ramp_sweeps = 1000;      ///< the first, geometric ramp (default 1000 sweeps)
+  double final_pressure = 1e6;  ///< reached at the last sweep, geometrically from ramp_pressure (default 1e6: jammed)
+  long sweeps = 40000;          ///< NPT sweeps in all, the ramp's included (default 40 000)
+  /// A pressure schedule of its own, in place of start → ramp → final (default none).
+  std::optional<Schedule> pressures;
   double acceptance = 0.3;        ///< the acceptance particle moves are tuned to (default 0.3)
   double cell_acceptance = 0.25;  ///< the acceptance cell moves are tuned to (default 0.25)
   int cell_moves = 10;            ///< cell moves tried after each sweep (default 10)
@@ -85,22 +89,24 @@ struct NptOptions {
     if (measure_every < 0) throw invalid_input(who + "measure_every must be ≥ 0");
     if (chains < 0) throw invalid_input(who + "chains must be ≥ 0");
     positive(chain_length, "chain_length");
+    if (pressures) pressures->validate("npt_compress", "pressures");
   }
 
-  /// The reduced pressure of sweep k (0-based): geometric from start to ramp over ramp_sweeps,
-  /// then geometric from ramp to final over the rest.
-  [[nodiscard]] double pressure(long k) const {
-    const auto geometric = [](double from, double to, double t) { return from * std::pow(to / from, t); };
-    if (k < ramp_sweeps) return geometric(start_pressure, ramp_pressure, double(k) / double(ramp_sweeps));
-    const long rest = sweeps - ramp_sweeps;
-    if (rest <= 1) return ramp_pressure;
-    return geometric(ramp_pressure, final_pressure, double(k - ramp_sweeps) / double(rest - 1));
+  /// The reduced pressure of each NPT sweep: `pressures`, or geometric from start to ramp over
+  /// ramp_sweeps, then geometric from ramp to final at the last sweep.
+  [[nodiscard]] Schedule pressure_schedule() const {
+    if (pressures) return *pressures;
+    Schedule s = Schedule().then(0, start_pressure).then(ramp_sweeps, ramp_pressure);
+    if (sweeps - ramp_sweeps > 1) s.then(sweeps - 1, final_pressure);
+    return s;
   }
+  /// The reduced pressure of sweep k (0-based).
+  [[nodiscard]] double pressure(long k) const { return pressure_schedule().at(k); }
 
   /// The slow ramp (phipack-jam's defaults): quick compression only into the fluid (0.55), then
   /// βP·v̄ held under 200 for 40 000 sweeps, where the fluid still rearranges, before the climb to
-  /// 10⁶ over 40 000 more. Denser than the defaults, which jam in quick compression: octahedra
-  /// 0.687 against 0.661, dodecahedra 0.695, icosahedra 0.686 (N = 1000; docs/compaction.md).
+  /// 10⁶ over 40 000 more (the pressures of Schedule::slow_ramp()). Denser than the defaults, which jam in quick
+  /// compression: octahedra 0.687 against 0.661, dodecahedra 0.695, icosahedra 0.686 (N = 1000; docs/compaction.md).
   [[nodiscard]] static NptOptions slow_ramp() {
     NptOptions o;
     o.quick_density = 0.55;

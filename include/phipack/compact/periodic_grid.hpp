@@ -9,6 +9,7 @@
 // shifted by a random fraction of a cell, so that no cell boundary stays where it was.
 #pragma once
 
+#include "phipack/compact/detail/checkerboard_sweep.hpp"
 #include "phipack/core/placement.hpp"
 #include "phipack/core/random.hpp"
 #include "phipack/scene/periodic_cell.hpp"
@@ -22,8 +23,6 @@
 
 namespace phipack::detail {
 
-using GridCell = std::array<long, 3>;
-
 class PeriodicGrid {
  public:
   /// The grid of `lattice` with cells at least `side` wide, shifted by a random fraction of a
@@ -33,12 +32,14 @@ class PeriodicGrid {
   void lay(const Mat3<double>& lattice, const std::vector<Vec3<double>>& f, double side, std::mt19937_64& rng,
            bool shifted) {
     const Vec3<double> w = PeriodicCell(lattice).widths();
+    lattice_ = lattice;
     for (int a = 0; a < 3; ++a) {
       long n = std::max(1L, long(std::floor(w[a] / side)));
       // Even (or 1): the checkerboard's two colours along the axis alternate across the wrap too.
       // Odd counts with a third colour for the last slab were measured (docs/results/jamming.md).
       if (n > 1 && n % 2 == 1) --n;
       counts_[std::size_t(a)] = n;
+      slab_[a] = w[a] / double(n);
       shift_[a] = shifted ? unit_uniform(rng) / double(n) : 0.0;
     }
     cells_.resize(std::size_t(counts_[0] * counts_[1] * counts_[2]));
@@ -89,13 +90,7 @@ class PeriodicGrid {
   /// How far the packed test reaches beyond the spheres (round-off head-room).
   [[nodiscard]] double slack() const { return slack_; }
   /// The cells of one colour (0–7: the parities of x, y, z) that hold an object.
-  void colour_cells(int colour, std::vector<GridCell>& out) const {
-    out.clear();
-    for (long z = (colour >> 2) & 1; z < counts_[2]; z += 2)
-      for (long y = (colour >> 1) & 1; y < counts_[1]; y += 2)
-        for (long x = colour & 1; x < counts_[0]; x += 2)
-          if (!cells_[cell_index({x, y, z})].empty()) out.push_back({x, y, z});
-  }
+  void colour_cells(int colour, std::vector<GridCell>& out) const { cells_of_colour(counts_, cells_, colour, out); }
 
   /// A centre of object i seen from i's wrap, as the packed centres are shifted.
   [[nodiscard]] Vec3<double> wrapped(std::size_t i, const Vec3<double>& centre, const Mat3<double>& lattice) const {
@@ -119,6 +114,41 @@ class PeriodicGrid {
           }
           if (!g(cell_index(c), period)) return false;
         }
+    return true;
+  }
+
+  /// g(c, period) as for_each_cell_around, for the cells around i's that can hold a point within
+  /// `reach` of i's centre at fractional coordinates f in `lattice`: a neighbour slab along an
+  /// axis is skipped when the centre is farther than `reach` from the face between them, which no
+  /// point beyond the face is nearer than. The cells are visited in the same order, and a cell
+  /// wider than a pair's reach (the checkerboard's cells are, by up to half of one, as their
+  /// counts are even) spares most of the 26. All 27 when the grid was laid for another lattice.
+  template <class G>
+  bool for_each_cell_within(std::size_t i, const Mat3<double>& lattice, const Vec3<double>& f, double reach,
+                            G&& g) const {
+    if (lattice != lattice_) return for_each_cell_around(i, g);
+    std::array<std::array<bool, 3>, 3> visit{};  // per axis, the slabs −1, 0, +1
+    for (std::size_t a = 0; a < 3; ++a) {
+      const double u = (f[long(a)] + shift_[long(a)] + wrap_[i][a]) * double(counts_[a]) - double(home_[i][a]);
+      visit[a] = {u * slab_[long(a)] < reach, true, (1 - u) * slab_[long(a)] < reach};
+    }
+    const GridCell& h = home_[i];
+    for (long dz = -1; dz <= 1; ++dz) {
+      if (!visit[2][std::size_t(dz + 1)]) continue;
+      for (long dy = -1; dy <= 1; ++dy) {
+        if (!visit[1][std::size_t(dy + 1)]) continue;
+        for (long dx = -1; dx <= 1; ++dx) {
+          if (!visit[0][std::size_t(dx + 1)]) continue;
+          GridCell c{h[0] + dx, h[1] + dy, h[2] + dz};
+          std::array<int, 3> period{};
+          for (std::size_t a = 0; a < 3; ++a) {
+            period[a] = c[a] < 0 ? -1 : (c[a] >= counts_[a] ? 1 : 0);
+            c[a] -= period[a] * counts_[a];
+          }
+          if (!g(cell_index(c), period)) return false;
+        }
+      }
+    }
     return true;
   }
 
@@ -207,6 +237,8 @@ class PeriodicGrid {
   }
 
   std::array<long, 3> counts_{1, 1, 1};
+  Mat3<double> lattice_ = Mat3<double>::Zero();  ///< the one the grid was laid for
+  Vec3<double> slab_ = Vec3<double>::Zero();     ///< the cells' widths, face to face
   Vec3<double> shift_ = Vec3<double>::Zero();
   std::vector<std::vector<int>> cells_;
   std::vector<std::vector<Eigen::Vector4d>> packed_;  ///< per cell, beside cells_ (pack)

@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <random>
 #include <string>
 #include <unordered_map>
@@ -49,6 +50,11 @@ struct PistonOptions {
   /// `final_temperature` over the sweeps (default false: hard particles and the piston only).
   bool gravity = false;
   double temperature = 0.3, final_temperature = 1e-4;
+  /// A pressure schedule of its own, in place of `start_pressure` → `final_pressure` (default none).
+  std::optional<Schedule> pressures;
+  /// With gravity, a temperature schedule of its own, in place of `temperature` →
+  /// `final_temperature` (default none).
+  std::optional<Schedule> temperatures;
   double acceptance = 0.3;       ///< particle moves are tuned to it (default 0.3)
   double lid_acceptance = 0.25;  ///< random lid moves are tuned to it (default 0.25)
   /// The gap every pair keeps, by the margin, and every particle keeps from the walls, by half of
@@ -78,12 +84,18 @@ struct PistonOptions {
     if (!(margin >= 0) || !std::isfinite(margin)) throw invalid_input(who + "margin must be finite and ≥ 0");
     if (!(seconds >= 0)) throw invalid_input(who + "seconds must be ≥ 0");
     if (threads < 1) throw invalid_input(who + "threads must be ≥ 1");
+    if (pressures) pressures->validate("piston_compress", "pressures");
+    if (temperatures) temperatures->validate("piston_compress", "temperatures", true);
+  }
+  /// The reduced pressure of each sweep: `pressures`, or geometric from `start_pressure` at the
+  /// first sweep to `final_pressure` at the last.
+  [[nodiscard]] Schedule pressure_schedule() const {
+    if (pressures) return *pressures;
+    return sweeps > 1 ? Schedule::geometric(start_pressure, final_pressure, sweeps - 1)
+                      : Schedule::constant(start_pressure);
   }
   /// The reduced pressure of sweep k (0-based).
-  [[nodiscard]] double pressure(long k) const {
-    if (sweeps <= 1) return start_pressure;
-    return start_pressure * std::pow(final_pressure / start_pressure, double(k) / double(sweeps - 1));
-  }
+  [[nodiscard]] double pressure(long k) const { return pressure_schedule().at(k); }
 };
 
 struct PistonSweep {
@@ -288,6 +300,7 @@ class PistonRun {
     m.margin = margin;
     m.temperature = o.gravity ? o.temperature : 0;
     m.final_temperature = o.gravity ? o.final_temperature : 0;
+    if (o.gravity) m.temperatures = o.temperatures;
     m.acceptance = o.acceptance;
     m.threads = o.threads;
     m.seed = o.seed;
@@ -361,12 +374,13 @@ PistonReport piston_compress(Packing<Shape>& packing, const PistonOptions& optio
   ThreadCrew crew(options.threads);
   detail::PistonRun<Shape> run(packing, options, scene, at, crew, report.margin);
   report.density_before = run.density();
+  const Schedule pressures = options.pressure_schedule();
   for (long sweep = 0; sweep < options.sweeps; ++sweep) {
     if (clock.seconds() > options.seconds) {
       report.stopped = PistonStop::time;
       break;
     }
-    const double pressure = options.pressure(sweep);
+    const double pressure = pressures.at(sweep);
     const MoveTally moves = run.particle_sweep(sweep);
     run.lid_sweep(sweep, pressure, report);
     report.tried += moves.tried;

@@ -23,9 +23,12 @@ namespace phipack {
 
 namespace detail {
 
+/// `also`, when given, is a second direction to try after the cached one and before any search:
+/// the one the pair's other object cached (in a Monte Carlo run each object keeps its own, and
+/// the other's is the fresher when it moved last). A direction it proves becomes the cache's.
 template <class A, class B, class S>
 bool proven_apart_of_cores(const A& a, const Placement<S>& pa, const B& b, const Placement<S>& pb, S margin, S size,
-                           S inflation, Vec3<S>& axis, int max_iterations) {
+                           S inflation, Vec3<S>& axis, int max_iterations, const Vec3<S>* also = nullptr) {
   const Vec3<S> tb = translation_between(pa, pb);
   const auto [noise, err] = round_off(size, S(tb.norm()), inflation);
   const S needed = margin + inflation + err;  // a gap of the cores beyond this proves it
@@ -33,6 +36,13 @@ bool proven_apart_of_cores(const A& a, const Placement<S>& pa, const B& b, const
   if (axis.squaredNorm() > S(0)) {
     const Vec3<S> n = axis.normalized();
     if (proven_gap(n) > needed) return true;
+  }
+  if (also != nullptr && also->squaredNorm() > S(0)) {
+    const Vec3<S> n = also->normalized();
+    if (proven_gap(n) > needed) {
+      axis = n;
+      return true;
+    }
   }
   // The yes/no search settles nearly every pair; the distance GJK only those it is unsure of.
   // It runs in A's frame; its direction is turned back to prove it (round-off of a rotation is
@@ -67,11 +77,11 @@ bool proven_apart_of_cores(const A& a, const Placement<S>& pa, const B& b, const
 template <ConvexShape A, ConvexShape B>
 bool proven_apart_unchecked(const A& a, const Placement<scalar_of<A>>& pa, const B& b,
                             const Placement<scalar_of<A>>& pb, scalar_of<A> margin, Vec3<scalar_of<A>>& axis,
-                            int max_iterations = 64) {
+                            int max_iterations = 64, const Vec3<scalar_of<A>>* also = nullptr) {
   using S = scalar_of<A>;
   const S size = S(a.bounding_radius()) + S(b.bounding_radius());
   return proven_apart_of_cores(core_of(a), pa, core_of(b), pb, margin, size, S(inflation_of(a) + inflation_of(b)), axis,
-                               max_iterations);
+                               max_iterations, also);
 }
 
 }  // namespace detail

@@ -75,15 +75,15 @@ class NptQuickCompression {
   };
 
   /// The neighbour images object i at p is not proven apart from: how many (counted up to
-  /// limit + 1) and the sum of their centres' distances from p.
+  /// limit + 1) and the sum of their centres' distances from p. `theirs` as NptRun::apart's.
   template <class Work>
-  Overlaps overlaps(std::size_t i, const Placement<double>& p, int limit, Work& work) {
+  Overlaps overlaps(std::size_t i, const Placement<double>& p, int limit, Work& work, bool theirs = true) {
     int count = 0;
     double distance = 0;
     run_.for_each_near(i, p.translation, work.near, [&](std::size_t j, const ImageShift& s) {
       if (!run_.spheres_meet(i, p.translation, j, s, run_.lattice_, run_.at_)) return true;
       const Placement<double> pj = run_.image_of(j, s, run_.lattice_, run_.at_);
-      if (!run_.apart(i, p, j, s, pj, work.counts.pair_tests)) {
+      if (!run_.apart(i, p, j, s, pj, work.counts.pair_tests, theirs)) {
         ++count;
         distance += (pj.translation - p.translation).norm();
       }
@@ -120,7 +120,8 @@ class NptQuickCompression {
     std::vector<typename Run::Work> work(std::size_t(run_.crew_.size()));  // its pair tests are not counted
     run_.crew_.for_each_block(recheck_.size(), 64, [&](std::size_t k, int worker) {
       const std::size_t i = recheck_[k];
-      overlapping_[i] = overlaps(i, run_.at_[i], 0, work[std::size_t(worker)]).count > 0 ? 1 : 0;
+      // Every object at once on the threads: no object may read another's cached directions.
+      overlapping_[i] = overlaps(i, run_.at_[i], 0, work[std::size_t(worker)], false).count > 0 ? 1 : 0;
     });
     long count = 0;
     for (char c : overlapping_) count += c;
