@@ -7,7 +7,10 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
+#include <deque>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -41,6 +44,82 @@ struct ProgressBoard {
 inline std::string bar(double fraction, int width = 20) {
   const int full = std::clamp(int(fraction * width + 0.5), 0, width);
   return "[" + std::string(std::size_t(full), '#') + std::string(std::size_t(width - full), '.') + "]";
+}
+
+/// A stage's pace for the progress line: its rate over the last two minutes, and the time left
+/// at that rate. `done` and `total` are in the stage's own units (a pour's height, a round's
+/// sweeps), `count` what is counted alongside (particles); the recent window follows a stage
+/// whose cost per unit changes as it goes (a pour's first layers fall into an empty box).
+class Pace {
+ public:
+  using Clock = std::chrono::steady_clock;
+  /// Starts (or restarts) the stage at `done` of its units and `count`.
+  void start(double done, double count = 0) {
+    samples_.clear();
+    samples_.push_back({Clock::now(), done, count});
+  }
+  /// Records the stage at `done` and `count`, at most one sample a second.
+  void update(double done, double count = 0) {
+    const auto now = Clock::now();
+    if (samples_.empty() || now - samples_.back().time >= std::chrono::seconds(1)) {
+      samples_.push_back({now, done, count});
+    } else {
+      samples_.back().done = done, samples_.back().count = count;  // the newest state, its time kept
+    }
+    while (samples_.size() > 2 && now - samples_[1].time > window) samples_.pop_front();
+  }
+  /// The seconds left to reach `total`, at the window's rate; NaN before 2 s of progress.
+  [[nodiscard]] double seconds_left(double total) const {
+    const auto [seconds, done, count] = recent();
+    static_cast<void>(count);
+    if (!(done > 0) || seconds < 2) return std::numeric_limits<double>::quiet_NaN();
+    return std::max(0.0, seconds * (total - samples_.back().done) / done);
+  }
+  /// Seconds a unit of `count` over the window; NaN before any.
+  [[nodiscard]] double seconds_per_count() const {
+    const auto [seconds, done, count] = recent();
+    static_cast<void>(done);
+    return count > 0 ? seconds / count : std::numeric_limits<double>::quiet_NaN();
+  }
+  /// Units counted a second over the window; NaN before a second of it.
+  [[nodiscard]] double rate() const {
+    const auto [seconds, done, count] = recent();
+    static_cast<void>(count);
+    return seconds >= 1 ? done / seconds : std::numeric_limits<double>::quiet_NaN();
+  }
+
+  std::chrono::seconds window{120};
+
+ private:
+  struct Sample {
+    Clock::time_point time;
+    double done, count;
+  };
+  struct Span {
+    double seconds, done, count;
+  };
+  /// What the window holds: seconds, progress and count from its oldest sample to its newest.
+  [[nodiscard]] Span recent() const {
+    if (samples_.size() < 2) return {0, 0, 0};
+    const Sample &a = samples_.front(), &b = samples_.back();
+    return {std::chrono::duration<double>(b.time - a.time).count(), b.done - a.done, b.count - a.count};
+  }
+  std::deque<Sample> samples_;
+};
+
+/// `value` with `digits` decimals; "?" for NaN.
+inline std::string number_text(double value, int digits) {
+  return std::isfinite(value) ? fmt::format("{:.{}f}", value, digits) : "?";
+}
+
+/// "1 h 05 min", "12 min", "3 min 20 s", "40 s"; "?" for NaN.
+inline std::string duration_text(double seconds) {
+  if (!std::isfinite(seconds)) return "?";
+  const long s = std::lround(seconds);
+  if (s >= 3600) return fmt::format("{} h {:02} min", s / 3600, (s % 3600) / 60);
+  if (s >= 600) return fmt::format("{} min", (s + 30) / 60);
+  if (s >= 60) return fmt::format("{} min {:02} s", s / 60, s % 60);
+  return fmt::format("{} s", s);
 }
 
 struct RunSettings {
@@ -85,17 +164,31 @@ inline std::optional<nlohmann::json> pour_with_checkpoints(const Run& run, std::
     phipack_examples::write_atomically(
         state.string(), print + "\n" + fmt::format("{:.17g}", elapsed()) + "\n" + pour::save_checkpoint(p));
   };
+  // The pour's pace is by the height still to fill, a round's by its sweeps (or LP steps).
+  Pace pour_pace, round_pace;
+  pour_pace.start(p.height_reached(), double(p.particles().size()));
+  int round = -1;
   p.on_compaction_step = [&](const pour::CompactionStepInfo& c) {
-    board.update(k, fmt::format("{} compaction round {}, {} {} {}: {} {:.2f}, {:.0f} s", run.name, c.round, c.method,
-                                c.method[0] == 'l' ? "step" : "sweep", c.step,
-                                c.method[0] == 'n' ? "lid" : "mean centre height", c.potential * p.unit(), elapsed()));
+    if (c.round != round) round = c.round, round_pace.start(double(c.step));  // its first report
+    round_pace.update(double(c.step));
+    board.update(
+        k,
+        fmt::format("{} compaction round {}/{}, {} {} {}/{} ({}/s, {} left): {} {:.2f}, {:.0f} s", run.name,
+                    c.round, run.options.compact_rounds, c.method, c.method[0] == 'l' ? "step" : "sweep", c.step,
+                    c.steps, number_text(round_pace.rate(), 1), duration_text(round_pace.seconds_left(double(c.steps))),
+                    c.method[0] == 'n' ? "lid" : "mean centre height", c.potential * p.unit(), elapsed()));
   };
   while (!p.done()) {
     p.step();
-    board.update(
-        k, fmt::format("{} {} {:>6} particles, height {:.0f}/{:.0f}{}, {:.0f} s", run.name,
-                       bar(p.height_reached() / run.options.container[2]), p.particles().size(), p.height_reached(),
-                       run.options.container[2], p.levelling() ? ", levelling" : "", elapsed()));
+    pour_pace.update(p.height_reached(), double(p.particles().size()));
+    const double each = 1e3 * pour_pace.seconds_per_count();
+    const std::string pace = p.levelling()
+                                 ? ", levelling"
+                                 : fmt::format(", {} ms a particle, {} left", number_text(each, 1),
+                                               duration_text(pour_pace.seconds_left(run.options.container[2])));
+    board.update(k, fmt::format("{} {} {:>6} particles, height {:.0f}/{:.0f}{}, {:.0f} s", run.name,
+                                bar(p.height_reached() / run.options.container[2]), p.particles().size(),
+                                p.height_reached(), run.options.container[2], pace, elapsed()));
     const auto now = std::chrono::steady_clock::now();
     if (now - last_save > std::chrono::duration<double>(settings.checkpoint_seconds)) {
       save();

@@ -30,6 +30,7 @@ struct CompactionStepInfo {
   const char* method;  ///< "lp" (an LP step), "mc" or "npt" (every 50th sweep)
   long step;
   double potential;  ///< volume-weighted mean height of the centres (lp, mc) or the lid's (npt), normalised units
+  long steps = 0;    ///< the round's sweeps (mc, npt) or its LP steps at most (lp)
 };
 
 /// What a round did: the potential before and after it, and its sweeps and LP steps.
@@ -63,7 +64,7 @@ inline RoundReport compact_pile(const Options& o, Packing<Poly>& packing, int ro
     m.margin = o.compact_margin;
     m.seed = o.seed + std::uint64_t(round);
     const MonteCarloReport report = monte_carlo_compact(packing, m, [&](const MonteCarloSweep& w) {
-      if (progress && w.sweep % 50 == 0) progress({round, "mc", long(w.sweep), w.potential});
+      if (progress && w.sweep % 50 == 0) progress({round, "mc", long(w.sweep), w.potential, m.sweeps});
     });
     r.before = report.potential_before;
     r.after = report.potential_after;
@@ -82,7 +83,7 @@ inline RoundReport compact_pile(const Options& o, Packing<Poly>& packing, int ro
     p.margin = o.compact_margin;
     p.seed = o.seed + std::uint64_t(round);
     const PistonReport report = piston_compress(packing, p, [&](const PistonSweep& w) {
-      if (progress && w.sweep % 50 == 0) progress({round, "npt", w.sweep, w.lid});
+      if (progress && w.sweep % 50 == 0) progress({round, "npt", w.sweep, w.lid, p.sweeps});
     });
     r.sweeps += long(report.sweeps.size());
     packing.set_container(room);
@@ -95,7 +96,7 @@ inline RoundReport compact_pile(const Options& o, Packing<Poly>& packing, int ro
     c.movable = movable;
     c.margin = o.compact_margin;
     const CompactionReport report = compact(packing, c, lp::ClpSolver{}, [&](const CompactionStep& step) {
-      if (progress) progress({round, "lp", long(step.step), step.potential});
+      if (progress) progress({round, "lp", long(step.step), step.potential, long(c.max_steps)});
     });
     if (o.compact == Compaction::lp) r.before = report.potential_before;
     r.after = report.potential_after;
