@@ -102,19 +102,8 @@ class PeriodicGrid {
   /// period). Stops when g is false; returns whether it never was.
   template <class G>
   bool for_each_cell_around(std::size_t i, G&& g) const {
-    const GridCell& h = home_[i];
-    for (long dz = -1; dz <= 1; ++dz)
-      for (long dy = -1; dy <= 1; ++dy)
-        for (long dx = -1; dx <= 1; ++dx) {
-          GridCell c{h[0] + dx, h[1] + dy, h[2] + dz};
-          std::array<int, 3> period{};
-          for (std::size_t a = 0; a < 3; ++a) {
-            period[a] = c[a] < 0 ? -1 : (c[a] >= counts_[a] ? 1 : 0);
-            c[a] -= period[a] * counts_[a];
-          }
-          if (!g(cell_index(c), period)) return false;
-        }
-    return true;
+    constexpr std::array<bool, 3> all{true, true, true};
+    return visit_cells(i, {all, all, all}, g);
   }
 
   /// g(c, period) as for_each_cell_around, for the cells around i's that can hold a point within
@@ -132,24 +121,7 @@ class PeriodicGrid {
       const double u = (f[long(a)] + shift_[long(a)] + wrap_[i][a]) * double(counts_[a]) - double(home_[i][a]);
       visit[a] = {u * slab_[long(a)] < reach, true, (1 - u) * slab_[long(a)] < reach};
     }
-    const GridCell& h = home_[i];
-    for (long dz = -1; dz <= 1; ++dz) {
-      if (!visit[2][std::size_t(dz + 1)]) continue;
-      for (long dy = -1; dy <= 1; ++dy) {
-        if (!visit[1][std::size_t(dy + 1)]) continue;
-        for (long dx = -1; dx <= 1; ++dx) {
-          if (!visit[0][std::size_t(dx + 1)]) continue;
-          GridCell c{h[0] + dx, h[1] + dy, h[2] + dz};
-          std::array<int, 3> period{};
-          for (std::size_t a = 0; a < 3; ++a) {
-            period[a] = c[a] < 0 ? -1 : (c[a] >= counts_[a] ? 1 : 0);
-            c[a] -= period[a] * counts_[a];
-          }
-          if (!g(cell_index(c), period)) return false;
-        }
-      }
-    }
-    return true;
+    return visit_cells(i, visit, g);
   }
 
   /// The image shift of j seen from i through a cell of the given period.
@@ -230,6 +202,30 @@ class PeriodicGrid {
   }
 
  private:
+  /// g(c, period) for the cells around i's whose offsets −1, 0, +1 along each axis `visit` marks,
+  /// z, then y, then x.
+  template <class G>
+  bool visit_cells(std::size_t i, const std::array<std::array<bool, 3>, 3>& visit, G& g) const {
+    const GridCell& h = home_[i];
+    for (long dz = -1; dz <= 1; ++dz) {
+      if (!visit[2][std::size_t(dz + 1)]) continue;
+      for (long dy = -1; dy <= 1; ++dy) {
+        if (!visit[1][std::size_t(dy + 1)]) continue;
+        for (long dx = -1; dx <= 1; ++dx) {
+          if (!visit[0][std::size_t(dx + 1)]) continue;
+          GridCell c{h[0] + dx, h[1] + dy, h[2] + dz};
+          std::array<int, 3> period{};
+          for (std::size_t a = 0; a < 3; ++a) {
+            period[a] = c[a] < 0 ? -1 : (c[a] >= counts_[a] ? 1 : 0);
+            c[a] -= period[a] * counts_[a];
+          }
+          if (!g(cell_index(c), period)) return false;
+        }
+      }
+    }
+    return true;
+  }
+
   [[nodiscard]] Eigen::Vector4d packed_centre(std::size_t j, const Vec3<double>& centre, const Mat3<double>& lattice,
                                               double radius) const {
     const Vec3<double> u = wrapped(j, centre, lattice);
