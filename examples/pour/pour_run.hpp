@@ -70,22 +70,19 @@ class Pace {
   }
   /// The seconds left to reach `total`, at the window's rate; NaN before 2 s of progress.
   [[nodiscard]] double seconds_left(double total) const {
-    const auto [seconds, done, count] = recent();
-    static_cast<void>(count);
-    if (!(done > 0) || seconds < 2) return std::numeric_limits<double>::quiet_NaN();
-    return std::max(0.0, seconds * (total - samples_.back().done) / done);
+    const Span r = recent();
+    if (!(r.done > 0) || r.seconds < 2) return std::numeric_limits<double>::quiet_NaN();
+    return std::max(0.0, r.seconds * (total - samples_.back().done) / r.done);
   }
   /// Seconds a unit of `count` over the window; NaN before any.
   [[nodiscard]] double seconds_per_count() const {
-    const auto [seconds, done, count] = recent();
-    static_cast<void>(done);
-    return count > 0 ? seconds / count : std::numeric_limits<double>::quiet_NaN();
+    const Span r = recent();
+    return r.count > 0 ? r.seconds / r.count : std::numeric_limits<double>::quiet_NaN();
   }
   /// Units counted a second over the window; NaN before a second of it.
   [[nodiscard]] double rate() const {
-    const auto [seconds, done, count] = recent();
-    static_cast<void>(count);
-    return seconds >= 1 ? done / seconds : std::numeric_limits<double>::quiet_NaN();
+    const Span r = recent();
+    return r.seconds >= 1 ? r.done / r.seconds : std::numeric_limits<double>::quiet_NaN();
   }
 
   std::chrono::seconds window{120};
@@ -172,11 +169,10 @@ inline std::optional<nlohmann::json> pour_with_checkpoints(const Run& run, std::
     if (c.round != round) round = c.round, round_pace.start(double(c.step));  // its first report
     round_pace.update(double(c.step));
     board.update(
-        k,
-        fmt::format("{} compaction round {}/{}, {} {} {}/{} ({}/s, {} left): {} {:.2f}, {:.0f} s", run.name,
-                    c.round, run.options.compact_rounds, c.method, c.method[0] == 'l' ? "step" : "sweep", c.step,
-                    c.steps, number_text(round_pace.rate(), 1), duration_text(round_pace.seconds_left(double(c.steps))),
-                    c.method[0] == 'n' ? "lid" : "mean centre height", c.potential * p.unit(), elapsed()));
+        k, fmt::format("{} compaction round {}/{}, {} {} {}/{} ({}/s, {} left): {} {:.2f}, {:.0f} s", run.name, c.round,
+                       run.options.compact_rounds, c.method, c.method[0] == 'l' ? "step" : "sweep", c.step, c.steps,
+                       number_text(round_pace.rate(), 1), duration_text(round_pace.seconds_left(double(c.steps))),
+                       c.method[0] == 'n' ? "lid" : "mean centre height", c.potential * p.unit(), elapsed()));
   };
   while (!p.done()) {
     p.step();

@@ -85,7 +85,7 @@ class Schedule {
 
   /// Throws invalid_input, naming `who` and `name`, unless there is a knot, sweeps are ≥ 0 and
   /// non-decreasing, and values are finite and > 0 (or ≥ 0 with `zero_allowed`; a geometric
-  /// segment cannot leave 0 or reach it, so a 0 must be followed by 0s only).
+  /// segment cannot rise from 0, so a 0 is followed by 0s, or by a step at its own sweep).
   void validate(const std::string& who, const std::string& name, bool zero_allowed = false) const {
     const std::string what = "phipack: " + who + ": " + name;
     if (knots_.empty()) throw invalid_input(what + " has no knot");
