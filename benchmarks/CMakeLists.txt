@@ -39,6 +39,9 @@ target_link_libraries(phipack-trial-moves PRIVATE phipack::phipack phipack_warni
 if(TARGET phipack::pour)  # Duriagina 2023's Table 1, for the fraction-3 scene
   target_link_libraries(phipack-trial-moves PRIVATE phipack::pour)
 endif()
+if(TARGET phipack::io)  # the scene written for HOOMD-blue (hpmc_trial_moves.py)
+  target_link_libraries(phipack-trial-moves PRIVATE phipack::io)
+endif()
 
 # The NPT sampler against Carnahan & Starling's hard-sphere equation of state, and the pressure
 # the scale distribution function measures.

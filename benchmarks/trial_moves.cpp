@@ -8,9 +8,11 @@
 //               wider, so at a lower density), moved by monte_carlo_compact (gravity made
 //               negligible by a high temperature)
 // The periodic scenes are quick-compressed to the density and timed on NPT sweeps of particle
-// moves only (no cell moves). Figures: docs/results/trial_moves.md.
+// moves only (no cell moves). With a sixth argument the scene's packing is written there first
+// (phipack's packing file), for HOOMD-blue's HPMC to time the same scene
+// (benchmarks/hpmc_trial_moves.py). Figures: docs/results/trial_moves.md.
 //
-//   phipack-trial-moves [N=1000] [density=0.6] [sweeps=200] [rounds=3] [scene=hulls]
+//   phipack-trial-moves [N=1000] [density=0.6] [sweeps=200] [rounds=3] [scene=hulls] [scene.json]
 #include <phipack/compact/monte_carlo.hpp>
 #include <phipack/compact/npt.hpp>
 #include <phipack/shapes/generators.hpp>
@@ -19,6 +21,12 @@
 constexpr bool with_fraction_3 = true;
 #else
 constexpr bool with_fraction_3 = false;
+#endif
+#if __has_include(<nlohmann/json.hpp>)
+#include <phipack/io/packing_file.hpp>
+constexpr bool with_io = true;
+#else
+constexpr bool with_io = false;
 #endif
 
 #include <algorithm>
@@ -147,13 +155,15 @@ int main(int argc, char** argv) {
   const long sweeps = argc > 3 ? std::atol(argv[3]) : 200;
   const int rounds = argc > 4 ? std::atoi(argv[4]) : 3;
   const std::string scene = argc > 5 ? argv[5] : "hulls";
+  const std::string out = argc > 6 ? argv[6] : "";
   const bool known =
       scene == "hulls" || scene == "octahedra" || scene == "walled" || (scene == "fraction-3" && with_fraction_3);
-  if (n < 1 || !(density > 0 && density < 1) || sweeps < 1 || rounds < 1 || !known) {
+  if (n < 1 || !(density > 0 && density < 1) || sweeps < 1 || rounds < 1 || !known || argc > 7 ||
+      (!out.empty() && !with_io)) {
     std::fprintf(stderr,
                  "usage: phipack-trial-moves [N ≥ 1] [density in (0, 1)] [sweeps ≥ 1] [rounds ≥ 1] "
-                 "[scene: hulls, octahedra, walled%s]\n",
-                 with_fraction_3 ? ", fraction-3" : "");
+                 "[scene: hulls, octahedra, walled%s]%s\n",
+                 with_fraction_3 ? ", fraction-3" : "", with_io ? " [scene.json]" : "");
     return 2;
   }
   const auto start = std::chrono::steady_clock::now();
@@ -161,6 +171,12 @@ int main(int argc, char** argv) {
   std::printf("scene %s: %ld objects of %zu shapes at density %.4f (made in %.1f s)\n", scene.c_str(), n,
               packing.shapes().size(), phipack::density(packing),
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  if constexpr (with_io) {
+    if (!out.empty()) {
+      phipack::write_packing(out, packing);
+      std::printf("scene written to %s\n", out.c_str());
+    }
+  }
   std::vector<double> rate[2];
   for (int round = 0; round < rounds; ++round)
     for (int threads = 1; threads <= 2; ++threads) {

@@ -47,6 +47,7 @@ add_executable(phipack-tests
   compact/schedule.cpp
   compact/detail_checkerboard_sweep.cpp
   compact/detail_move_sizes.cpp
+  compact/detail_neighbour_list.cpp
   compact/detail_periodic_grid.cpp)
 if(PHIPACK_WITH_NLOPT)
   target_sources(phipack-tests PRIVATE nlp/nlopt_backend.cpp nlp/packing_problem.cpp)
