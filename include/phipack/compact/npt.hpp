@@ -24,15 +24,16 @@
 //
 // The particle sweep is the one trial-move loop of every container (detail/checkerboard_sweep.hpp);
 // the periodic cell's stages are members of detail::NptRun: the cell grid of a lattice (grid_for,
-// a PeriodicGrid), a move's acceptance (try_move, free_of_neighbours), the cell moves and their proofs (NptCellMoves,
+// a PeriodicGrid), a move's acceptance (try_move, free_of_neighbours; the neighbours from a list,
+// NptNeighbours in detail/npt_neighbours.hpp), the cell moves and their proofs (NptCellMoves,
 // detail/npt_cell_moves.hpp), the tuning of move sizes (MoveSizes), and the last isotropic squeeze (squeeze).
 #pragma once
 
 #include "phipack/compact/compaction_scene.hpp"
 #include "phipack/compact/detail/checkerboard_sweep.hpp"
-#include "phipack/compact/detail/neighbour_list.hpp"
 #include "phipack/compact/detail/npt_cell_moves.hpp"
 #include "phipack/compact/detail/npt_event_chains.hpp"
+#include "phipack/compact/detail/npt_neighbours.hpp"
 #include "phipack/compact/detail/npt_quick_compression.hpp"
 #include "phipack/compact/event_chain.hpp"
 #include "phipack/compact/monte_carlo.hpp"
@@ -80,6 +81,7 @@ class NptRun {
   friend class NptCellMoves<NptRun>;         // the cell moves read the particles and the grid
   friend class NptEventChains<NptRun>;       // the chains move the particles
   friend class NptQuickCompression<NptRun>;  // its soft sweeps are the run's
+  friend class NptNeighbours<NptRun>;        // the list reads the particles and the grid
 
  public:
   NptRun(const Packing<Shape>& packing, const NptOptions& options, ThreadCrew& crew)
@@ -94,7 +96,6 @@ class NptRun {
     sizes_ = particle_sizes(packing);
     margin_ = options.margin > 0 ? options.margin : 1e-7 * sizes_.mean;
     side_ = 2 * sizes_.largest + margin_;
-    skin_ = list_skin * sizes_.mean;
     const PeriodicCell cell = packing.require_periodic_cell("npt_compress");
     if (!wide_enough(cell.lattice()))
       throw invalid_input("phipack: npt_compress: the periodic cell is narrower (" +
@@ -150,7 +151,7 @@ class NptRun {
     sweep_ = index;
     std::mt19937_64 master(options_.seed ^ (0x9e3779b97f4a7c15ULL * std::uint64_t(index + 1)));
     wrap_all();
-    listed_ = !soft && list_ready();
+    list_.start_sweep(soft);
     grid_for(lattice_, master);
     pack_cells();
     const MoveTally moves = checkerboard_sweep(*this, crew_, master(), types_, work_, colour_cells_);
@@ -197,9 +198,9 @@ class NptRun {
       trial = moved(at_[i], Vec3<double>::Zero(), d.step, 1.0);
     }
     if (!grid_.stays_home(i, f)) return false;
-    const bool by_list = listed_ && list_.covers(i, f, lattice_);
+    const bool by_list = list_.covers(i, f);
     if (!(soft_ ? quick_.no_more_overlaps(i, trial, work) : free_of_neighbours(i, trial, work, by_list))) return false;
-    if (listed_ && !by_list) list_.lose();
+    if (!by_list) list_.kept_uncovered();
     at_[i] = trial;
     f_[i] = f;
     grid_.update(i, trial.translation, lattice_, sizes_.radius[i]);
@@ -307,53 +308,6 @@ class NptRun {
         });
   }
 
-  /// The neighbour list's skin in mean radii: wide enough that a list lasts many sweeps of moves
-  /// tuned to an acceptance of 0.3, narrow enough that it stays short.
-  static constexpr double list_skin = 0.3;
-
-  /// A list that served fewer sweeps than list_min_life before it no longer held leaves the
-  /// next list_rest sweeps to the grid: where some objects roam (the small ones of a
-  /// polydisperse powder through the voids), a list lasts a few sweeps and its builds cost more
-  /// than it saves.
-  static constexpr long list_min_life = 8, list_rest = 32;
-
-  /// Whether the neighbour list serves this sweep, built anew if the one there no longer holds;
-  /// not in a cell too narrow for a grid of cells a reach and a skin wide, nor while resting.
-  bool list_ready() {
-    if (resting_ > 0) {
-      --resting_;
-      return false;
-    }
-    if (!(PeriodicCell(lattice_).widths().minCoeff() >= side_ + skin_)) return false;
-    if (list_.holds(lattice_, f_)) {
-      ++served_;
-      return true;
-    }
-    if (served_ > 0 && served_ < list_min_life) {
-      served_ = 0;
-      resting_ = list_rest - 1;
-      return false;
-    }
-    served_ = 1;
-    std::mt19937_64 none;
-    grid_for(lattice_, none, false, side_ + skin_);
-    pack_cells();
-    std::vector<std::uint32_t> near;
-    list_.build(
-        lattice_, f_, skin_, side_,
-        [&](std::size_t i, auto&& add) {
-          for_each_near(
-              i, at_[i].translation, near,
-              [&](std::size_t j, const ImageShift& s) {
-                add(j, s);
-                return true;
-              },
-              1, 1 + skin_ / margin_);
-        },
-        [&](std::size_t i, std::size_t j) { return sizes_.radius[i] + sizes_.radius[j] + margin_; });
-    return true;
-  }
-
   /// Whether the trial is proven apart from every image of every neighbour, by the neighbour
   /// list when `by_list`, else by the grid; the neighbour that blocked the particle's last
   /// rejected move is tried first.
@@ -385,11 +339,8 @@ class NptRun {
   NptQuickCompression<NptRun> quick_{*this};
   Mat3<double> lattice_, inverse_transpose_;
   ParticleSizes sizes_;  ///< bounding radii, their largest and mean, the objects' volume
-  double margin_ = 0, side_ = 0, skin_ = 0;
-  NeighbourList list_;
-  bool listed_ = false;  ///< whether this sweep's moves may read list_
-  long served_ = 0;      ///< sweeps served by the list since its build
-  long resting_ = 0;     ///< sweeps left to the grid (list_min_life)
+  double margin_ = 0, side_ = 0;
+  NptNeighbours<NptRun> list_{*this};
   std::vector<Vec3<double>> f_;
   std::vector<Placement<double>> at_;
   std::vector<AxisCache> axes_;  ///< per particle
