@@ -73,7 +73,6 @@ class NeighbourList {
       first_[i + 1] = images_.size();
     }
     built_ = true;
-    ++builds_;
     half_budget_ = budget(lattice) / 2;
   }
 
@@ -106,8 +105,6 @@ class NeighbourList {
   /// Half the budget at the lattice of the last holds() or build(): how far each object may be
   /// from its built place.
   [[nodiscard]] double half_budget() const { return half_budget_; }
-  [[nodiscard]] long builds() const { return builds_; }
-  [[nodiscard]] std::size_t size() const { return images_.size(); }
 
  private:
   struct Image {
@@ -125,7 +122,6 @@ class NeighbourList {
   }
 
   bool built_ = false;
-  long builds_ = 0;
   Mat3<double> lattice_ = Mat3<double>::Identity();
   std::vector<Vec3<double>> f0_;
   std::vector<ImageShift> wraps_;
