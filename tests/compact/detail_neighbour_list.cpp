@@ -127,3 +127,84 @@ TEST_CASE("neighbour list: a strain that takes the whole skin leaves no budget",
   CHECK_FALSE(list.holds(lattice * 0.9, f));  // 10 % is more than the skin
   CHECK(list.holds(lattice * 1.2, f));        // an expansion takes nothing
 }
+
+TEST_CASE("neighbour list: every image it leaves out is farther than unlisted_beyond, however far the objects moved",
+          "[compact][neighbour_list]") {
+  Mat3<double> lattice;
+  lattice << 6.0, 0, 0, 1.5, 5.5, 0, -1.0, 1.0, 6.5;
+  const double reach = 1.0, skin = 0.4;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec3<double>> f(120);
+  for (auto& x : f) x = Vec3<double>(u(rng), u(rng), u(rng));
+  NeighbourList list;
+  const auto every_image = [&](std::size_t, const auto& add) {
+    for (std::size_t j = 0; j < f.size(); ++j)
+      for (int x = -1; x <= 1; ++x)
+        for (int y = -1; y <= 1; ++y)
+          for (int z = -1; z <= 1; ++z) add(j, ImageShift{x, y, z});
+  };
+  list.build(lattice, f, skin, reach, every_image, [&](std::size_t, std::size_t) { return reach; });
+
+  // A 2 % compression with a shear, and moves of up to 0.25 (more than the list holds through:
+  // kept of half the budget is about 0.16), some across the cell's faces.
+  Mat3<double> strain = Mat3<double>::Identity() * 0.98;
+  strain(2, 1) = -0.015;
+  const Mat3<double> strained = lattice * strain;
+  const Mat3<double> to_fractional = strained.transpose().inverse();
+  std::normal_distribution<double> g;
+  std::vector<Vec3<double>> moved = f;
+  for (auto& x : moved) {
+    x += to_fractional * (Vec3<double>(g(rng), g(rng), g(rng)).normalized() * (0.25 * u(rng)));
+    for (int a = 0; a < 3; ++a) x[a] -= std::floor(x[a]);
+  }
+  REQUIRE(list.measure(strained, moved));
+  CHECK_FALSE(list.holds(strained, moved));
+  REQUIRE(list.measure(strained, moved));  // holds() measured too; once more for clarity
+  const double beyond = list.unlisted_beyond(reach);
+  CHECK(beyond > 0.5 * reach);
+  CHECK(beyond < reach);  // no longer enough for the moves, as holds() said
+  long unlisted = 0, closer_than_built = 0;
+  for (std::size_t i = 0; i < moved.size(); ++i) {
+    const Listed now = listed(list, i);
+    const Vec3<double> ci = strained.transpose() * moved[i];
+    for (std::size_t j = 0; j < moved.size(); ++j)
+      for (int x = -2; x <= 2; ++x)
+        for (int y = -2; y <= 2; ++y)
+          for (int z = -2; z <= 2; ++z) {
+            if (j == i || now.count({j, x, y, z}) == 1) continue;
+            const double r = (strained.transpose() * (moved[j] + Vec3<double>(x, y, z)) - ci).norm();
+            if (r > reach + 2 * skin) continue;
+            ++unlisted;
+            CHECK(r > beyond);
+            closer_than_built += r < reach + skin ? 1 : 0;
+          }
+  }
+  CHECK(unlisted > 100);
+  CHECK(closer_than_built > 0);  // the strain and the moves brought some within the built distance
+}
+
+TEST_CASE("neighbour list: unlisted_beyond is tight for two objects that move straight at each other",
+          "[compact][neighbour_list]") {
+  // Just beyond reach + skin at the build, so left out; then a 2 % compression and each moved by
+  // 0.05 towards the other: 0.98·(1.4 + 1e-6) − 0.1 apart, a hair beyond the bound.
+  const Mat3<double> lattice = Mat3<double>::Identity() * 10.0;
+  const double reach = 1.0, skin = 0.4;
+  std::vector<Vec3<double>> f{Vec3<double>(0.3, 0.5, 0.5), Vec3<double>(0.3 + (reach + skin + 1e-6) / 10, 0.5, 0.5)};
+  NeighbourList list;
+  list.build(
+      lattice, f, skin, reach,
+      [](std::size_t i, const auto& add) {
+        add(1 - i, ImageShift{0, 0, 0});
+      },
+      [&](std::size_t, std::size_t) { return reach; });
+  REQUIRE(listed(list, 0).empty());
+  const Mat3<double> strained = lattice * 0.98;
+  std::vector<Vec3<double>> moved = f;
+  moved[0][0] += 0.05 / 9.8;
+  moved[1][0] -= 0.05 / 9.8;
+  REQUIRE(list.measure(strained, moved));
+  const double r = 9.8 * (moved[1][0] - moved[0][0]);
+  CHECK(r > list.unlisted_beyond(reach));
+  CHECK(r < list.unlisted_beyond(reach) + 1e-5);
+}

@@ -25,8 +25,10 @@
 // The particle sweep is the one trial-move loop of every container (detail/checkerboard_sweep.hpp);
 // the periodic cell's stages are members of detail::NptRun: the cell grid of a lattice (grid_for,
 // a PeriodicGrid), a move's acceptance (try_move, free_of_neighbours; the neighbours from a list,
-// NptNeighbours in detail/npt_neighbours.hpp), the cell moves and their proofs (NptCellMoves,
-// detail/npt_cell_moves.hpp), the tuning of move sizes (MoveSizes), and the last isotropic squeeze (squeeze).
+// NptNeighbours in detail/npt_neighbours.hpp), the cell moves (NptCellMoves,
+// detail/npt_cell_moves.hpp) and their strain bound (NptStrainBudgets,
+// detail/npt_strain_budgets.hpp), the tuning of move sizes (MoveSizes), and the last isotropic
+// squeeze (squeeze).
 #pragma once
 
 #include "phipack/compact/compaction_scene.hpp"
@@ -79,6 +81,7 @@ std::size_t shape_types(const Packing<Shape>& packing) {
 template <class Shape>
 class NptRun {
   friend class NptCellMoves<NptRun>;         // the cell moves read the particles and the grid
+  friend class NptStrainBudgets<NptRun>;     // their strain bound reads them too, and the list
   friend class NptEventChains<NptRun>;       // the chains move the particles
   friend class NptQuickCompression<NptRun>;  // its soft sweeps are the run's
   friend class NptNeighbours<NptRun>;        // the list reads the particles and the grid

@@ -36,16 +36,34 @@ class NeighbourList {
   /// whole-lattice wraps since the build for for_each.
   bool holds(const Mat3<double>& lattice, const std::vector<Vec3<double>>& f) {
     lost_.store(false, std::memory_order_relaxed);
+    if (!measure(lattice, f)) return false;
+    half_budget_ = budget() / 2;
+    return half_budget_ > 0 && moved_ <= kept * half_budget_;
+  }
+
+  /// Measures the list built earlier against `lattice` and fractional centres `f`: each object's
+  /// whole-lattice wraps since the build (for for_each), the strain's least stretch σ and the
+  /// farthest an object has moved (for unlisted_beyond). False when no list was built for as
+  /// many objects. holds() does this first.
+  bool measure(const Mat3<double>& lattice, const std::vector<Vec3<double>>& f) {
     if (!built_ || f.size() != f0_.size()) return false;
-    half_budget_ = budget(lattice) / 2;
-    if (!(half_budget_ > 0)) return false;
+    sigma_ = least_stretch(lattice);
     double worst = 0;
     for (std::size_t i = 0; i < f.size(); ++i) {
       const Vec3<double> k = (f[i] - f0_[i]).array().round();
       for (int a = 0; a < 3; ++a) wraps_[i][std::size_t(a)] = int(k[a]);
       worst = std::max(worst, (lattice.transpose() * (f[i] - f0_[i] - k)).squaredNorm());
     }
-    return std::sqrt(worst) <= kept * half_budget_;
+    moved_ = std::sqrt(worst);
+    return true;
+  }
+
+  /// After measure(): every image the list leaves out of a pair whose reach is `reach` is farther
+  /// than this from the other centre. It was farther than reach + skin at the build, the strain
+  /// has shortened it to σ times that at least, and each centre has moved by the farthest at most
+  /// (less a hair for round-off). When holds() is true, this exceeds every pair's reach.
+  [[nodiscard]] double unlisted_beyond(double reach) const {
+    return sigma_ * (reach + skin_) - 2 * moved_ - 1e-9 * (skin_ + largest_reach_);
   }
 
   /// Builds the list at `lattice` and fractional centres `f` (wrapped into the cell): `near(i,
@@ -73,7 +91,9 @@ class NeighbourList {
       first_[i + 1] = images_.size();
     }
     built_ = true;
-    half_budget_ = budget(lattice) / 2;
+    sigma_ = 1;
+    moved_ = 0;
+    half_budget_ = budget() / 2;
   }
 
   /// Whether object i may be tested by the list at fractional centre g in `lattice` (the lattice
@@ -112,13 +132,17 @@ class NeighbourList {
     ImageShift s;  ///< at the build
   };
 
-  /// σ·skin − (1 − σ)·largest reach, σ the strain's least stretch (at most 1), less a hair for
-  /// the round-off of σ itself.
-  [[nodiscard]] double budget(const Mat3<double>& lattice) const {
+  /// The least stretch σ of the map from the built lattice to `lattice` (its least singular
+  /// value), at most 1, less a hair for its own round-off.
+  [[nodiscard]] double least_stretch(const Mat3<double>& lattice) const {
     const Mat3<double> m = lattice.transpose() * lattice_.transpose().inverse();
     const Eigen::SelfAdjointEigenSolver<Mat3<double>> eig(m.transpose() * m, Eigen::EigenvaluesOnly);
-    const double sigma = std::min(1.0, std::sqrt(std::max(0.0, eig.eigenvalues()[0])) - 1e-9);
-    return sigma * skin_ - (1 - sigma) * largest_reach_ - 1e-9 * (skin_ + largest_reach_);
+    return std::min(1.0, std::sqrt(std::max(0.0, eig.eigenvalues()[0])) - 1e-9);
+  }
+
+  /// σ·skin − (1 − σ)·largest reach at the σ last measured, less a hair for round-off.
+  [[nodiscard]] double budget() const {
+    return sigma_ * skin_ - (1 - sigma_) * largest_reach_ - 1e-9 * (skin_ + largest_reach_);
   }
 
   bool built_ = false;
@@ -128,6 +152,7 @@ class NeighbourList {
   std::vector<std::size_t> first_;
   std::vector<Image> images_;
   double skin_ = 0, largest_reach_ = 0, half_budget_ = 0;
+  double sigma_ = 1, moved_ = 0;  ///< at the last measure()
   std::atomic<bool> lost_{false};
 };
 

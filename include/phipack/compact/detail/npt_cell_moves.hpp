@@ -1,11 +1,11 @@
-// The periodic cell's moves in the NPT run, and the proofs they rest on: volume, length and shear
-// moves of the lattice kept by the NPT acceptance; the greedy isotropic compression; the strain
-// bound (how far any lattice change may strain the cell before a pair of images can come within
-// the margin) and the pairs' budgets that decide most cell moves without a pair test; and the
-// test of every pair of images at a trial lattice. A piece of detail::NptRun (npt.hpp), whose
-// particles and grid it reads.
+// The periodic cell's moves in the NPT run: volume, length and shear moves of the lattice kept
+// by the NPT acceptance, the greedy isotropic compression, and the test of every pair of images at
+// a trial lattice. A move within the sweep's strain bound needs no pair test, and the pairs'
+// budgets decide most of the others (NptStrainBudgets, npt_strain_budgets.hpp). A piece of
+// detail::NptRun (npt.hpp), whose particles and grid it reads.
 #pragma once
 
+#include "phipack/compact/detail/npt_strain_budgets.hpp"
 #include "phipack/compact/monte_carlo.hpp"
 #include "phipack/compact/move_sizes.hpp"
 #include "phipack/compact/npt_options.hpp"
@@ -29,7 +29,7 @@ class NptCellMoves {
  public:
   // Cell moves are ten a sweep against one per particle: tuned after every 10 of a kind, from 1 %.
   NptCellMoves(Run& run, std::size_t objects, const NptOptions& options)
-      : run_(run), cell_sizes_(1, {0.01, 0.01, 0.01}, {0.1, 0.1, 0.1}, options.cell_acceptance, 10) {
+      : run_(run), cell_sizes_(1, {0.01, 0.01, 0.01}, {0.1, 0.1, 0.1}, options.cell_acceptance, 10), budgets_(run) {
     trial_at_.resize(objects);
   }
 
@@ -38,11 +38,11 @@ class NptCellMoves {
   /// from the sweep's own stream; their sizes tuned.
   void sweep(long index, double pressure) {
     const NptOptions& o = run_.options_;
-    strain_bound_ = o.cell_moves > 0 ? strain_bound(0.05) : 0.0;
+    strain_bound_ = o.cell_moves > 0 ? budgets_.strain_bound(0.05) : 0.0;
     if (o.greedy) greedy_compression(pressure);
     std::mt19937_64 rng(o.seed ^ (0x94d049bb133111ebULL * std::uint64_t(index + 1)));
     for (int m = 0; m < o.cell_moves; ++m) cell_move(pressure, rng);
-    budgets_valid_ = false;  // the particles move next
+    budgets_.forget();  // the particles move next
     cell_sizes_.tune();
   }
 
@@ -63,7 +63,7 @@ class NptCellMoves {
   }
 
   /// The budgets no longer hold: the particles are about to move, or every pair is to be tested.
-  void forget_budgets() { budgets_valid_ = false; }
+  void forget_budgets() { budgets_.forget(); }
   /// The pair all_apart found not apart last.
   [[nodiscard]] std::pair<int, int> blocking() const { return blocking_; }
   [[nodiscard]] const MoveTally& counts() const { return cell_moves_; }
@@ -135,104 +135,10 @@ class NptCellMoves {
     run_.set_lattice(trial);
   }
 
-  /// The proven gap of i and j's image along the direction cached for the pair, or −∞ without one.
-  [[nodiscard]] double cached_gap(std::size_t i, std::size_t j, const ImageShift& s,
-                                  const Placement<double>& pj) const {
-    const Vec3<double>* axis = run_.axes_[i].find(run_.image_key(j, s));
-    if (!axis) return -std::numeric_limits<double>::infinity();
-    return gap_along(run_.packing_.shape(i), run_.at_[i], run_.packing_.shape(j), pj, *axis);
-  }
-
   /// A bound e on how much a change of lattice can move one image relative to another, per unit
   /// of their distance: r′ = (H′ᵀH⁻ᵀ) r, so |r′ − r| ≤ ‖H′ᵀH⁻ᵀ − I‖_F · |r|.
   [[nodiscard]] double strain_of(const Mat3<double>& trial) const {
     return (trial.transpose() * run_.inverse_transpose_ - Mat3<double>::Identity()).norm();
-  }
-
-  /// The least proven (gap − 1.5·margin) / distance over every pair of images, at most `cap`: a
-  /// lattice change of strain e below it keeps every pair apart, since a gap shrinks by at most
-  /// as much as the pair's centres move (rigid shapes), e·r. Half a margin is kept in reserve:
-  /// moves within the bound are not tested, and a pair they leave exactly at the margin would not
-  /// be proven apart again once its centres are rounded anew (the next npt_compress refused such a
-  /// packing). Each pair's gap is the largest of
-  /// its bounding spheres', its gap along the cached direction and the signed distance's proven
-  /// lower bound, and a pair whose spheres or cached direction already prove more than the least
-  /// found so far gets no signed distance; so the answer is the same for any order of pairs and
-  /// number of threads.
-  ///
-  /// On the way it records, per pair that a strain below `cap` could bring within the margin, its
-  /// distance and the larger of its spheres' gap and its gap along the cached direction (the
-  /// budgets all_apart reads until the particles move).
-  double strain_bound(double cap) {
-    std::mt19937_64 none;
-    // Only the 27 cells around are read. A pair of images beyond them is a cell's width W apart
-    // at least, and a strain e brings it to W(1 − e): the cells are made wide enough that no
-    // strain below the cap brings such a pair within reach, and where the periodic cell is too
-    // narrow for that, the cap comes down.
-    const double reach = budget_reach();
-    run_.grid_for(run_.lattice_, none, false, reach / (1 - cap));
-    run_.pack_cells();
-    const Vec3<double> widths = PeriodicCell(run_.lattice_).widths();
-    budget_cell_width_ =
-        std::min({widths[0] / double(run_.grid_.counts()[0]), widths[1] / double(run_.grid_.counts()[1]),
-                  widths[2] / double(run_.grid_.counts()[2])});
-    cap = std::min(cap, 1 - reach / budget_cell_width_);
-    budgets_valid_ = false;
-    if (!(cap > 0)) return 0;
-    run_.work_.resize(std::size_t(run_.crew_.size()));
-    budgets_.resize(run_.n_);
-    budget_cap_ = cap;
-    budget_inverse_transpose_ = run_.inverse_transpose_;
-    for (auto& w : run_.work_) w.bound = cap;
-    // Cell by cell, in ranges: a thread reads the particles it moved last.
-    run_.crew_.for_each_in_ranges(run_.grid_.size(), [&](std::size_t c, int worker) {
-      for (int member : run_.grid_.members(c))
-        bound_pairs_of(std::size_t(member), cap, run_.work_[std::size_t(worker)]);
-    });
-    budgets_valid_ = true;
-    double bound = cap;
-    for (const auto& w : run_.work_) bound = std::min(bound, w.bound);
-    return bound;
-  }
-
-  /// strain_bound's pairs of object i with the later ones: their budgets, and the least bound
-  /// into work.bound.
-  template <class Work>
-  void bound_pairs_of(std::size_t i, double cap, Work& work) {
-    double& best = work.bound;
-    auto& budgets = budgets_[i];
-    budgets.clear();
-    // The packed test passes only pairs whose spheres a strain below the cap could bring
-    // within the 1.5 margins kept.
-    const double kept = 1.5 * run_.margin_;
-    run_.for_each_near(
-        i, run_.at_[i].translation, work.near,
-        [&](std::size_t j, const ImageShift& s) {
-          if (j < i) return true;
-          // The spheres first, on the centre alone (image_of's arithmetic), before j is copied.
-          const Vec3<double> centre =
-              run_.at_[j].translation + run_.lattice_.transpose() * Vec3<double>(s[0], s[1], s[2]);
-          const double r = (centre - run_.at_[i].translation).norm();
-          const double spheres = r - run_.sizes_.radius[i] - run_.sizes_.radius[j];
-          if (spheres - kept >= cap * r) return true;  // no strain below the cap can matter (nor the bound, ≤ cap)
-          const Placement<double> pj = run_.image_of(j, s, run_.lattice_, run_.at_);
-          // The gap along the pair's cached direction is a proven lower bound too, and costs two
-          // support scans. It is the budget's gap whatever the bound found so far, which depends on
-          // the pairs a worker has seen: so the budgets, and the pairs all_apart tests, do not
-          // depend on the threads. Only a pair it leaves below the least so far gets the signed
-          // distance, for the bound alone.
-          const double cached = std::max(spheres, cached_gap(i, j, s, pj));
-          budgets.push_back({j, s, r, cached});
-          if (cached - kept >= best * r) return true;
-          for_each_convex(run_.packing_.shape(i), run_.at_[i], [&](const auto& ca, const Placement<double>& wa) {
-            for_each_convex(run_.packing_.shape(j), pj, [&](const auto& cb, const Placement<double>& wb) {
-              const double part = std::max(cached, double(signed_distance(ca, wa, cb, wb).lower));
-              best = std::min(best, std::max(0.0, (part - kept) / r));
-            });
-          });
-          return true;
-        },
-        1 / (1 - cap), 1.5);
   }
 
   /// Kind 0: the volume scaled by exp(δ u); 1: one lattice vector's length by exp(δ u); 2: one
@@ -262,32 +168,17 @@ class NptCellMoves {
     return true;
   }
 
-  /// The farthest apart two centres can be with the pair within the 1.5 margins the budgets
-  /// keep: a cell of the budgets' grid must stay wider than this under any strain they allow.
-  [[nodiscard]] double budget_reach() const { return 2 * run_.sizes_.largest + 1.5 * run_.margin_; }
-
-  /// all_apart by the budgets strain_bound recorded, when they still hold: the particles have not
-  /// moved since, and `lattice` is within their strain e (relative to the lattice they were
-  /// recorded at) of it. A pair whose recorded gap exceeds e times its distance by 1.5 margins
-  /// stays apart (a gap shrinks by at most as much as the centres move); the others are tested.
-  /// A pair not recorded either had spheres apart by more than the cap's strain, or lay outside
-  /// the 27 cells around, at least a cell's width away, which stays wider than any reach.
-  /// Nothing when the budgets do not hold.
+  /// all_apart by the budgets the strain bound recorded, when they decide `lattice`
+  /// (NptStrainBudgets::strain_decided): only the pairs they do not prove apart are tested.
   std::optional<bool> apart_within_budgets(const Mat3<double>& lattice) {
-    if (!budgets_valid_) return std::nullopt;
-    const double e = (lattice.transpose() * budget_inverse_transpose_ - Mat3<double>::Identity()).norm();
-    const double kept = 1.5 * run_.margin_;
-    if (!(e < budget_cap_) || !(budget_cell_width_ * (1 - e) > budget_reach())) return std::nullopt;
+    const std::optional<double> e = budgets_.strain_decided(lattice);
+    if (!e) return std::nullopt;
     const auto test = [&](std::size_t i) {
-      for (const Budget& b : budgets_[i]) {
-        if (b.gap - e * b.r > kept) continue;
-        if (run_.apart(i, trial_at_[i], b.j, b.shift, run_.image_of(b.j, b.shift, lattice, trial_at_),
-                       run_.pair_tests_))
-          continue;
-        blocking_ = {int(i), int(b.j)};
+      return budgets_.for_each_unproven(i, *e, [&](std::size_t j, const ImageShift& s) {
+        if (run_.apart(i, trial_at_[i], j, s, run_.image_of(j, s, lattice, trial_at_), run_.pair_tests_)) return true;
+        blocking_ = {int(i), int(j)};
         return false;
-      }
-      return true;
+      });
     };
     return every_object_passes(test);
   }
@@ -303,24 +194,11 @@ class NptCellMoves {
     return true;
   }
 
-  /// A pair (i, j's image by `shift`) as strain_bound found it: the centres' distance and a proven
-  /// lower bound on the gap.
-  struct Budget {
-    std::size_t j;
-    ImageShift shift;
-    double r, gap;
-  };
-
   Run& run_;
   MoveSizes cell_sizes_;
   MoveTally cell_moves_;
   std::vector<Placement<double>> trial_at_;  ///< the placements at a trial lattice (all_apart)
-  /// Per particle, its pairs (with the later objects) that a strain below budget_cap_ could bring
-  /// within the margin; valid from strain_bound until the particles move (apart_within_budgets).
-  std::vector<std::vector<Budget>> budgets_;
-  bool budgets_valid_ = false;
-  double budget_cap_ = 0, budget_cell_width_ = 0;
-  Mat3<double> budget_inverse_transpose_ = Mat3<double>::Identity();
+  NptStrainBudgets<Run> budgets_;
   std::pair<int, int> blocking_{0, 0};
   double strain_bound_ = 0;  ///< what cell moves may still strain the lattice by without a pair test
 };

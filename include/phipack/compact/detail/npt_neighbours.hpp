@@ -6,6 +6,7 @@
 #include "phipack/compact/detail/neighbour_list.hpp"
 #include "phipack/scene/periodic_cell.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -38,6 +39,24 @@ class NptNeighbours {
   void kept_uncovered() {
     if (listed_) list_.lose();
   }
+  /// The largest strain below which the list, measured against the present centres and
+  /// lattice, holds every image that the strain could bring within `margins` margins of a
+  /// neighbour (the pairs of the cell moves' strain bound), whether or not the sweeps read it;
+  /// 0 without a list. An image it leaves out, of a pair of reach R (the radii and a margin), is
+  /// farther than B(R) (unlisted_beyond), and a strain e keeps it out when
+  /// B(R)·(1 − e) ≥ R + (margins − 1)·margin. Both sides are linear in R, so the ends of R's
+  /// range (a margin, and the largest reach) decide. for_each then gives the present shifts.
+  double strain_listed(double margins) {
+    if (!list_.measure(run_.lattice_, run_.f_)) return 0;
+    double e = 1;
+    for (const double reach : {run_.margin_, run_.side_}) {
+      const double beyond = list_.unlisted_beyond(reach);
+      if (!(beyond > 0)) return 0;
+      e = std::min(e, 1 - (reach + (margins - 1) * run_.margin_) / beyond - 1e-12);
+    }
+    return std::max(0.0, e);
+  }
+
   /// f(j, s) for every listed image of i (NeighbourList::for_each).
   template <class F>
   bool for_each(std::size_t i, F&& f) const {
