@@ -107,6 +107,62 @@ TEST_CASE("piston: with gravity and a capped lid the pile settles under it and t
   REQUIRE(c.worst_outside <= 0);
 }
 
+TEST_CASE(
+    "piston: with side walls as pistons the box is pressed from three sides, certified and a function of the seed",
+    "[piston]") {
+  const Hulls start = loose(48, 5);
+  PistonOptions o;
+  o.start_pressure = 1;
+  o.final_pressure = 1e4;
+  o.sweeps = 300;
+  Hulls lid_only = start;
+  const auto by_lid = piston_compress(lid_only, o);
+  o.side_walls = true;
+  Hulls one = start;
+  const auto report = piston_compress(one, o);
+  const auto c = certify(one);
+  REQUIRE(c.min_distance >= 0);
+  REQUIRE(c.worst_outside <= 0);
+  REQUIRE(one.container());
+  CHECK(one.container()->size == report.box_after);
+  CHECK(report.box_before == start.container()->size);
+  for (int a = 0; a < 3; ++a) CHECK(report.box_after[a] < report.box_before[a]);
+  CHECK(report.lid_after == report.box_after[2]);
+  CHECK(report.density_after == Approx(density(one)).epsilon(1e-12));
+  CHECK(report.density_after > by_lid.density_after);
+  REQUIRE(report.sweeps.size() == 300);
+  for (int a = 0; a < 3; ++a)
+    CHECK(report.box_after[a] <= report.sweeps.back().box[a]);  // and the squeeze a little more
+  o.threads = 2;
+  Hulls two = start;
+  piston_compress(two, o);
+  CHECK(two.container()->size == one.container()->size);
+  for (std::size_t i = 0; i < one.size(); ++i) CHECK(two.placement(i).translation == one.placement(i).translation);
+}
+
+TEST_CASE("piston: capped side walls never open beyond the container", "[piston]") {
+  Hulls p = loose(48, 9);
+  const Vec3<double> container = p.container()->size;
+  PistonOptions o;
+  o.side_walls = true;
+  o.capped = true;
+  o.start_pressure = 0.05;  // a low pressure: uncapped walls would open
+  o.final_pressure = 0.05;
+  o.sweeps = 200;
+  o.greedy = false;
+  o.squeeze = false;
+  Vec3<double> widest = Vec3<double>::Zero();
+  piston_compress(p, o, [&](const PistonSweep& s) { widest = widest.cwiseMax(s.box); });
+  for (int a = 0; a < 3; ++a) CHECK(widest[a] <= container[a]);
+  CHECK(certify(p).holds());
+  Hulls open = loose(48, 9);
+  o.capped = false;
+  Vec3<double> opened = Vec3<double>::Zero();
+  piston_compress(open, o, [&](const PistonSweep& s) { opened = opened.cwiseMax(s.box); });
+  CHECK((opened.array() > container.array()).any());  // the cap is what held them
+  CHECK(certify(open).holds());
+}
+
 TEST_CASE("piston: packings it cannot press are refused with a sentence", "[piston]") {
   PistonOptions o;
   o.sweeps = 2;

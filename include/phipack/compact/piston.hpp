@@ -5,15 +5,17 @@
 // does, and keeps the walls the packing has to fit.
 //
 // Each sweep is monte_carlo_compact's (one translation or turn per particle, kept when it stays
-// inside and proven apart from every neighbour), with gravity or without; then lid moves
-// (LidMoves): the lid's height H scaled by s, every centre's height with it (the floor at z = 0
+// inside and proven apart from every neighbour), with gravity or without; then piston moves
+// (WallMoves): the lid's height H scaled by s, every centre's height with it (the floor at z = 0
 // fixed) or none (the lid alone), kept with probability min(1, exp(−βP·ΔV − ΔU/T) · s^(N+1)) or
 // min(1, exp(−βP·ΔV) · s), ΔU/T the change of the potential under gravity, and only when every
-// particle is then inside and every pair proven apart. Random moves of ln H in both directions are
-// tuned to an acceptance; a greedy compression, tried when the pressure favours it, takes what
-// the proof allows (its share grown after a success, halved after a failure). βP·v̄ rises
-// geometrically from start_pressure to final_pressure; the run ends with the largest compression
-// that stays proven (squeeze). Every kept state is certified by construction.
+// particle is then inside and every pair proven apart. With PistonOptions::side_walls the walls
+// at x = L_x and y = L_y are pistons too, moved in the same way (the walls at 0 fixed, no
+// potential changes). Random moves of each ln L in both directions are tuned to an acceptance; a
+// greedy compression of each, tried when the pressure favours it, takes what the proof allows
+// (its share grown after a success, halved after a failure). βP·v̄ rises geometrically from
+// start_pressure to final_pressure; the run ends with the largest compression of each that stays
+// proven (squeeze). Every kept state is certified by construction.
 #pragma once
 
 #include "phipack/compact/monte_carlo.hpp"
@@ -22,6 +24,7 @@
 #include "phipack/scene/objects.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -42,9 +45,13 @@ struct PistonOptions {
   int lid_moves = 4;            ///< random lid moves after each sweep (default 4)
   bool greedy = true;           ///< a greedy compression after each sweep (default true)
   bool squeeze = true;          ///< end with the largest compression that stays proven (default true)
-  /// Whether the lid stays at or under the container's height (default false: it may rise, so
-  /// that a pile jammed under it can loosen before it is pressed).
+  /// Whether the lid stays at or under the container's height, and the side walls within its
+  /// width (default false: they may open, so that a pile jammed under the lid can loosen before
+  /// it is pressed).
   bool capped = false;
+  /// Whether the side walls at x = L_x and y = L_y are pistons too, each moved as the lid is, so
+  /// that the box is pressed from three sides (default false: the lid alone).
+  bool side_walls = false;
   /// Whether gravity (−z) acts too, at monte_carlo_compact's temperature (in mean bounding radii of
   /// height per mean particle volume), cooled geometrically from `temperature` to
   /// `final_temperature` over the sweeps (default false: hard particles and the piston only).
@@ -100,12 +107,13 @@ struct PistonOptions {
 
 struct PistonSweep {
   long sweep = 0;
-  double pressure = 0;        ///< reduced, βP·v̄
-  double density = 0;         ///< the particles' volume over the box under the lid, after the lid moves
-  double lid = 0;             ///< the lid's height
-  double acceptance = 0;      ///< particle moves kept / tried in this sweep
-  double lid_acceptance = 0;  ///< random lid moves kept / tried, over the run so far
-  double seconds = 0;         ///< since the compression began
+  double pressure = 0;                      ///< reduced, βP·v̄
+  double density = 0;                       ///< the particles' volume over the box under the lid, after the lid moves
+  double lid = 0;                           ///< the lid's height
+  double acceptance = 0;                    ///< particle moves kept / tried in this sweep
+  double lid_acceptance = 0;                ///< random piston moves kept / tried, over the run so far
+  double seconds = 0;                       ///< since the compression began
+  Vec3<double> box = Vec3<double>::Zero();  ///< the box within the walls and under the lid
 };
 
 enum class PistonStop { sweeps, time };
@@ -113,8 +121,10 @@ enum class PistonStop { sweeps, time };
 struct PistonReport {
   double density_before = 0, density_after = 0;  ///< under the lid
   double lid_before = 0, lid_after = 0;
-  double margin = 0;  ///< the gap kept
+  Vec3<double> box_before = Vec3<double>::Zero(), box_after = Vec3<double>::Zero();  ///< within the walls
+  double margin = 0;                                                                 ///< the gap kept
   std::vector<PistonSweep> sweeps;
+  /// Particle moves; random piston moves (the lid's and the side walls'); greedy compressions kept.
   long tried = 0, kept = 0, lid_tried = 0, lid_kept = 0, greedy_kept = 0, pair_tests = 0;
   double seconds = 0;
   PistonStop stopped = PistonStop::sweeps;
@@ -122,34 +132,35 @@ struct PistonReport {
 
 namespace detail {
 
-/// A lid move and its proof. The lid goes from H to H′, and either every centre's height is
-/// scaled by H′/H with it (the floor at z = 0 fixed; a scaled move, whose Jacobian is (H′/H)^N)
-/// or the lid alone moves (a wall move: it opens room over a pile whose contacts a scaling would
-/// close). `proven` tells whether the moved state keeps every particle inside and every pair
-/// apart: pairs are found among the moved centres; a pair whose cached direction proves the gap
-/// is settled by two support scans, the others by GJK (parts_apart), which caches the direction
-/// found. The pair or particle that failed last is tried first: it usually fails the next move too.
+/// A piston move and its proof. The wall across axis a (the lid: a = 2) goes from L to L′, and
+/// either every centre's coordinate a is scaled by L′/L with it (the wall at 0 fixed; a scaled
+/// move, whose Jacobian is (L′/L)^N) or the wall alone moves (it opens room over a pile whose
+/// contacts a scaling would close). `proven` tells whether the moved state keeps every particle
+/// inside and every pair apart: pairs are found among the moved centres; a pair whose cached
+/// direction proves the gap is settled by two support scans, the others by GJK (parts_apart),
+/// which caches the direction found. The pair or particle that failed last is tried first: it
+/// usually fails the next move too.
 template <class Shape>
-class LidMoves {
+class WallMoves {
  public:
-  LidMoves(const Packing<Shape>& packing, const CompactionScene& scene, double margin)
+  WallMoves(const Packing<Shape>& packing, const CompactionScene& scene, double margin)
       : packing_(packing), scene_(scene), margin_(margin) {}
 
   [[nodiscard]] long pair_tests() const { return pair_tests_; }
   /// The moved placements of the last `proven`.
   [[nodiscard]] const std::vector<Placement<double>>& moved() const { return moved_; }
 
-  /// Whether the state with the lid moved from `lid` to `to` (placements in moved()) is proven:
-  /// every particle inside by half the margin (or by half of what it had, or no further out than
-  /// it was), every pair apart by the margin. A wall move moves no pair.
-  bool proven(const std::vector<Placement<double>>& at, double lid, double to, bool scaled) {
+  /// Whether the state with the wall across `axis` moved from `from` to `to` (placements in
+  /// moved()) is proven: every particle inside by half the margin (or by half of what it had, or
+  /// no further out than it was), every pair apart by the margin. A wall alone moves no pair.
+  bool proven(const std::vector<Placement<double>>& at, double from, double to, bool scaled, int axis = 2) {
     moved_ = at;
     centres_.resize(at.size());
     for (std::size_t i = 0; i < at.size(); ++i) {
-      if (scaled) moved_[i].translation[2] *= to / lid;
+      if (scaled) moved_[i].translation[axis] *= to / from;
       centres_[i] = moved_[i].translation;
     }
-    if (!inside(at, lid, to)) return false;
+    if (!inside(at, from, to, axis)) return false;
     if (!scaled) return true;
     if (blocking_.first >= 0 && !pair_apart(blocking_.first, blocking_.second)) return false;
     for (const auto& [i, j] : close_pairs(centres_, scene_.radius, margin_))
@@ -161,12 +172,14 @@ class LidMoves {
   }
 
  private:
-  bool inside(const std::vector<Placement<double>>& at, double lid, double to) {
-    const Vec3<double> box(scene_.box.size[0], scene_.box.size[1], to);
-    const Vec3<double> was_box(scene_.box.size[0], scene_.box.size[1], lid);
+  bool inside(const std::vector<Placement<double>>& at, double from, double to, int axis) {
+    Vec3<double> box = scene_.box.size, was_box = scene_.box.size;
+    box[axis] = to;
+    was_box[axis] = from;
     const auto holds = [&](std::size_t i) {
-      const double z = moved_[i].translation[2], r = scene_.radius[i];
-      if (z - r >= margin_ && to - z - r >= margin_) return true;  // its sphere is clear of floor and lid
+      // Only coordinate `axis` moved: a sphere clear of the two walls across it is inside.
+      const double x = moved_[i].translation[axis], r = scene_.radius[i];
+      if (x - r >= margin_ && to - x - r >= margin_) return true;
       const double slack = wall_slack(packing_.shape(i), moved_[i], box, true);
       if (slack >= 0.5 * margin_) return true;
       const double was = wall_slack(packing_.shape(i), at[i], was_box, true);
@@ -232,15 +245,16 @@ class PistonRun {
         at_(at),
         mc_options_(monte_carlo_options(options, margin)),
         run_({packing, at, scene, crew, at.size()}, mc_options_, options.gravity),
-        lid_(packing, scene, margin),
+        walls_(packing, scene, margin),
         mean_volume_(scene.total_volume / double(at.size())),
-        top_(scene.box.size[2]) {}
+        top_(scene.box.size) {}
 
   [[nodiscard]] double lid() const { return scene_.box.size[2]; }
   [[nodiscard]] double density() const {
     return scene_.total_volume / (scene_.box.size[0] * scene_.box.size[1] * lid());
   }
-  [[nodiscard]] long pair_tests() const { return report_.pair_tests + lid_.pair_tests(); }
+  [[nodiscard]] const Vec3<double>& box() const { return scene_.box.size; }
+  [[nodiscard]] long pair_tests() const { return report_.pair_tests + walls_.pair_tests(); }
 
   /// One sweep of particle moves.
   MoveTally particle_sweep(long index) {
@@ -249,46 +263,47 @@ class PistonRun {
     return moves;
   }
 
-  /// The lid moves after sweep `index` at reduced pressure `pressure`; counts them in `report`.
-  void lid_sweep(long index, double pressure, PistonReport& report) {
+  /// The piston moves after sweep `index` at reduced pressure `pressure`: a greedy compression of
+  /// each moving wall, then the random moves, each of a wall drawn among them (the lid alone: no
+  /// draw); counts them in `report`.
+  void piston_sweep(long index, double pressure, PistonReport& report) {
     std::mt19937_64 rng(options_.seed ^ (0xd6e8feb86659fd93ULL * std::uint64_t(index + 1)));
-    if (options_.greedy && log_acceptance(pressure, 1 - greedy_) >= 0) {
-      if (lid_.proven(at_, lid(), (1 - greedy_) * lid(), true)) {
-        apply((1 - greedy_) * lid());
-        ++report.greedy_kept;
-        greedy_ = std::min(0.05, 1.5 * greedy_);
-      } else {
-        greedy_ *= 0.5;
-      }
-    }
+    if (options_.greedy)
+      for (const int a : moving()) greedy_compression(a, pressure, report);
     for (int m = 0; m < options_.lid_moves; ++m) {
-      const double s = std::exp(step_.size(0, 0) * (2 * unit_uniform(rng) - 1));
+      const int a = options_.side_walls ? moving()[std::size_t(std::min(2, int(unit_uniform(rng) * 3)))] : 2;
+      const auto kind = std::size_t(a == 2 ? 0 : a + 1);  // the lid's size is kind 0, with or without side walls
+      const double s = std::exp(step_.size(0, kind) * (2 * unit_uniform(rng) - 1));
       const double draw = unit_uniform(rng);
       const bool scaled = unit_uniform(rng) < 0.5;
-      const double log_p = log_acceptance(pressure, s, scaled);
+      const double log_p = log_acceptance(pressure, s, scaled, a);
       ++report.lid_tried;
       long kept = 0;
-      if ((log_p >= 0 || draw < std::exp(log_p)) && (s <= 1 || !options_.capped || s * lid() <= top_) &&
-          lid_.proven(at_, lid(), s * lid(), scaled)) {
-        apply(s * lid());
+      if ((log_p >= 0 || draw < std::exp(log_p)) && (s <= 1 || !options_.capped || s * size(a) <= top_[a]) &&
+          walls_.proven(at_, size(a), s * size(a), scaled, a)) {
+        apply(a, s * size(a));
         ++report.lid_kept;
         kept = 1;
       }
-      step_.count(0, 0, 1, kept);
+      step_.count(0, kind, 1, kept);
     }
     step_.tune();
   }
 
-  /// The largest compression, by bisection on the scale, that stays proven. Returns the density gained.
+  /// The largest compression, by bisection on the scale, that stays proven: the lid's, then each
+  /// side wall's. Returns the density gained.
   double squeeze() {
-    const double before = density(), start = lid();
-    double lo = 1, hi = 1 - 8 * greedy_;  // lo: known to hold; hi: to try (shares of the start)
-    for (int step = 0; step < 40 && lo - hi > 1e-9; ++step) {
-      if (lid_.proven(at_, lid(), hi * start, true)) {
-        apply(hi * start);
-        lo = hi, hi = std::max(0.5, hi - 2 * (1 - hi));
-      } else {
-        hi = 0.5 * (lo + hi);
+    const double before = density();
+    for (const int a : moving()) {
+      const double start = size(a);
+      double lo = 1, hi = 1 - 8 * greedy_[std::size_t(a)];  // lo: known to hold; hi: to try (shares of the start)
+      for (int step = 0; step < 40 && lo - hi > 1e-9; ++step) {
+        if (walls_.proven(at_, size(a), hi * start, true, a)) {
+          apply(a, hi * start);
+          lo = hi, hi = std::max(0.5, hi - 2 * (1 - hi));
+        } else {
+          hi = 0.5 * (lo + hi);
+        }
       }
     }
     return density() - before;
@@ -307,12 +322,31 @@ class PistonRun {
     m.sweeps = std::max(1L, o.sweeps);
     return m;
   }
-  /// ln of the acceptance factor of the lid scaled by s: exp(−βP ΔV) times the map's Jacobian and
-  /// s for the lid's own height (the move is uniform in ln H).
-  [[nodiscard]] double log_acceptance(double pressure, double s, bool scaled = true) const {
+  /// The walls that move: the lid (axis 2) first, then the side walls' axes.
+  [[nodiscard]] const std::vector<int>& moving() const { return moving_; }
+  [[nodiscard]] double size(int a) const { return scene_.box.size[a]; }
+
+  /// The greedy compression of the wall across axis a, kept when the pressure favours it and the
+  /// proof allows it; its share grows after a success and halves after a failure.
+  void greedy_compression(int a, double pressure, PistonReport& report) {
+    double& share = greedy_[std::size_t(a)];
+    if (log_acceptance(pressure, 1 - share, true, a) < 0) return;
+    if (walls_.proven(at_, size(a), (1 - share) * size(a), true, a)) {
+      apply(a, (1 - share) * size(a));
+      ++report.greedy_kept;
+      share = std::min(0.05, 1.5 * share);
+    } else {
+      share *= 0.5;
+    }
+  }
+
+  /// ln of the acceptance factor of the wall across axis a moved by s: exp(−βP ΔV) times the
+  /// map's Jacobian and s for the wall's own distance (the move is uniform in ln L); gravity
+  /// changes the potential of a scaled move of the lid only.
+  [[nodiscard]] double log_acceptance(double pressure, double s, bool scaled, int a) const {
     const double v = scene_.box.size[0] * scene_.box.size[1] * lid();
     if (!scaled) return -(pressure / mean_volume_) * v * (s - 1) + std::log(s);
-    return -(pressure / mean_volume_) * v * (s - 1) + double(at_.size() + 1) * std::log(s) - lift(s);
+    return -(pressure / mean_volume_) * v * (s - 1) + double(at_.size() + 1) * std::log(s) - (a == 2 ? lift(s) : 0.0);
   }
   /// The potential's change (in units of the temperature) when every height is scaled by s.
   [[nodiscard]] double lift(double s) const {
@@ -323,10 +357,10 @@ class PistonRun {
     for (std::size_t i = 0; i < at_.size(); ++i) sum += scene_.volume[i] * at_[i].translation[2];
     return (s - 1) * sum / (mean_volume_ * t * scene_.mean_radius);
   }
-  /// The lid at `to` and the placements of the move just proven.
-  void apply(double to) {
-    at_ = lid_.moved();
-    scene_.box.size[2] = to;
+  /// The wall across axis a at `to`, and the placements of the move just proven.
+  void apply(int a, double to) {
+    at_ = walls_.moved();
+    scene_.box.size[a] = to;
   }
 
   const PistonOptions& options_;
@@ -334,14 +368,15 @@ class PistonRun {
   std::vector<Placement<double>>& at_;
   MonteCarloOptions mc_options_;
   MonteCarloRun<Shape> run_;
-  LidMoves<Shape> lid_;
+  WallMoves<Shape> walls_;
   double mean_volume_;
-  double top_;  ///< the container's height: the lid never rises above it
-  /// The random lid moves' size in ln H, from 1e-3 and at most 0.05, tuned like the particle
-  /// moves every 20 lid moves.
-  MoveSizes step_{1, {1e-3}, {0.05}, options_.lid_acceptance, 20};
-  double greedy_ = 1e-3;     ///< the greedy share
-  MonteCarloReport report_;  ///< the particle sweeps' pair tests
+  Vec3<double> top_;  ///< the container's size: a capped wall never opens beyond it
+  std::vector<int> moving_ = options_.side_walls ? std::vector<int>{2, 0, 1} : std::vector<int>{2};
+  /// The random moves' sizes in ln L (kinds: the lid, the walls across x and y), from 1e-3 and
+  /// at most 0.05, tuned like the particle moves every 20 moves of a wall.
+  MoveSizes step_{1, {1e-3, 1e-3, 1e-3}, {0.05, 0.05, 0.05}, options_.lid_acceptance, 20};
+  std::array<double, 3> greedy_{1e-3, 1e-3, 1e-3};  ///< the greedy shares, per axis
+  MonteCarloReport report_;                         ///< the particle sweeps' pair tests
 };
 
 }  // namespace detail
@@ -360,6 +395,7 @@ PistonReport piston_compress(Packing<Shape>& packing, const PistonOptions& optio
   if (!scene.box.lid) throw invalid_input("phipack: piston_compress needs a container with a lid (the piston)");
   PistonReport report;
   report.lid_before = report.lid_after = scene.box.size[2];
+  report.box_before = report.box_after = scene.box.size;
   if (packing.empty()) return report;
   for (std::size_t i = 0; i < packing.size(); ++i)
     if (detail::wall_slack(packing.shape(i), packing.placement(i), scene.box.size, true) < 0)
@@ -382,19 +418,21 @@ PistonReport piston_compress(Packing<Shape>& packing, const PistonOptions& optio
     }
     const double pressure = pressures.at(sweep);
     const MoveTally moves = run.particle_sweep(sweep);
-    run.lid_sweep(sweep, pressure, report);
+    run.piston_sweep(sweep, pressure, report);
     report.tried += moves.tried;
     report.kept += moves.kept;
     const PistonSweep info{
-        sweep + 1,      pressure,           run.density(),
-        run.lid(),      moves.acceptance(), report.lid_tried ? double(report.lid_kept) / double(report.lid_tried) : 0.0,
-        clock.seconds()};
+        sweep + 1,          pressure,
+        run.density(),      run.lid(),
+        moves.acceptance(), report.lid_tried ? double(report.lid_kept) / double(report.lid_tried) : 0.0,
+        clock.seconds(),    run.box()};
     report.sweeps.push_back(info);
     if (progress) progress(info);
   }
   if (options.squeeze) run.squeeze();
   report.density_after = run.density();
   report.lid_after = run.lid();
+  report.box_after = run.box();
   report.pair_tests = run.pair_tests();
   packing.set_placements(std::move(at));
   packing.set_container(Container{scene.box.size, true});
