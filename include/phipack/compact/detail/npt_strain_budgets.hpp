@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <random>
@@ -21,6 +22,19 @@ namespace phipack::detail {
 
 template <class Run>
 class NptStrainBudgets {
+  /// A pair (i, j's image by `shift`) as strain_bound found it: the centres' distance and a proven
+  /// lower bound on the gap.
+  struct Budget {
+    std::size_t j;
+    ImageShift shift;
+    double r, gap;
+  };
+  /// A recorded pair and its budget's share (gap − kept) / distance (least_over_budgets).
+  struct Candidate {
+    double share;
+    std::uint32_t i, k;
+  };
+
  public:
   explicit NptStrainBudgets(Run& run) : run_(run) {}
 
@@ -57,7 +71,6 @@ class NptStrainBudgets {
     budgets_.resize(run_.n_);
     cap_ = cap;
     inverse_transpose_ = run_.inverse_transpose_;
-    for (auto& w : run_.work_) w.bound = cap;
     if (by_list) {
       // In ranges of objects: a thread writes the budgets of its own objects.
       run_.crew_.for_each_in_ranges(
@@ -70,9 +83,55 @@ class NptStrainBudgets {
       });
     }
     valid_ = true;
-    double bound = cap;
-    for (const auto& w : run_.work_) bound = std::min(bound, w.bound);
-    return bound;
+    return least_over_budgets(cap);
+  }
+
+  /// The least (gap − 1.5 margins) / distance over the recorded pairs, at most `cap`: a pair's
+  /// gap is the larger of its budget's and the signed distance's proven lower bound. The signed
+  /// distance is computed only for a pair whose budget leaves it under the least found so far,
+  /// the pairs taken least budget first (a heap), so for as few as can be: near jamming a few
+  /// pairs in thousands. The least is the same in any order.
+  double least_over_budgets(double cap) {
+    const double kept = 1.5 * run_.margin_;
+    candidates_.clear();
+    for (std::size_t i = 0; i < budgets_.size(); ++i)
+      for (std::size_t k = 0; k < budgets_[i].size(); ++k) {
+        const Budget& b = budgets_[i][k];
+        const double share = std::max(0.0, (b.gap - kept) / b.r);
+        if (share < cap) candidates_.push_back({share, std::uint32_t(i), std::uint32_t(k)});
+      }
+    const auto later = [](const Candidate& a, const Candidate& b) { return a.share > b.share; };
+    std::make_heap(candidates_.begin(), candidates_.end(), later);
+    double best = cap;
+    while (!candidates_.empty() && candidates_.front().share < best) {
+      std::pop_heap(candidates_.begin(), candidates_.end(), later);
+      const Candidate c = candidates_.back();
+      candidates_.pop_back();
+      best = std::min(best, proven_share(c.i, budgets_[c.i][c.k], kept, best));
+    }
+    return best;
+  }
+
+  /// (gap − kept) / distance of object i and the budget's image, at least 0, the gap the larger
+  /// of the budget's and the signed distance's proven lower bound (the least over a union's
+  /// parts); or `best` when the pair is proven apart by more than best·distance + kept, which
+  /// the yes/no test of the particle moves (from the pair's cached direction) decides for most
+  /// pairs at a fraction of the signed distance's cost.
+  double proven_share(std::size_t i, const Budget& b, double kept, double best) const {
+    const Placement<double> pj = run_.image_of(b.j, b.shift, run_.lattice_, run_.at_);
+    const auto& a = run_.packing_.shape(i);
+    const auto& other = run_.packing_.shape(b.j);
+    const Vec3<double>* cached = run_.axes_[i].find(run_.image_key(b.j, b.shift));
+    Vec3<double> axis = cached ? *cached : Vec3<double>::Zero();
+    if (parts_apart(a, run_.at_[i], other, pj, best * b.r + kept, axis)) return best;
+    double least = std::numeric_limits<double>::infinity();
+    for_each_convex(a, run_.at_[i], [&](const auto& ca, const Placement<double>& wa) {
+      for_each_convex(other, pj, [&](const auto& cb, const Placement<double>& wb) {
+        const double part = std::max(b.gap, double(signed_distance(ca, wa, cb, wb).lower));
+        least = std::min(least, std::max(0.0, (part - kept) / b.r));
+      });
+    });
+    return least;
   }
 
   /// The grid strain_bound reads without the list, and the cap it allows. Only the 27 cells
@@ -92,10 +151,9 @@ class NptStrainBudgets {
   }
 
   /// strain_bound's pairs of object i with the later ones, from the neighbour list when
-  /// `by_list`, else from the grid: their budgets, and the least bound into work.bound.
+  /// `by_list`, else from the grid: their budgets.
   template <class Work>
   void bound_pairs_of(std::size_t i, double cap, Work& work, bool by_list) {
-    double& best = work.bound;
     auto& budgets = budgets_[i];
     budgets.clear();
     // The packed test passes only pairs whose spheres a strain below the cap could bring
@@ -110,19 +168,9 @@ class NptStrainBudgets {
       if (spheres - kept >= cap * r) return true;  // no strain below the cap can matter (nor the bound, ≤ cap)
       const Placement<double> pj = run_.image_of(j, s, run_.lattice_, run_.at_);
       // The gap along the pair's cached direction is a proven lower bound too, and costs two
-      // support scans. It is the budget's gap whatever the bound found so far, which depends on
-      // the pairs a worker has seen: so the budgets, and the pairs all_apart tests, do not
-      // depend on the threads. Only a pair it leaves below the least so far gets the signed
-      // distance, for the bound alone.
-      const double cached = std::max(spheres, cached_gap(i, j, s, pj));
-      budgets.push_back({j, s, r, cached});
-      if (cached - kept >= best * r) return true;
-      for_each_convex(run_.packing_.shape(i), run_.at_[i], [&](const auto& ca, const Placement<double>& wa) {
-        for_each_convex(run_.packing_.shape(j), pj, [&](const auto& cb, const Placement<double>& wb) {
-          const double part = std::max(cached, double(signed_distance(ca, wa, cb, wb).lower));
-          best = std::min(best, std::max(0.0, (part - kept) / r));
-        });
-      });
+      // support scans: the budget's gap, so the budgets, and the pairs all_apart tests, do not
+      // depend on the threads.
+      budgets.push_back({j, s, r, std::max(spheres, cached_gap(i, j, s, pj))});
       return true;
     };
     if (by_list)
@@ -171,18 +219,11 @@ class NptStrainBudgets {
   /// keep: a cell of the budgets' grid must stay wider than this under any strain they allow.
   [[nodiscard]] double budget_reach() const { return 2 * run_.sizes_.largest + 1.5 * run_.margin_; }
 
-  /// A pair (i, j's image by `shift`) as strain_bound found it: the centres' distance and a proven
-  /// lower bound on the gap.
-  struct Budget {
-    std::size_t j;
-    ImageShift shift;
-    double r, gap;
-  };
-
   Run& run_;
   /// Per particle, its pairs (with the later objects) that a strain below cap_ could bring within
   /// the margin; valid from strain_bound until the particles move.
   std::vector<std::vector<Budget>> budgets_;
+  std::vector<Candidate> candidates_;
   bool valid_ = false;
   double cap_ = 0, cell_width_ = 0;
   Mat3<double> inverse_transpose_ = Mat3<double>::Identity();
