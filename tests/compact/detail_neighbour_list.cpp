@@ -43,27 +43,39 @@ Listed listed(const NeighbourList& list, std::size_t i) {
   return out;
 }
 
-}  // namespace
-
-TEST_CASE("neighbour list: every image within reach stays listed through a strain, moves and wraps",
-          "[compact][neighbour_list]") {
-  Mat3<double> lattice;  // rows are the lattice vectors
+/// A skewed cell (rows are the lattice vectors) and 120 random fractional centres.
+Mat3<double> skewed_cell() {
+  Mat3<double> lattice;
   lattice << 6.0, 0, 0, 1.5, 5.5, 0, -1.0, 1.0, 6.5;
-  const double reach = 1.0, skin = 0.4;
-  std::mt19937_64 rng(3);
+  return lattice;
+}
+std::vector<Vec3<double>> random_centres(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<Vec3<double>> f(120);
   for (auto& x : f) x = Vec3<double>(u(rng), u(rng), u(rng));
+  return f;
+}
 
-  NeighbourList list;
-  const auto every_image = [&](std::size_t i, const auto& add) {  // a superset: all of them
+/// A build's `near` that offers every image by shifts of up to one lattice vector: a superset.
+auto every_image(const std::vector<Vec3<double>>& f) {
+  return [&f](std::size_t, const auto& add) {
     for (std::size_t j = 0; j < f.size(); ++j)
       for (int x = -1; x <= 1; ++x)
         for (int y = -1; y <= 1; ++y)
           for (int z = -1; z <= 1; ++z) add(j, ImageShift{x, y, z});
-    (void)i;
   };
-  list.build(lattice, f, skin, reach, every_image, [&](std::size_t, std::size_t) { return reach; });
+}
+
+}  // namespace
+
+TEST_CASE("neighbour list: every image within reach stays listed through a strain, moves and wraps",
+          "[compact][neighbour_list]") {
+  const Mat3<double> lattice = skewed_cell();
+  const double reach = 1.0, skin = 0.4;
+  std::mt19937_64 rng(3);
+  const std::vector<Vec3<double>> f = random_centres(rng);
+  NeighbourList list;
+  list.build(lattice, f, skin, reach, every_image(f), [&](std::size_t, std::size_t) { return reach; });
   for (std::size_t i = 0; i < f.size(); ++i) REQUIRE(listed(list, i) == images_within(lattice, f, i, reach + skin));
   CHECK(list.half_budget() == Approx(skin / 2).epsilon(1e-6));
 
@@ -130,21 +142,13 @@ TEST_CASE("neighbour list: a strain that takes the whole skin leaves no budget",
 
 TEST_CASE("neighbour list: every image it leaves out is farther than unlisted_beyond, however far the objects moved",
           "[compact][neighbour_list]") {
-  Mat3<double> lattice;
-  lattice << 6.0, 0, 0, 1.5, 5.5, 0, -1.0, 1.0, 6.5;
+  const Mat3<double> lattice = skewed_cell();
   const double reach = 1.0, skin = 0.4;
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<Vec3<double>> f(120);
-  for (auto& x : f) x = Vec3<double>(u(rng), u(rng), u(rng));
+  const std::vector<Vec3<double>> f = random_centres(rng);
   NeighbourList list;
-  const auto every_image = [&](std::size_t, const auto& add) {
-    for (std::size_t j = 0; j < f.size(); ++j)
-      for (int x = -1; x <= 1; ++x)
-        for (int y = -1; y <= 1; ++y)
-          for (int z = -1; z <= 1; ++z) add(j, ImageShift{x, y, z});
-  };
-  list.build(lattice, f, skin, reach, every_image, [&](std::size_t, std::size_t) { return reach; });
+  list.build(lattice, f, skin, reach, every_image(f), [&](std::size_t, std::size_t) { return reach; });
 
   // A 2 % compression with a shear, and moves of up to 0.25 (more than the list holds through:
   // kept of half the budget is about 0.16), some across the cell's faces.

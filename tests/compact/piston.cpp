@@ -34,6 +34,23 @@ Hulls loose(int count, std::uint64_t seed) {
   return {shapes, shape_of, at, Container{box}};
 }
 
+/// Every pair apart and every object inside its container, which the packing has.
+void require_certified(const Hulls& p) {
+  const auto c = certify(p);
+  REQUIRE(c.min_distance >= 0);
+  REQUIRE(c.worst_outside <= 0);
+  REQUIRE(p.container());
+}
+
+/// βP·v̄ from 1 to 10⁴ over 300 sweeps: enough to press the loose lattice well.
+PistonOptions pressing() {
+  PistonOptions o;
+  o.start_pressure = 1;
+  o.final_pressure = 1e4;
+  o.sweeps = 300;
+  return o;
+}
+
 }  // namespace
 
 TEST_CASE("piston: the options name their bad field", "[piston]") {
@@ -64,16 +81,10 @@ TEST_CASE("piston: the options name their bad field", "[piston]") {
 
 TEST_CASE("piston: the lid presses loose hard particles denser, certified and a function of the seed", "[piston]") {
   const Hulls start = loose(48, 5);
-  PistonOptions o;
-  o.start_pressure = 1;
-  o.final_pressure = 1e4;
-  o.sweeps = 300;
+  PistonOptions o = pressing();
   Hulls one = start;
   const auto report = piston_compress(one, o);
-  const auto c = certify(one);
-  REQUIRE(c.min_distance >= 0);
-  REQUIRE(c.worst_outside <= 0);
-  REQUIRE(one.container());
+  require_certified(one);
   CHECK(one.container()->size[2] == report.lid_after);
   CHECK(report.lid_after < 0.75 * report.lid_before);
   CHECK(report.density_after > 1.3 * report.density_before);
@@ -111,19 +122,13 @@ TEST_CASE(
     "piston: with side walls as pistons the box is pressed from three sides, certified and a function of the seed",
     "[piston]") {
   const Hulls start = loose(48, 5);
-  PistonOptions o;
-  o.start_pressure = 1;
-  o.final_pressure = 1e4;
-  o.sweeps = 300;
+  PistonOptions o = pressing();
   Hulls lid_only = start;
   const auto by_lid = piston_compress(lid_only, o);
   o.side_walls = true;
   Hulls one = start;
   const auto report = piston_compress(one, o);
-  const auto c = certify(one);
-  REQUIRE(c.min_distance >= 0);
-  REQUIRE(c.worst_outside <= 0);
-  REQUIRE(one.container());
+  require_certified(one);
   CHECK(one.container()->size == report.box_after);
   CHECK(report.box_before == start.container()->size);
   for (int a = 0; a < 3; ++a) CHECK(report.box_after[a] < report.box_before[a]);
