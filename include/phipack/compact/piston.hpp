@@ -153,7 +153,7 @@ class WallMoves {
   /// Whether the state with the wall across `axis` moved from `from` to `to` (placements in
   /// moved()) is proven: every particle inside by half the margin (or by half of what it had, or
   /// no further out than it was), every pair apart by the margin. A wall alone moves no pair.
-  bool proven(const std::vector<Placement<double>>& at, double from, double to, bool scaled, int axis = 2) {
+  bool proven(const std::vector<Placement<double>>& at, double from, double to, bool scaled, int axis) {
     moved_ = at;
     centres_.resize(at.size());
     for (std::size_t i = 0; i < at.size(); ++i) {
@@ -271,8 +271,9 @@ class PistonRun {
     if (options_.greedy)
       for (const int a : moving()) greedy_compression(a, pressure, report);
     for (int m = 0; m < options_.lid_moves; ++m) {
-      const int a = options_.side_walls ? moving()[std::size_t(std::min(2, int(unit_uniform(rng) * 3)))] : 2;
-      const auto kind = std::size_t(a == 2 ? 0 : a + 1);  // the lid's size is kind 0, with or without side walls
+      // The wall's index among the moving ones is its kind of move size: the lid's is 0.
+      const auto kind = options_.side_walls ? std::size_t(std::min(2, int(unit_uniform(rng) * 3))) : std::size_t(0);
+      const int a = moving()[kind];
       const double s = std::exp(step_.size(0, kind) * (2 * unit_uniform(rng) - 1));
       const double draw = unit_uniform(rng);
       const bool scaled = unit_uniform(rng) < 0.5;

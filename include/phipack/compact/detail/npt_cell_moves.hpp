@@ -135,10 +135,9 @@ class NptCellMoves {
     run_.set_lattice(trial);
   }
 
-  /// A bound e on how much a change of lattice can move one image relative to another, per unit
-  /// of their distance: r′ = (H′ᵀH⁻ᵀ) r, so |r′ − r| ≤ ‖H′ᵀH⁻ᵀ − I‖_F · |r|.
+  /// The strain of a move to `trial` from the present lattice (lattice_strain).
   [[nodiscard]] double strain_of(const Mat3<double>& trial) const {
-    return (trial.transpose() * run_.inverse_transpose_ - Mat3<double>::Identity()).norm();
+    return lattice_strain(trial, run_.inverse_transpose_);
   }
 
   /// Kind 0: the volume scaled by exp(δ u); 1: one lattice vector's length by exp(δ u); 2: one

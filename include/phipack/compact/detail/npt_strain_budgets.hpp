@@ -20,6 +20,13 @@
 
 namespace phipack::detail {
 
+/// A bound e on how much a change of lattice to `trial` can move one image relative to another,
+/// per unit of their distance, from the lattice H whose H⁻ᵀ is `inverse_transpose`:
+/// r′ = (H′ᵀH⁻ᵀ) r, so |r′ − r| ≤ ‖H′ᵀH⁻ᵀ − I‖_F · |r|.
+inline double lattice_strain(const Mat3<double>& trial, const Mat3<double>& inverse_transpose) {
+  return (trial.transpose() * inverse_transpose - Mat3<double>::Identity()).norm();
+}
+
 template <class Run>
 class NptStrainBudgets {
   /// A pair (i, j's image by `shift`) as strain_bound found it: the centres' distance and a proven
@@ -92,7 +99,7 @@ class NptStrainBudgets {
   /// the pairs taken least budget first (a heap), so for as few as can be: near jamming a few
   /// pairs in thousands. The least is the same in any order.
   double least_over_budgets(double cap) {
-    const double kept = 1.5 * run_.margin_;
+    const double kept = kept_gap();
     candidates_.clear();
     for (std::size_t i = 0; i < budgets_.size(); ++i)
       for (std::size_t k = 0; k < budgets_[i].size(); ++k) {
@@ -158,7 +165,7 @@ class NptStrainBudgets {
     budgets.clear();
     // The packed test passes only pairs whose spheres a strain below the cap could bring
     // within the 1.5 margins kept.
-    const double kept = 1.5 * run_.margin_;
+    const double kept = kept_gap();
     const auto bound_pair = [&](std::size_t j, const ImageShift& s) {
       if (j < i) return true;
       // The spheres first, on the centre alone (image_of's arithmetic), before j is copied.
@@ -189,7 +196,7 @@ class NptStrainBudgets {
   /// away, or was left out by a neighbour list that holds every pair within the cap's strain.
   [[nodiscard]] std::optional<double> strain_decided(const Mat3<double>& lattice) const {
     if (!valid_) return std::nullopt;
-    const double e = (lattice.transpose() * inverse_transpose_ - Mat3<double>::Identity()).norm();
+    const double e = lattice_strain(lattice, inverse_transpose_);
     if (!(e < cap_) || !(cell_width_ * (1 - e) > budget_reach())) return std::nullopt;
     return e;
   }
@@ -200,7 +207,7 @@ class NptStrainBudgets {
   /// Stops when f is false, and returns whether it never was.
   template <class F>
   bool for_each_unproven(std::size_t i, double e, F&& f) const {
-    const double kept = 1.5 * run_.margin_;
+    const double kept = kept_gap();
     for (const Budget& b : budgets_[i])
       if (b.gap - e * b.r <= kept && !f(b.j, b.shift)) return false;
     return true;
@@ -217,7 +224,9 @@ class NptStrainBudgets {
 
   /// The farthest apart two centres can be with the pair within the 1.5 margins the budgets
   /// keep: a cell of the budgets' grid must stay wider than this under any strain they allow.
-  [[nodiscard]] double budget_reach() const { return 2 * run_.sizes_.largest + 1.5 * run_.margin_; }
+  [[nodiscard]] double budget_reach() const { return 2 * run_.sizes_.largest + kept_gap(); }
+  /// The gap the bound and the budgets keep: 1.5 margins (strain_bound says why).
+  [[nodiscard]] double kept_gap() const { return 1.5 * run_.margin_; }
 
   Run& run_;
   /// Per particle, its pairs (with the later objects) that a strain below cap_ could bring within
