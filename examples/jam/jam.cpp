@@ -127,12 +127,14 @@ nlohmann::json summary_json(const std::string& name, long n, std::uint64_t seed,
 phipack::NptReport run_npt(phipack::Packing<Poly>& packing, const phipack::NptOptions& o, const std::string& out,
                            bool quiet) {
   std::ofstream curve(std::filesystem::path(out) / "curve.csv");
-  curve << "sweep,pressure,density,acceptance,cell_acceptance,seconds\n";
+  curve << "sweep,pressure,density,acceptance,cell_acceptance,seconds,translation_acceptance,turn_acceptance,"
+           "translation_size,turn_size\n";
   auto last = std::chrono::steady_clock::now();
   auto report = phipack::npt_compress(packing, o, [&](const phipack::NptSweep& s) {
     if (!std::isfinite(s.pressure) || s.sweep % 10 == 0)
-      curve << fmt::format("{},{:.6g},{:.6f},{:.4f},{:.4f},{:.2f}\n", s.sweep, s.pressure, s.density, s.acceptance,
-                           s.cell_acceptance, s.seconds);
+      curve << fmt::format("{},{:.6g},{:.6f},{:.4f},{:.4f},{:.2f},{:.4f},{:.4f},{:.4g},{:.4g}\n", s.sweep, s.pressure,
+                           s.density, s.acceptance, s.cell_acceptance, s.seconds, s.translation_acceptance,
+                           s.turn_acceptance, s.translation_size, s.turn_size);
     const auto now = std::chrono::steady_clock::now();
     if (!quiet && now - last > std::chrono::seconds(2)) {
       last = now;

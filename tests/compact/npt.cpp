@@ -91,6 +91,17 @@ TEST_CASE("npt: compression under a rising pressure is dense, certified and a fu
   CHECK(phipack::density(a) > 3 * start);  // from 0.15 to past 0.45
   CHECK(report.quick_kept > 0);
   CHECK(report.sweeps.size() == 100);
+  // Each sweep's acceptance is its translations' and turns' weighted together: between the two.
+  // The sizes are the tuner's, within its caps (1 mean radius, 1 radian), and tuned down from
+  // their start (0.05) at this density.
+  for (const auto& s : report.sweeps) {
+    CHECK(s.acceptance >= std::min(s.translation_acceptance, s.turn_acceptance) - 1e-12);
+    CHECK(s.acceptance <= std::max(s.translation_acceptance, s.turn_acceptance) + 1e-12);
+    CHECK((s.translation_size > 0 && s.translation_size <= 1));
+    CHECK((s.turn_size > 0 && s.turn_size <= 1));
+  }
+  CHECK(report.sweeps.back().translation_size < 0.05);
+  CHECK(report.sweeps.back().turn_acceptance > 0);
   const auto c = phipack::certify(a);
   CHECK(c.holds());
   CHECK(c.pairs > 64);

@@ -152,6 +152,7 @@ class NptRun {
   MoveTally particle_sweep(long index, bool soft) {
     soft_ = soft;
     sweep_ = index;
+    kinds_ = {};
     std::mt19937_64 master(options_.seed ^ (0x9e3779b97f4a7c15ULL * std::uint64_t(index + 1)));
     wrap_all();
     list_.start_sweep(soft);
@@ -187,7 +188,14 @@ class NptRun {
   void count(const MoveCounters& counts) {
     pair_tests_ += counts.pair_tests;
     moves_.count(counts);
+    for (std::size_t k = 0; k < counts.tried.size(); ++k)
+      kinds_[k % counts.kinds] += MoveTally{counts.tried[k], counts.kept[k]};
   }
+  /// The last sweep's translations (kind 0) or turns (kind 1), over every shape type.
+  [[nodiscard]] const MoveTally& kind_tally(std::size_t kind) const { return kinds_[kind]; }
+  /// The mean over the shape types of the translation size (in mean bounding radii, kind 0) or
+  /// of the turn size (radians, kind 1), as tuned now.
+  [[nodiscard]] double mean_move_size(std::size_t kind) const { return moves_.mean(kind); }
 
   /// The move `d` of particle i, kept (and true) when its centre stays in its cell and it is
   /// proven apart from every image of every neighbour (in a soft sweep: when it adds no overlap).
@@ -353,6 +361,7 @@ class NptRun {
   std::vector<GridCell> colour_cells_;
   std::vector<Work> work_;
   long sweep_ = 0, pair_tests_ = 0;
+  std::array<MoveTally, 2> kinds_{};  ///< the sweep's translations and turns
   bool soft_ = false;
   Work chain_work_;  ///< the event chains' counts of pair tests, and their scratch
 };
@@ -442,8 +451,12 @@ NptReport npt_compress(Packing<Shape>& packing, const NptOptions& options,
     report.tried += moves.tried;
     report.kept += moves.kept;
     report.final_pressure = pressure;
-    const NptSweep info{index + sweep + 1, pressure, run.density(), moves.acceptance(), run.cell_counts().acceptance(),
-                        clock.seconds()};
+    NptSweep info{index + sweep + 1, pressure, run.density(), moves.acceptance(), run.cell_counts().acceptance(),
+                  clock.seconds()};
+    info.translation_acceptance = run.kind_tally(0).acceptance();
+    info.turn_acceptance = run.kind_tally(1).acceptance();
+    info.translation_size = run.mean_move_size(0);
+    info.turn_size = run.mean_move_size(1);
     report.sweeps.push_back(info);
     if (options.measure_every > 0 && (sweep + 1) % options.measure_every == 0)
       report.pressures.push_back(detail::measured_pressure(packing, run, info, report.pressures));

@@ -125,6 +125,11 @@ struct NptSweep {
   double acceptance = 0;       ///< particle moves kept / tried in this sweep
   double cell_acceptance = 0;  ///< cell moves kept / tried, over the run so far
   double seconds = 0;          ///< since the compression began
+  /// This sweep's translations and turns kept / tried apart, over every shape type, and the
+  /// move sizes as tuned after it: the translation's in mean bounding radii, the turn's in
+  /// radians, each the mean over the shape types (0 for quick compression's steps).
+  double translation_acceptance = 0, turn_acceptance = 0;
+  double translation_size = 0, turn_size = 0;
 };
 
 /// The pressure a packing holds, measured after an NPT sweep, beside the one imposed.
