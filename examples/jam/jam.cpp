@@ -211,6 +211,9 @@ void add_npt_options(CLI::App& app, phipack::NptOptions& o, std::string& pressur
       ->check(CLI::NonNegativeNumber);
   app.add_flag(
       "--no-shear", [&](std::int64_t) { o.shear = false; }, "cell moves without shears");
+  app.add_option("--acceptance", o.acceptance,
+                 "the acceptance the particles' translations and turns are each tuned to (default 0.3)")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--cell-moves", o.cell_moves, "cell moves after each NPT sweep (default 10)")
       ->check(CLI::Range(0, 1000));
   app.add_option("--chains", o.chains, "event chains after each NPT sweep's particle moves (default 0)")
