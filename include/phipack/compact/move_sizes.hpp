@@ -46,6 +46,12 @@ struct alignas(64) MoveCounters {
     for (std::size_t k = 0; k < tried.size(); ++k) t.tried += tried[k], t.kept += kept[k];
     return t;
   }
+  /// The moves of one kind, over every type.
+  [[nodiscard]] MoveTally of_kind(std::size_t kind) const {
+    MoveTally t;
+    for (std::size_t k = kind; k < tried.size(); k += kinds) t.tried += tried[k], t.kept += kept[k];
+    return t;
+  }
 };
 
 /// Move sizes per (shape type, move kind). Once a size has been tried `every` times since it was

@@ -188,8 +188,7 @@ class NptRun {
   void count(const MoveCounters& counts) {
     pair_tests_ += counts.pair_tests;
     moves_.count(counts);
-    for (std::size_t k = 0; k < counts.tried.size(); ++k)
-      kinds_[k % counts.kinds] += MoveTally{counts.tried[k], counts.kept[k]};
+    for (std::size_t kind = 0; kind < kinds_.size(); ++kind) kinds_[kind] += counts.of_kind(kind);
   }
   /// The last sweep's translations (kind 0) or turns (kind 1), over every shape type.
   [[nodiscard]] const MoveTally& kind_tally(std::size_t kind) const { return kinds_[kind]; }
