@@ -14,4 +14,4 @@ jam:
   solids: [octahedron]
   seeds: [1, 2]
   n: 64
-  options: "--sweeps 600 --ramp-sweeps 300"
+  options: "--sweeps 600"

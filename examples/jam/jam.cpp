@@ -175,14 +175,24 @@ void write_ply_of(const phipack::Packing<Poly>& packing, const std::string& path
   phipack_examples::write_ply(path, meshes, colours);
 }
 
-/// --protocol quick: NptOptions' own defaults wherever the command line gave no value.
-void take_quick_protocol(const CLI::App& app, phipack::NptOptions& o) {
-  const phipack::NptOptions quick;
-  if (!app.count("--quick-density")) o.quick_density = quick.quick_density;
-  if (!app.count("--start-pressure")) o.start_pressure = quick.start_pressure;
-  if (!app.count("--ramp-pressure")) o.ramp_pressure = quick.ramp_pressure;
-  if (!app.count("--ramp-sweeps")) o.ramp_sweeps = quick.ramp_sweeps;
-  if (!app.count("--sweeps")) o.sweeps = quick.sweeps;
+/// The protocol's schedule wherever the command line gave no value: quick compression's end, the
+/// pressures and the run's length. `dilute` sets its pressures as knots scaled to the run's
+/// length, so the three pressures of the other protocols are refused beside it.
+void take_protocol(const CLI::App& app, const std::string& protocol, phipack::NptOptions& o) {
+  const phipack::NptOptions preset = protocol == "quick"  ? phipack::NptOptions()
+                                     : protocol == "slow" ? phipack::NptOptions::slow_ramp()
+                                                          : phipack::NptOptions::dilute_ramp();
+  if (!app.count("--quick-density")) o.quick_density = preset.quick_density;
+  if (!app.count("--start-pressure")) o.start_pressure = preset.start_pressure;
+  if (!app.count("--ramp-pressure")) o.ramp_pressure = preset.ramp_pressure;
+  if (!app.count("--ramp-sweeps")) o.ramp_sweeps = preset.ramp_sweeps;
+  if (!app.count("--sweeps")) o.sweeps = preset.sweeps;
+  if (protocol != "dilute" || app.count("--pressures")) return;
+  for (const char* name : {"--start-pressure", "--ramp-pressure", "--ramp-sweeps", "--final-pressure"})
+    if (app.count(name))
+      throw std::invalid_argument(std::string("--protocol dilute gives its pressures as knots: use --pressures, or ") +
+                                  "--protocol slow with " + name);
+  o.pressures = phipack::Schedule::dilute_ramp(o.sweeps);
 }
 
 /// The options of the NPT run itself, on top of the protocol's.
@@ -193,18 +203,23 @@ void add_npt_options(CLI::App& app, phipack::NptOptions& o, std::string& pressur
       ->check(CLI::NonNegativeNumber);
   app.add_option("--quick-relax", o.quick_relax, "soft sweeps a quick step may take (default 100)")
       ->check(CLI::PositiveNumber);
-  app.add_option("--quick-density", o.quick_density, "quick compression stops at this density (default 0.55; 1: none)")
+  app.add_option("--quick-density", o.quick_density,
+                 "quick compression stops at this density (the protocol's: 0.40, 0.55 or 1, none)")
       ->check(CLI::PositiveNumber);
-  app.add_option("--sweeps", o.sweeps, "NPT sweeps after it, the ramp's included (default 80000)")
+  app.add_option("--sweeps", o.sweeps,
+                 "NPT sweeps after it, the ramp's included (the protocol's: 160000, 80000 or 40000)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--ramp-sweeps", o.ramp_sweeps, "sweeps of the first ramp, to --ramp-pressure (default 40000)")
+  app.add_option("--ramp-sweeps", o.ramp_sweeps,
+                 "sweeps of the first ramp, to --ramp-pressure (slow: 40000; quick: 1000)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--start-pressure", o.start_pressure, "reduced pressure βP·v̄ of the first NPT sweep (default 20)");
-  app.add_option("--ramp-pressure", o.ramp_pressure, "reduced pressure at the end of the ramp (default 200)");
+  app.add_option("--start-pressure", o.start_pressure,
+                 "reduced pressure βP·v̄ of the first NPT sweep (slow: 20; quick: 100)");
+  app.add_option("--ramp-pressure", o.ramp_pressure,
+                 "reduced pressure at the end of the ramp (slow: 200; quick: 1000)");
   app.add_option("--final-pressure", o.final_pressure, "reduced pressure of the last sweep (default 1e6)");
   app.add_option("--pressures", pressures,
-                 "instead of the three pressures: knots SWEEP:PRESSURE,... geometric in between (the slow ramp is "
-                 "0:20,40000:200,79999:1e6)");
+                 "instead of the three pressures: knots SWEEP:PRESSURE,... geometric in between (the dilute protocol's "
+                 "are 0:5,80000:50,120000:200,159999:1e6; the slow one's 0:20,40000:200,79999:1e6)");
   app.add_option("--measure-every", o.measure_every,
                  "measure the pressure the packing holds (scale distribution) every this many NPT sweeps, into "
                  "summary.json's pressures (default 0: never)")
@@ -232,15 +247,18 @@ int main(int argc, char** argv) {
   std::string solid = "octahedron", hull, from, out = "jam-out";
   long n = 1000;
   bool quiet = false;
-  phipack::NptOptions o = phipack::NptOptions::slow_ramp();
+  phipack::NptOptions o;
   phipack::CellLpOptions lp;
   lp.max_steps = 0;
-  std::string protocol = "slow", pressures;
+  std::string protocol = "dilute", pressures;
   app.add_option("--protocol", protocol,
-                 "slow (default): quick compression only to 0.55, then βP·v̄ 20 → 200 over 40000 sweeps and on to 1e6 "
-                 "over 40000 more; quick: NptOptions' own defaults, jammed in quick compression, then 100 → 1000 over "
-                 "1000 sweeps and on to 1e6 over 39000 (explicit options apply to either)")
-      ->check(CLI::IsMember({"slow", "quick"}));
+                 "dilute (default): quick compression only to 0.40, then βP·v̄ 5 → 50 over the first half of 160000 "
+                 "sweeps, 200 at three quarters, 1e6 at the end (the knots scaled to --sweeps); slow: quick "
+                 "compression to 0.55, then 20 → 200 over 40000 sweeps and on to 1e6 over 40000 more; quick: "
+                 "NptOptions' own defaults, jammed in quick compression, then 100 → 1000 over 1000 sweeps and on to "
+                 "1e6 over 39000 (explicit options apply to any)")
+      ->check(CLI::IsMember({"dilute", "slow", "quick"}))
+      ->take_last();
   app.add_option("--solid", solid, "tetrahedron, cube, octahedron (default), dodecahedron or icosahedron");
   app.add_option("--hull", hull, "instead of --solid: the convex hull of a file of 'x y z' lines");
   app.add_option("--from", from,
@@ -268,10 +286,10 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
 
-  if (protocol == "quick") take_quick_protocol(app, o);
   std::optional<phipack::Packing<Poly>> start;
   o.threads = threads > 0 ? threads : int(std::max(1U, std::thread::hardware_concurrency()));
   try {
+    take_protocol(app, protocol, o);
     if (!pressures.empty()) o.pressures = phipack::Schedule::parse(pressures);
     o.validate();
     lp.validate();

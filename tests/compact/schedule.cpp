@@ -65,6 +65,22 @@ TEST_CASE("schedule: the options' schedules are their fields' ramps, the presets
   CHECK(n.pressure(0) == 1000);
   const Schedule slow = Schedule::slow_ramp(), jam = phipack::NptOptions::slow_ramp().pressure_schedule();
   for (long k : {0L, 1L, 20000L, 39999L, 40000L, 60000L, 79999L}) CHECK(jam.at(k) == slow.at(k));
+  // From a dilute fluid: 5 → 50 over the first half, 200 at three quarters, 10⁶ at the last
+  // sweep, for any run length; NptOptions::dilute_ramp() is its 160 000 sweeps from 0.40.
+  for (long sweeps : {160000L, 600L, 61L}) {
+    const Schedule d = Schedule::dilute_ramp(sweeps);
+    CHECK(d.at(0) == 5);
+    CHECK(d.at(sweeps / 2) == Approx(50).epsilon(1e-14));
+    CHECK(d.at(3 * sweeps / 4) == Approx(200).epsilon(1e-14));
+    CHECK(d.at(sweeps - 1) == Approx(1e6).epsilon(1e-14));
+    CHECK(d.at(sweeps / 4) == Approx(5 * std::sqrt(10.0)).epsilon(1e-12));
+  }
+  const phipack::NptOptions dilute = phipack::NptOptions::dilute_ramp();
+  CHECK(dilute.quick_density == 0.40);
+  CHECK(dilute.sweeps == 160000);
+  for (long k : {0L, 40000L, 80000L, 100000L, 120000L, 159999L})
+    CHECK(dilute.pressure(k) == Schedule::dilute_ramp().at(k));
+  CHECK(Schedule::parse("0:5,80000:50,120000:200,159999:1e6").at(100000) == Schedule::dilute_ramp().at(100000));
   // The anneal: the Monte Carlo defaults.
   const Schedule mc = phipack::MonteCarloOptions{}.temperature_schedule(), anneal = Schedule::anneal();
   for (long k : {0L, 7000L, 13999L, 14000L}) CHECK(mc.at(k) == anneal.at(k));

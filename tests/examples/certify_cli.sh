@@ -13,7 +13,7 @@ trap 'rm -rf "$dir"' EXIT
 
 "$pour" --fraction 3 --container 500 500 400 --trials 5 --seed 3 --compact none --quiet --out "$dir/pour" > /dev/null
 "$certify" "$dir/pour/packing.json" | grep -q "^holds:"
-"$jam" --solid octahedron --n 30 --seed 2 --quick-sweeps 300 --sweeps 60 --ramp-sweeps 0 --quiet --out "$dir/jam" > /dev/null
+"$jam" --solid octahedron --n 30 --seed 2 --quick-sweeps 300 --sweeps 60 --protocol slow --ramp-sweeps 0 --quiet --out "$dir/jam" > /dev/null
 "$certify" "$dir/jam/packing.json" | grep -q "in a periodic cell"
 "$platform" --out "$dir/platform" > /dev/null
 for f in "$dir"/platform/platform-*.json; do "$certify" "$f" --rho 1 > /dev/null; done

@@ -13,7 +13,7 @@ py=/usr/bin/python3  # Debian's python3-gsd imports under Debian's interpreter
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 
-"$jam" --solid octahedron --n 30 --seed 2 --quick-sweeps 300 --sweeps 60 --ramp-sweeps 0 --quiet --out "$dir/jam" > /dev/null
+"$jam" --solid octahedron --n 30 --seed 2 --quick-sweeps 300 --sweeps 60 --protocol slow --ramp-sweeps 0 --quiet --out "$dir/jam" > /dev/null
 "$py" "$tool" to-gsd "$dir/jam/packing.json" "$dir/jam.gsd" > /dev/null
 "$py" "$tool" to-packing "$dir/jam.gsd" "$dir/back.json" | grep -q "exact"
 "$py" - "$dir/jam/packing.json" "$dir/back.json" <<'PY'
@@ -66,7 +66,7 @@ assert len(p["shapes"][0]["faces"]) == 8
 PY
 "$certify" "$dir/hoomd.json" | grep -q "^holds:"
 # ... and continued by phipack-jam.
-"$jam" --from "$dir/hoomd.json" --quick-sweeps 50 --sweeps 20 --ramp-sweeps 0 --quiet --out "$dir/continued" > /dev/null
+"$jam" --from "$dir/hoomd.json" --quick-sweeps 50 --sweeps 20 --protocol slow --ramp-sweeps 0 --quiet --out "$dir/continued" > /dev/null
 grep -q '"holds": true' "$dir/continued/summary.json"
 "$py" "$tool" to-packing "$dir/moved.gsd" "$dir/moved.json" > /dev/null
 set +e

@@ -8,7 +8,7 @@ jam="$1"
 checker="$2"
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-args=(--solid cube --n 40 --seed 2 --quick-sweeps 300 --sweeps 60 --ramp-sweeps 0 --quiet)
+args=(--solid cube --n 40 --seed 2 --quick-sweeps 300 --sweeps 60 --protocol slow --ramp-sweeps 0 --quiet)
 
 "$jam" "${args[@]}" --threads 1 --out "$dir/a" > /dev/null
 for f in summary.json packing.json packing.ply curve.csv; do test -s "$dir/a/$f"; done
@@ -25,6 +25,17 @@ cmp "$dir/q/packing.json" "$dir/q2/packing.json"
 # Its pressures differ (the packings may not: 40 cubes keep the same moves at either pressure).
 if cmp -s <(cut -d, -f2 "$dir/a/curve.csv") <(cut -d, -f2 "$dir/q/curve.csv"); then
   echo "--protocol quick changed nothing"
+  exit 1
+fi
+
+# --protocol dilute, the default, is its knots scaled to --sweeps from quick compression to 0.40:
+# for 60 sweeps 0:5,30:50,45:200,59:1e6. Its pressures are not the slow protocol's.
+"$jam" --solid cube --n 40 --seed 2 --quick-sweeps 300 --sweeps 60 --quiet --out "$dir/d" > /dev/null
+"$jam" "${args[@]}" --quick-density 0.40 --pressures 0:5,30:50,45:200,59:1e6 --out "$dir/d2" > /dev/null
+cmp "$dir/d/packing.json" "$dir/d2/packing.json"
+grep -q '"protocol": "dilute"' "$dir/d/summary.json"
+if cmp -s <(cut -d, -f2 "$dir/a/curve.csv") <(cut -d, -f2 "$dir/d/curve.csv"); then
+  echo "--protocol dilute ran the slow protocol's pressures"
   exit 1
 fi
 
@@ -77,7 +88,7 @@ json.dump({"format": "phipack-packing", "version": 1, "units": "um",
            "container": {"type": "cuboid", "size": [2, 2, 2]}, "shapes": [cube], "objects": objects},
           open(sys.argv[1], "w"))
 PY
-"$jam" --from "$dir/box.json" --quick-sweeps 50 --sweeps 20 --ramp-sweeps 0 --quiet --out "$dir/w" > /dev/null
+"$jam" --from "$dir/box.json" --quick-sweeps 50 --sweeps 20 --protocol slow --ramp-sweeps 0 --quiet --out "$dir/w" > /dev/null
 grep -q '"holds": true' "$dir/w/summary.json"
 grep -q '"type":"periodic"' "$dir/w/packing.json"
 python3 "$checker" "$dir/w/packing.json"
@@ -96,8 +107,8 @@ PY
 if python3 "$checker" "$dir/bad.json" > /dev/null; then echo "checker missed an overlap across the cell"; exit 1; fi
 
 printf '0 0 0\n1 0 0\n0 1 0\n0 0 one\n' > "$dir/typo.txt"
-for bad in "--solid sphere" "--n 0" "--final-pressure -1" "--solid cube --hull x.txt" "--from no-such.json" "--hull $dir/typo.txt" \
-  "--from $dir/bad.json --sweeps 0" "--lp-strain 0.2" "--chains -1" "--chain-length 0" "--quick-relax 0" "--protocol fast" \
+for bad in "--solid sphere" "--n 0" "--protocol slow --final-pressure -1" "--solid cube --hull x.txt" "--from no-such.json" "--hull $dir/typo.txt" \
+  "--from $dir/bad.json --sweeps 0" "--lp-strain 0.2" "--chains -1" "--chain-length 0" "--quick-relax 0" "--protocol fast" "--ramp-sweeps 100" "--start-pressure 10" \
   "--pressures 0:20,x" "--pressures 5:1,2:3" "--pressures 0:-1" \
   "--from $dir/box.json --dilate 1"; do
   set +e

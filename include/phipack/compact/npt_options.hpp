@@ -103,10 +103,10 @@ struct NptOptions {
   /// The reduced pressure of sweep k (0-based).
   [[nodiscard]] double pressure(long k) const { return pressure_schedule().at(k); }
 
-  /// The slow ramp (phipack-jam's defaults): quick compression only into the fluid (0.55), then
-  /// βP·v̄ held under 200 for 40 000 sweeps, where the fluid still rearranges, before the climb to
-  /// 10⁶ over 40 000 more (the pressures of Schedule::slow_ramp()). Denser than the defaults, which jam in quick
-  /// compression: octahedra 0.687 against 0.661, dodecahedra 0.695, icosahedra 0.686 (N = 1000; docs/compaction.md).
+  /// The slow ramp (phipack-jam --protocol slow): quick compression only into the fluid (0.55),
+  /// then βP·v̄ held under 200 for 40 000 sweeps, where the fluid still rearranges, before the
+  /// climb to 10⁶ over 40 000 more (the pressures of Schedule::slow_ramp()). Denser than the
+  /// defaults, which jam in quick compression (docs/compaction.md).
   [[nodiscard]] static NptOptions slow_ramp() {
     NptOptions o;
     o.quick_density = 0.55;
@@ -114,6 +114,17 @@ struct NptOptions {
     o.ramp_pressure = 200;
     o.ramp_sweeps = 40000;
     o.sweeps = 80000;
+    return o;
+  }
+  /// From a dilute fluid (phipack-jam's default): quick compression only to 0.40, then the
+  /// pressures of Schedule::dilute_ramp() over 160 000 sweeps. Shapes that quick compression
+  /// arrests well below their jamming density, tetrahedra most, come to it by the pressure
+  /// instead, with moves still large (docs/results/jamming.md).
+  [[nodiscard]] static NptOptions dilute_ramp() {
+    NptOptions o;
+    o.quick_density = 0.40;
+    o.sweeps = 160000;
+    o.pressures = Schedule::dilute_ramp(o.sweeps);
     return o;
   }
 };

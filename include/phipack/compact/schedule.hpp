@@ -101,9 +101,15 @@ class Schedule {
     }
   }
 
-  /// The jam's pressure (phipack-jam's default; NptOptions::slow_ramp): βP·v̄ from 20 to 200 over
+  /// The jam's slow protocol (NptOptions::slow_ramp, phipack-jam --protocol slow): βP·v̄ from 20 to 200 over
   /// 40 000 sweeps, where the fluid still rearranges, then to 10⁶ at sweep 79 999.
   static Schedule slow_ramp() { return Schedule().then(0, 20).then(40000, 200).then(79999, 1e6); }
+  /// The jam's pressure from a dilute fluid (NptOptions::dilute_ramp, phipack-jam's default) over a run of `sweeps`:
+  /// βP·v̄ from 5 to 50 over its first half, where the fluid is compressed by the pressure
+  /// rather than by quick compression, 200 at three quarters and 10⁶ at its last sweep.
+  static Schedule dilute_ramp(long sweeps = 160000) {
+    return Schedule().then(0, 5).then(sweeps / 2, 50).then(3 * sweeps / 4, 200).then(std::max(0L, sweeps - 1), 1e6);
+  }
   /// The pour's anneal (MonteCarloOptions' defaults): the temperature from 0.3, a dense fluid at
   /// the top of a pile, to 10⁻⁴, nearly frozen, over 14 000 sweeps.
   static Schedule anneal() { return geometric(0.3, 1e-4, 14000); }
