@@ -4,7 +4,7 @@
 # algorithms' components.
 cmake_minimum_required(VERSION 3.25)
 project(phipack_consumer LANGUAGES CXX)
-find_package(phipack 0.14 CONFIG REQUIRED)
+find_package(phipack 0.15 CONFIG REQUIRED)
 get_target_property(core_links phipack::phipack INTERFACE_LINK_LIBRARIES)
 foreach(library IN ITEMS nlopt ipopt clp cbc 3mf nlohmann)
   string(TOLOWER "${core_links}" links)
