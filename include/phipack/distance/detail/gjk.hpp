@@ -30,9 +30,10 @@ struct Simplex {
 /// Closest point to the origin of the hull of the simplex whose last point w was just added, and
 /// the simplex shrunk to the points that carry it. In exact arithmetic that point lies on a face
 /// containing w (else w would not have been added), so only those faces are tried: each is
-/// w + Σ μ_j (p_j − w), with μ from normal equations built once from the differences
-/// d_j = p_j − w (differences, not raw dot products, so nothing cancels when the simplex is far
-/// from the origin). The nearest projection that falls inside its face wins; {w} always does.
+/// w + Σ μ_j (p_j − w), with μ from the differences d_j = p_j − w (differences, not raw dot
+/// products, so nothing cancels when the simplex is far from the origin): a projection on an edge,
+/// cross products on a triangle, Cramer's rule on the tetrahedron; the |d_j|² only scale the tests
+/// for degenerate faces. The nearest projection that falls inside its face wins; {w} always does.
 template <class S>
 void reduce_to_closest(Simplex<S>& s, Vec3<S>& closest) {
   using std::abs;
@@ -42,13 +43,12 @@ void reduce_to_closest(Simplex<S>& s, Vec3<S>& closest) {
   const Vec3<S> w = s.p[others].w;
   std::array<Vec3<S>, 3> d;
   std::array<S, 3> b{};
-  std::array<std::array<S, 3>, 3> g{};
+  std::array<S, 3> dd{};  // |d_j|²: the scale that the degeneracy tests compare against
   for (Index j = 0; j < others; ++j) {
     d[j] = s.p[j].w - w;
     b[j] = w.dot(d[j]);
+    dd[j] = d[j].dot(d[j]);
   }
-  for (Index j = 0; j < others; ++j)
-    for (Index k = j; k < others; ++k) g[j][k] = g[k][j] = d[j].dot(d[k]);
   const S tiny = S(64) * S(epsilon<S>());
   S best = w.squaredNorm();
   unsigned best_mask = 0;  // subset of the other points, with w always in
@@ -63,12 +63,12 @@ void reduce_to_closest(Simplex<S>& s, Vec3<S>& closest) {
     Index m = 0;
     for (Index j = 0; j < others; ++j)
       if (mask & (1u << j)) idx[m++] = j;
-    const auto G = [&](Index r, Index c) { return g[idx[r]][idx[c]]; };
+    const auto G = [&](Index r) { return dd[idx[r]]; };
     const auto D = [&](Index r) -> const Vec3<S>& { return d[idx[r]]; };
     std::array<S, 3> mu{};
     if (m == 1) {
-      if (!(G(0, 0) > S(0))) continue;
-      mu[0] = -b[idx[0]] / G(0, 0);
+      if (!(G(0) > S(0))) continue;
+      mu[0] = -b[idx[0]] / G(0);
     } else if (m == 2) {
       // The origin's projection onto the triangle's plane, by cross products rather than normal
       // equations: those square the conditioning, and a sliver (two close support points of a
@@ -77,7 +77,7 @@ void reduce_to_closest(Simplex<S>& s, Vec3<S>& closest) {
       const Vec3<S>& d1 = D(1);
       const Vec3<S> n = d0.cross(d1);
       const S nn = n.squaredNorm();
-      if (!(nn > tiny * tiny * G(0, 0) * G(1, 1))) continue;
+      if (!(nn > tiny * tiny * G(0) * G(1))) continue;
       mu[0] = (-w).cross(d1).dot(n) / nn;
       mu[1] = d0.cross(-w).dot(n) / nn;
     } else {
@@ -88,7 +88,7 @@ void reduce_to_closest(Simplex<S>& s, Vec3<S>& closest) {
       const Vec3<S>& d1 = D(1);
       const Vec3<S>& d2 = D(2);
       const S det = d0.dot(d1.cross(d2));
-      if (!(abs(det) > tiny * sqrt(G(0, 0) * G(1, 1) * G(2, 2)))) continue;
+      if (!(abs(det) > tiny * sqrt(G(0) * G(1) * G(2)))) continue;
       const Vec3<S> q = -w;
       mu[0] = q.dot(d1.cross(d2)) / det;
       mu[1] = d0.dot(q.cross(d2)) / det;
@@ -171,14 +171,18 @@ GjkResult<S> gjk(const Support& support, const Vec3<S>& start, S noise, S tol, i
                  S stop_above = std::numeric_limits<underlying_t<S>>::max(),
                  S stop_below = -std::numeric_limits<underlying_t<S>>::max()) {
   GjkResult<S> out;
-  auto& simplex = out.simplex;
-  simplex.p[0] = support(start.squaredNorm() > S(0) ? start : Vec3<S>(Vec3<S>::UnitX()));
-  simplex.weight[0] = S(1);
-  simplex.size = 1;
+  // Two simplices in turn: the next is grown from the current one's points alone (not all four
+  // slots), and the current one stays for a step that makes no progress.
+  std::array<Simplex<S>, 2> pair;
+  std::size_t now = 0;
+  pair[0].p[0] = support(start.squaredNorm() > S(0) ? start : Vec3<S>(Vec3<S>::UnitX()));
+  pair[0].weight[0] = S(1);
+  pair[0].size = 1;
   Vec3<S>& v = out.v;
-  v = simplex.p[0].w;
+  v = pair[0].p[0].w;
   int it = 0;
   for (; it < max_iterations; ++it) {
+    const Simplex<S>& simplex = pair[now];
     const S vnorm = v.norm();
     if (!(vnorm > noise)) {
       out.enclosed = true;
@@ -208,12 +212,14 @@ GjkResult<S> gjk(const Support& support, const Vec3<S>& start, S noise, S tol, i
       out.stop = GjkStop::repeated_support;
       break;
     }
-    Simplex<S> grown = simplex;
+    Simplex<S>& grown = pair[1 - now];
+    for (std::size_t i = 0; i < std::size_t(simplex.size); ++i) grown.p[i] = simplex.p[i];
+    grown.size = simplex.size;
     grown.p[std::size_t(grown.size++)] = w;
     Vec3<S> closest;
     reduce_to_closest(grown, closest);
     if (grown.size == 4) {  // the origin is inside the tetrahedron
-      simplex = grown;
+      now = 1 - now;
       out.enclosed = true;
       out.stop = GjkStop::enclosed;
       break;
@@ -222,9 +228,10 @@ GjkResult<S> gjk(const Support& support, const Vec3<S>& start, S noise, S tol, i
       out.stop = GjkStop::no_progress;
       break;
     }
-    simplex = grown;
+    now = 1 - now;
     v = closest;
   }
+  out.simplex = pair[now];
   out.iterations = it + 1;
   return out;
 }

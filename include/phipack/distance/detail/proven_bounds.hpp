@@ -128,17 +128,24 @@ using wide_t =
 /// 64 ε_T M³ for M the face's largest |w|; the face's distance is then at least
 /// (det − that) / (|d1 × d2| + the cross product's round-off, below 16 ε_T |d1| |d2| ≤
 /// 8 ε_T (|d1|² + |d2|²)). Returns that distance, or a value ≤ 0 when nothing is proven.
-template <class T, class V>
-T face_distance_proven(const V& s0, const V& s1, const V& s2) {
-  using std::sqrt;
-  const Vec3<T> w0 = s0.template cast<T>(), w1 = s1.template cast<T>(), w2 = s2.template cast<T>();
-  const T m2 = std::max({w0.squaredNorm(), w1.squaredNorm(), w2.squaredNorm()});
-  const T det_error = T(64) * T(epsilon<T>()) * m2 * sqrt(m2);
+/// `m2` and `m` are M² and M (prove_overlap has them per vertex: the largest of the corners'
+/// square roots is the square root of the largest square, both correctly rounded).
+template <class T>
+T face_distance_proven(const Vec3<T>& w0, const Vec3<T>& w1, const Vec3<T>& w2, T m2, T m) {
+  const T det_error = T(64) * T(epsilon<T>()) * m2 * m;
   const Vec3<T> d1 = w1 - w0, d2 = w2 - w0;
   const Vec3<T> c = d1.cross(d2);
   const T margin = w0.dot(c) - det_error;
   if (!(margin > T(0))) return T(0);
   return margin / (c.norm() + T(8) * T(epsilon<T>()) * (d1.squaredNorm() + d2.squaredNorm()));
+}
+
+template <class T, class V>
+T face_distance_proven(const V& s0, const V& s1, const V& s2) {
+  using std::sqrt;
+  const Vec3<T> w0 = s0.template cast<T>(), w1 = s1.template cast<T>(), w2 = s2.template cast<T>();
+  const T m2 = std::max({w0.squaredNorm(), w1.squaredNorm(), w2.squaredNorm()});
+  return face_distance_proven<T>(w0, w1, w2, m2, T(sqrt(m2)));
 }
 
 /// A face that no type can orient, because its corners are (nearly) collinear: |det| within its
@@ -207,10 +214,21 @@ auto prove_overlap(const std::vector<Vert>& verts, const std::vector<Face>& face
     if (W(d) > wide) d = std::nextafter(d, S(0));
     return d;
   };
+  // Each vertex's |w|² and |w| once, not once for each face it is a corner of.
+  thread_local std::vector<std::array<S, 2>> norms;
+  norms.resize(verts.size());
+  for (std::size_t i = 0; i < verts.size(); ++i) {
+    using std::sqrt;
+    const S n2 = verts[i].w.squaredNorm();
+    norms[i] = {n2, S(sqrt(n2))};
+  }
   for (const auto& f : faces) {
     if (!f.alive) continue;
     const auto [s0, s1, s2] = corners(f);
-    S d = face_distance_proven<S>(*s0, *s1, *s2);
+    const auto& n0 = norms[static_cast<std::size_t>(f.v[0])];
+    const auto& n1 = norms[static_cast<std::size_t>(f.v[1])];
+    const auto& n2 = norms[static_cast<std::size_t>(f.v[2])];
+    S d = face_distance_proven<S>(*s0, *s1, *s2, std::max({n0[0], n1[0], n2[0]}), std::max({n0[1], n1[1], n2[1]}));
     if constexpr (!std::is_same_v<W, S>) {
       if (!(d > S(0))) d = round_down(face_distance_proven<W>(*s0, *s1, *s2));
     }
