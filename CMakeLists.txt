@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(phipack VERSION 0.15.0 LANGUAGES CXX DESCRIPTION "Header-only packing of 3D objects with phi-functions")
+project(phipack VERSION 0.15.1 LANGUAGES CXX DESCRIPTION "Header-only packing of 3D objects with phi-functions")
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

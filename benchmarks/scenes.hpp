@@ -6,6 +6,8 @@
 
 #include "support/reference.hpp"
 
+#include <map>
+#include <utility>
 #include <vector>
 
 namespace bench {
@@ -54,6 +56,28 @@ inline std::vector<PlacedPair> random_pairs(int count, double spread, std::uint6
     out.push_back(p);
   }
   return out;
+}
+
+struct PairSet {
+  std::vector<PlacedPair> pairs;
+  std::vector<double> reference;  ///< each pair's signed distance, brute force in long double
+};
+
+/// The signed distance's pair sets of one shape: 256 random pairs within 0.7 (`set` 0: most
+/// overlapping for cubes, about half for 20-vertex hulls), the overlapping ones among 600 such
+/// pairs (1), and the separated ones among the 256 (2). Made once per shape and set.
+inline const PairSet& distance_pairs(const ConvexPolyhedron<double>& shape, long set) {
+  static std::map<std::pair<const void*, long>, PairSet> cache;
+  auto [it, fresh] = cache.try_emplace({&shape, set});
+  if (fresh) {
+    for (const auto& p : random_pairs(set == 1 ? 600 : 256, 0.7, 99)) {
+      const double r = static_cast<double>(ref::polyhedron_signed_distance(shape, p.pa, shape, p.pb));
+      if ((set == 1 && !(r < 0)) || (set == 2 && !(r > 0))) continue;
+      it->second.pairs.push_back(p);
+      it->second.reference.push_back(r);
+    }
+  }
+  return it->second;
 }
 
 inline double median(std::vector<double> v) {

@@ -7,54 +7,13 @@
 #include <ccd/ccd.h>
 #include <fcl/fcl.h>
 
-#include "scenes.hpp"
+#include "pair_timing.hpp"
 
 namespace {
 using namespace bench;
 
-struct PairSet {
-  std::vector<PlacedPair> pairs;
-  std::vector<double> reference;
-};
-
-/// 256 random pairs of the polyhedron (about half overlapping), and the subset that overlaps.
-const PairSet& pair_set(const ConvexPolyhedron<double>& shape, bool overlapping_only) {
-  static std::map<std::pair<const void*, bool>, PairSet> cache;
-  auto [it, fresh] = cache.try_emplace({&shape, overlapping_only});
-  if (fresh) {
-    for (const auto& p : random_pairs(overlapping_only ? 600 : 256, 0.7, 99)) {
-      const double r = static_cast<double>(ref::polyhedron_signed_distance(shape, p.pa, shape, p.pb));
-      if (overlapping_only && !(r < 0)) continue;
-      it->second.pairs.push_back(p);
-      it->second.reference.push_back(r);
-    }
-  }
-  return it->second;
-}
-
-const ConvexPolyhedron<double>& pick(int which) { return which == 0 ? shapes().cube : shapes().poly20; }
-
-void report(benchmark::State& state, const PairSet& set, const std::vector<double>& values) {
-  std::vector<double> err;
-  for (std::size_t i = 0; i < values.size(); ++i) err.push_back(std::abs(values[i] - set.reference[i]));
-  state.counters["median_err"] = median(err);
-  state.counters["max_err"] = *std::max_element(err.begin(), err.end());
-  state.counters["pairs"] = double(set.pairs.size());
-}
-
 // ---- phipack
-void phipack_sd(benchmark::State& state) {
-  const auto& shape = pick(int(state.range(0)));
-  const auto& set = pair_set(shape, state.range(1) != 0);
-  std::vector<double> values;
-  for (const auto& p : set.pairs) values.push_back(signed_distance(shape, p.pa, shape, p.pb).value);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(signed_distance(shape, set.pairs[i].pa, shape, set.pairs[i].pb));
-    if (++i == set.pairs.size()) i = 0;  // no division in the timed loop
-  }
-  report(state, set, values);
-}
+void phipack_sd(benchmark::State& state) { time_signed_distance(state); }
 
 // ---- FCL
 std::shared_ptr<fcl::Convex<double>> fcl_convex(const ConvexPolyhedron<double>& p) {
@@ -85,37 +44,17 @@ double fcl_signed_distance(const std::shared_ptr<fcl::CollisionGeometryd>& g, co
 }
 
 void fcl_sd(benchmark::State& state) {
-  const auto& shape = pick(int(state.range(0)));
-  const auto& set = pair_set(shape, state.range(1) != 0);
+  const auto& shape = cube_or_poly20(state.range(0));
+  const auto& set = distance_pairs(shape, state.range(1));
   const std::shared_ptr<fcl::CollisionGeometryd> g = fcl_convex(shape);
-  std::vector<double> values;
-  for (const auto& p : set.pairs) values.push_back(fcl_signed_distance(g, p));
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(fcl_signed_distance(g, set.pairs[i]));
-    if (++i == set.pairs.size()) i = 0;  // no division in the timed loop
-  }
-  report(state, set, values);
-}
-
-/// Times call(i) over the pair set in turn, after one untimed pass for the errors.
-template <class Call>
-void time_pairs(benchmark::State& state, const PairSet& set, Call&& call) {
-  std::vector<double> values;
-  for (std::size_t i = 0; i < set.pairs.size(); ++i) values.push_back(call(i));
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(call(i));
-    if (++i == set.pairs.size()) i = 0;  // no division in the timed loop
-  }
-  report(state, set, values);
+  time_pairs(state, set, [&](std::size_t i) { return fcl_signed_distance(g, set.pairs[i]); });
 }
 
 // FCL the way its users call it on shapes they keep: CollisionObjects made once and reused
 // (fcl::distance on persistent objects), and the narrowphase solver on the shapes directly.
 void fcl_persistent_sd(benchmark::State& state) {
-  const auto& shape = pick(int(state.range(0)));
-  const auto& set = pair_set(shape, state.range(1) != 0);
+  const auto& shape = cube_or_poly20(state.range(0));
+  const auto& set = distance_pairs(shape, state.range(1));
   const std::shared_ptr<fcl::CollisionGeometryd> g = fcl_convex(shape);
   std::vector<std::pair<fcl::CollisionObjectd, fcl::CollisionObjectd>> objects;
   objects.reserve(set.pairs.size());
@@ -132,8 +71,8 @@ void fcl_persistent_sd(benchmark::State& state) {
 }
 
 void fcl_narrowphase_sd(benchmark::State& state) {
-  const auto& shape = pick(int(state.range(0)));
-  const auto& set = pair_set(shape, state.range(1) != 0);
+  const auto& shape = cube_or_poly20(state.range(0));
+  const auto& set = distance_pairs(shape, state.range(1));
   const auto g = fcl_convex(shape);
   std::vector<std::pair<fcl::Transform3d, fcl::Transform3d>> poses;
   for (const auto& p : set.pairs) poses.emplace_back(fcl_pose(p.pa), fcl_pose(p.pb));
@@ -185,16 +124,9 @@ double ccd_signed_distance(const ConvexPolyhedron<double>& shape, const PlacedPa
 
 template <bool mpr>
 void ccd_sd(benchmark::State& state) {
-  const auto& shape = pick(int(state.range(0)));
-  const auto& set = pair_set(shape, true);
-  std::vector<double> values;
-  for (const auto& p : set.pairs) values.push_back(ccd_signed_distance<mpr>(shape, p));
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(ccd_signed_distance<mpr>(shape, set.pairs[i]));
-    if (++i == set.pairs.size()) i = 0;  // no division in the timed loop
-  }
-  report(state, set, values);
+  const auto& shape = cube_or_poly20(state.range(0));
+  const auto& set = distance_pairs(shape, 1);
+  time_pairs(state, set, [&](std::size_t i) { return ccd_signed_distance<mpr>(shape, set.pairs[i]); });
 }
 
 // Arguments: {shape (0 cube, 1 poly20), overlapping only}

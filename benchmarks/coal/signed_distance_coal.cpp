@@ -8,58 +8,12 @@
 #include <coal/distance.h>
 #include <coal/shape/convex.h>
 
-#include "scenes.hpp"
-
-#include <map>
+#include "pair_timing.hpp"
 
 namespace {
 using namespace bench;
 
-struct PairSet {
-  std::vector<PlacedPair> pairs;
-  std::vector<double> reference;
-};
-
-/// The pair sets of peers/phipack: 256 random pairs (most overlapping for cubes, about half for
-/// 20-vertex hulls; `set` 0), the overlapping ones of 600 (1), and the separated ones of the 256
-/// (2).
-const PairSet& pair_set(const ConvexPolyhedron<double>& shape, long set) {
-  static std::map<std::pair<const void*, long>, PairSet> cache;
-  auto [it, fresh] = cache.try_emplace({&shape, set});
-  if (fresh) {
-    for (const auto& p : random_pairs(set == 1 ? 600 : 256, 0.7, 99)) {
-      const double r = static_cast<double>(ref::polyhedron_signed_distance(shape, p.pa, shape, p.pb));
-      if ((set == 1 && !(r < 0)) || (set == 2 && !(r > 0))) continue;
-      it->second.pairs.push_back(p);
-      it->second.reference.push_back(r);
-    }
-  }
-  return it->second;
-}
-
-const ConvexPolyhedron<double>& pick(int which) { return which == 0 ? shapes().cube : shapes().poly20; }
-
-/// Times call(i) over the pair set in turn, after one untimed pass for the errors.
-template <class Call>
-void time_pairs(benchmark::State& state, const PairSet& set, Call&& call) {
-  std::vector<double> err;
-  for (std::size_t i = 0; i < set.pairs.size(); ++i) err.push_back(std::abs(call(i) - set.reference[i]));
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(call(i));
-    if (++i == set.pairs.size()) i = 0;
-  }
-  state.counters["median_err"] = median(err);
-  state.counters["max_err"] = *std::max_element(err.begin(), err.end());
-  state.counters["pairs"] = double(set.pairs.size());
-}
-
-void phipack_sd(benchmark::State& state) {
-  const auto& shape = pick(int(state.range(0)));
-  const auto& set = pair_set(shape, state.range(1));
-  time_pairs(state, set,
-             [&](std::size_t i) { return signed_distance(shape, set.pairs[i].pa, shape, set.pairs[i].pb).value; });
-}
+void phipack_sd(benchmark::State& state) { time_signed_distance(state); }
 
 /// The polyhedron as coal's Convex<Triangle>, its polygons fan-triangulated.
 std::shared_ptr<coal::Convex<coal::Triangle>> coal_convex(const ConvexPolyhedron<double>& p) {
@@ -80,8 +34,8 @@ std::shared_ptr<coal::Convex<coal::Triangle>> coal_convex(const ConvexPolyhedron
 coal::Transform3s coal_pose(const Placement<double>& p) { return {p.rotation, p.translation}; }
 
 void coal_sd(benchmark::State& state) {
-  const auto& shape = pick(int(state.range(0)));
-  const auto& set = pair_set(shape, state.range(1));
+  const auto& shape = cube_or_poly20(state.range(0));
+  const auto& set = distance_pairs(shape, state.range(1));
   const auto g = coal_convex(shape);
   std::vector<std::pair<coal::Transform3s, coal::Transform3s>> poses;
   for (const auto& p : set.pairs) poses.emplace_back(coal_pose(p.pa), coal_pose(p.pb));
