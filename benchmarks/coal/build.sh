@@ -26,14 +26,12 @@ flags=(-std=c++17 -O3 -DNDEBUG -I"$out/gen" -I"$src/include" -I"$src/src" -I/usr
 # What ComputeDistance on two Convex<Triangle> links against: no octrees, mesh loaders,
 # serialisation, broad phase or contact patches.
 mkdir -p "$out/obj"
-objects=()
 for f in "$src"/src/*.cpp "$src"/src/*/*.cpp; do
   case "$f" in *octree* | *mesh_loader* | *serialization* | *broadphase* | *contact_patch*) continue ;; esac
   o="$out/obj/$(basename "$(dirname "$f")")_$(basename "$f" .cpp).o"
   [ -f "$o" ] || echo "$f $o"
 done | COAL_FLAGS="${flags[*]}" xargs -r -P "$(nproc)" -n 2 sh -c 'g++ $COAL_FLAGS -c "$0" -o "$1"'
-for o in "$out"/obj/*.o; do objects+=("$o"); done
-ar rcs "$out/libcoal-part.a" "${objects[@]}"
+ar rcs "$out/libcoal-part.a" "$out"/obj/*.o
 g++ -std=c++20 -O3 -DNDEBUG "${flags[@]:1}" -I"$root/include" -I"$root/benchmarks" -I"$root/tests" \
   "$here/signed_distance_coal.cpp" "$out/libcoal-part.a" -lqhull_r -lbenchmark_main -lbenchmark -lpthread \
   -o "$out/phipack-vs-coal"

@@ -3,7 +3,7 @@
 // (-Dphipack=…), so that both builds run in one process, interleaved, on the same machine state.
 #include <benchmark/benchmark.h>
 
-#include "scenes.hpp"
+#include "pair_timing.hpp"
 
 #ifndef SIDE
 #error "SIDE names the build: compile with -DSIDE='\"old\"' or '\"new\"'"
@@ -12,15 +12,7 @@
 namespace {
 using namespace bench;
 
-void signed_distance_pairs(benchmark::State& state) {
-  const auto& shape = state.range(0) == 0 ? shapes().cube : shapes().poly20;
-  const auto& pairs = distance_pairs(shape, state.range(1)).pairs;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(signed_distance(shape, pairs[i].pa, shape, pairs[i].pb));
-    if (++i == pairs.size()) i = 0;
-  }
-}
+void signed_distance_pairs(benchmark::State& state) { time_signed_distance(state); }
 
 // Arguments: {shape (0 cube, 1 poly20), set}
 BENCHMARK(signed_distance_pairs)->Name(SIDE "/signed_distance")->ArgsProduct({{0, 1}, {0, 1, 2}});

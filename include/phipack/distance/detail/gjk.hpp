@@ -173,16 +173,16 @@ GjkResult<S> gjk(const Support& support, const Vec3<S>& start, S noise, S tol, i
   GjkResult<S> out;
   // Two simplices in turn: the next is grown from the current one's points alone (not all four
   // slots), and the current one stays for a step that makes no progress.
-  std::array<Simplex<S>, 2> pair;
+  std::array<Simplex<S>, 2> simplices;
   std::size_t now = 0;
-  pair[0].p[0] = support(start.squaredNorm() > S(0) ? start : Vec3<S>(Vec3<S>::UnitX()));
-  pair[0].weight[0] = S(1);
-  pair[0].size = 1;
+  simplices[0].p[0] = support(start.squaredNorm() > S(0) ? start : Vec3<S>(Vec3<S>::UnitX()));
+  simplices[0].weight[0] = S(1);
+  simplices[0].size = 1;
   Vec3<S>& v = out.v;
-  v = pair[0].p[0].w;
+  v = simplices[0].p[0].w;
   int it = 0;
   for (; it < max_iterations; ++it) {
-    const Simplex<S>& simplex = pair[now];
+    const Simplex<S>& simplex = simplices[now];
     const S vnorm = v.norm();
     if (!(vnorm > noise)) {
       out.enclosed = true;
@@ -212,7 +212,7 @@ GjkResult<S> gjk(const Support& support, const Vec3<S>& start, S noise, S tol, i
       out.stop = GjkStop::repeated_support;
       break;
     }
-    Simplex<S>& grown = pair[1 - now];
+    Simplex<S>& grown = simplices[1 - now];
     for (std::size_t i = 0; i < std::size_t(simplex.size); ++i) grown.p[i] = simplex.p[i];
     grown.size = simplex.size;
     grown.p[std::size_t(grown.size++)] = w;
@@ -231,7 +231,7 @@ GjkResult<S> gjk(const Support& support, const Vec3<S>& start, S noise, S tol, i
     now = 1 - now;
     v = closest;
   }
-  out.simplex = pair[now];
+  out.simplex = simplices[now];
   out.iterations = it + 1;
   return out;
 }
